@@ -1,0 +1,92 @@
+// The TOML case file: one ship and its analyses. docs/case-file.md documents every key.
+//
+// LoadCase() reads and validates a case file. Any syntax error, unknown key, wrong type or value
+// out of range throws InputError naming the file, line, column and key path. Relative paths are
+// resolved against the case file's folder.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "breach/core/frames.h"
+
+namespace breach::core {
+
+struct ShipSpec {
+  std::string name;
+  std::string mesh_path;                 // absolute, or as given when already absolute
+  double mesh_scale = 1.0;               // multiplies mesh coordinates on import
+  std::optional<double> mass_kg;         // exactly one of mass_kg and displacement_m3 is set
+  std::optional<double> displacement_m3;
+  Vec3 cog_m = Vec3::Zero();             // centre of gravity, ship frame
+  Vec3 radii_of_gyration_m = Vec3::Zero();  // kxx, kyy, kzz about the centre of gravity
+  Vec3 reference_point_m = Vec3::Zero();    // origin of motions and moments
+  std::optional<double> draft_m;         // design draft (waterplane z in the ship frame)
+  double heel_deg = 0.0;                 // initial attitude
+  double trim_deg = 0.0;
+  double length_m = 0.0;                 // particulars for reports (0 = unknown)
+  double beam_m = 0.0;
+  double depth_m = 0.0;
+};
+
+struct EnvironmentSpec {
+  double rho_kg_m3 = 1025.0;
+  double g_m_s2 = 9.80665;
+  std::optional<double> water_depth_m;  // nullopt = infinite depth
+};
+
+struct BoxSpec {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0, z_min = 0, z_max = 0;
+};
+
+struct CompartmentSpec {
+  std::string name;
+  std::string mesh_path;        // either a closed mesh ...
+  std::optional<BoxSpec> box;   // ... or a box clipped to the hull
+  double permeability = 0.95;
+  std::vector<std::string> connected_to;
+  int line = 0;  // where the entry starts in the case file
+};
+
+struct OpeningSpec {
+  std::string name;
+  std::string kind = "shell";             // "shell", "internal" or "deck"
+  std::vector<Vec3> polygon_m;            // polygon in ship coordinates, or
+  std::optional<double> solas_position_x_m;  // SOLAS standard damage centred at this x
+  std::string side = "starboard";         // for the SOLAS damage: "port" or "starboard"
+  double discharge_coefficient = 0.6;
+  std::vector<std::string> connects;      // compartments joined by the opening
+  int line = 0;  // where the entry starts in the case file
+};
+
+struct BemSpec {
+  std::vector<double> omega_rad_s;
+  std::vector<double> headings_deg;
+  std::string lid = "auto";  // "auto" or "none"
+};
+
+struct SimulationSpec {
+  double duration_s = 0.0;
+  double time_step_s = 0.0;
+  double wave_period_s = 0.0;
+  double wave_amplitude_m = 0.0;
+  double wave_heading_deg = 90.0;
+};
+
+struct Case {
+  std::string path;       // the case file itself
+  std::string directory;  // its folder (relative paths resolve here)
+  ShipSpec ship;
+  EnvironmentSpec environment;
+  std::vector<CompartmentSpec> compartments;
+  std::vector<OpeningSpec> openings;
+  std::optional<BemSpec> bem;
+  std::optional<SimulationSpec> simulation;
+};
+
+Case LoadCase(const std::string& path);
+// Same, from text already in memory; `path` names it in messages and anchors relative paths.
+Case ParseCase(const std::string& text, const std::string& path);
+
+}  // namespace breach::core

@@ -1,0 +1,338 @@
+#include "breach/core/case_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "breach/core/error.h"
+
+namespace breach::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TypeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+// Reads one TOML table, remembering which keys were consumed so that the rest can be reported as
+// unknown (pbrt's rule: an unused parameter is an error, not a silent default).
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string path, const std::string& file)
+      : table_(table), path_(std::move(path)), file_(file) {}
+
+  SourceLocation Where(const toml::node& n) const {
+    return {file_, static_cast<int>(n.source().begin.line), static_cast<int>(n.source().begin.column), -1};
+  }
+  std::string KeyPath(std::string_view key) const { return path_.empty() ? std::string(key) : path_ + "." + std::string(key); }
+
+  const toml::node* Find(std::string_view key) {
+    used_.insert(std::string(key));
+    return table_.get(key);
+  }
+  [[noreturn]] void Fail(const toml::node& n, std::string_view key, const std::string& what) const {
+    throw InputError("key '" + KeyPath(key) + "': " + what, Where(n));
+  }
+  [[noreturn]] void Missing(std::string_view key) const {
+    throw InputError("missing required key '" + KeyPath(key) + "'",
+                     {file_, static_cast<int>(table_.source().begin.line), static_cast<int>(table_.source().begin.column), -1});
+  }
+
+  double Number(const toml::node& n, std::string_view key) const {
+    if (auto v = n.value_exact<double>()) return *v;
+    if (auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
+    Fail(n, key, "expected a number, found " + TypeName(n));
+  }
+  std::optional<double> OptNumber(std::string_view key) {
+    const toml::node* n = Find(key);
+    if (!n) return std::nullopt;
+    const double v = Number(*n, key);
+    if (!std::isfinite(v)) Fail(*n, key, "expected a finite number");
+    return v;
+  }
+  double NumberOr(std::string_view key, double fallback) { return OptNumber(key).value_or(fallback); }
+  double Positive(std::string_view key, double fallback) {
+    const toml::node* n = table_.get(key);
+    const double v = NumberOr(key, fallback);
+    if (n && !(v > 0.0)) Fail(*n, key, "expected a positive number, found " + std::to_string(v));
+    return v;
+  }
+  std::optional<std::string> OptString(std::string_view key) {
+    const toml::node* n = Find(key);
+    if (!n) return std::nullopt;
+    if (auto s = n->value_exact<std::string>()) return *s;
+    Fail(*n, key, "expected a string, found " + TypeName(*n));
+  }
+  std::string StringOr(std::string_view key, const std::string& fallback) { return OptString(key).value_or(fallback); }
+  std::string OneOf(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> allowed) {
+    const toml::node* n = table_.get(key);
+    std::string v = StringOr(key, fallback);
+    for (auto a : allowed)
+      if (v == a) return v;
+    std::string list;
+    for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + std::string(a) + "\"";
+    Fail(*n, key, "expected one of " + list + ", found \"" + v + "\"");
+  }
+  std::vector<double> Numbers(std::string_view key) {
+    std::vector<double> out;
+    const toml::node* n = Find(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) Fail(*n, key, "expected an array of numbers, found " + TypeName(*n));
+    for (const toml::node& e : *a) out.push_back(Number(e, key));
+    return out;
+  }
+  std::optional<Vec3> OptVec3(std::string_view key) {
+    const toml::node* n = table_.get(key);
+    if (!n) {
+      used_.insert(std::string(key));
+      return std::nullopt;
+    }
+    auto v = Numbers(key);
+    if (v.size() != 3) Fail(*n, key, "expected 3 numbers [x, y, z], found " + std::to_string(v.size()));
+    return Vec3(v[0], v[1], v[2]);
+  }
+  std::vector<std::string> Strings(std::string_view key) {
+    std::vector<std::string> out;
+    const toml::node* n = Find(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) Fail(*n, key, "expected an array of strings, found " + TypeName(*n));
+    for (const toml::node& e : *a) {
+      auto s = e.value_exact<std::string>();
+      if (!s) Fail(e, key, "expected an array of strings, found " + TypeName(e) + " in it");
+      out.push_back(*s);
+    }
+    return out;
+  }
+  const toml::table* OptTable(std::string_view key) {
+    const toml::node* n = Find(key);
+    if (!n) return nullptr;
+    if (const toml::table* t = n->as_table()) return t;
+    Fail(*n, key, "expected a table, found " + TypeName(*n));
+  }
+  // Every key not consumed is an error (typos must not become silent defaults).
+  void RejectUnknown() const {
+    for (auto&& [k, v] : table_) {
+      if (used_.count(std::string(k.str()))) continue;
+      throw InputError("unknown key '" + KeyPath(k.str()) + "'",
+                       {file_, static_cast<int>(k.source().begin.line), static_cast<int>(k.source().begin.column), -1});
+    }
+  }
+  int line() const { return static_cast<int>(table_.source().begin.line); }
+
+ private:
+  const toml::table& table_;
+  std::string path_;
+  std::string file_;
+  std::set<std::string> used_;
+};
+
+std::string ResolvePath(const std::string& p, const std::string& dir) {
+  if (p.empty()) return p;
+  fs::path path(p);
+  if (path.is_absolute()) return path.lexically_normal().string();
+  return (fs::path(dir) / path).lexically_normal().string();
+}
+
+void ParseShip(TableReader& r, Case& c) {
+  ShipSpec& s = c.ship;
+  s.name = r.StringOr("name", "ship");
+  auto mesh = r.OptString("mesh");
+  if (!mesh) r.Missing("mesh");
+  s.mesh_path = ResolvePath(*mesh, c.directory);
+  s.mesh_scale = r.Positive("mesh_scale", 1.0);
+  s.mass_kg = r.OptNumber("mass_kg");
+  s.displacement_m3 = r.OptNumber("displacement_m3");
+  if (s.mass_kg.has_value() == s.displacement_m3.has_value())
+    throw InputError("section [ship]: give exactly one of 'ship.mass_kg' and 'ship.displacement_m3'",
+                     {c.path, r.line(), 0, -1});
+  if ((s.mass_kg && *s.mass_kg <= 0) || (s.displacement_m3 && *s.displacement_m3 <= 0))
+    throw InputError("section [ship]: the mass or displacement must be positive", {c.path, r.line(), 0, -1});
+  auto cog = r.OptVec3("cog_m");
+  if (!cog) r.Missing("cog_m");
+  s.cog_m = *cog;
+  s.radii_of_gyration_m = r.OptVec3("radii_of_gyration_m").value_or(Vec3::Zero());
+  s.reference_point_m = r.OptVec3("reference_point_m").value_or(s.cog_m);
+  s.draft_m = r.OptNumber("draft_m");
+  s.heel_deg = r.NumberOr("heel_deg", 0.0);
+  s.trim_deg = r.NumberOr("trim_deg", 0.0);
+  s.length_m = r.NumberOr("length_m", 0.0);
+  s.beam_m = r.NumberOr("beam_m", 0.0);
+  s.depth_m = r.NumberOr("depth_m", 0.0);
+  r.RejectUnknown();
+}
+
+void ParseEnvironment(TableReader& r, Case& c, const toml::table& t) {
+  EnvironmentSpec& e = c.environment;
+  e.rho_kg_m3 = r.Positive("rho_kg_m3", e.rho_kg_m3);
+  e.g_m_s2 = r.Positive("g_m_s2", e.g_m_s2);
+  if (const toml::node* n = t.get("water_depth_m")) {
+    if (auto s = n->value_exact<std::string>()) {
+      if (*s != "infinite") r.Fail(*n, "water_depth_m", "expected a positive number or \"infinite\", found \"" + *s + "\"");
+      r.Find("water_depth_m");
+    } else {
+      e.water_depth_m = r.Positive("water_depth_m", 1.0);
+    }
+  }
+  r.RejectUnknown();
+}
+
+const toml::array* ArrayOfTables(const toml::table& root, std::string_view key, const std::string& file) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables())
+    throw InputError("key '" + std::string(key) + "': expected an array of tables ([[" + std::string(key) + "]])",
+                     {file, static_cast<int>(n->source().begin.line), static_cast<int>(n->source().begin.column), -1});
+  return a;
+}
+
+}  // namespace
+
+Case ParseCase(const std::string& text, const std::string& path) {
+  Case c;
+  c.path = path;
+  c.directory = fs::path(path).parent_path().string();
+  if (c.directory.empty()) c.directory = ".";
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError("TOML syntax error: " + std::string(e.description()),
+                     {path, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column), -1});
+  }
+  TableReader top(root, "", path);
+  const toml::table* ship = top.OptTable("ship");
+  if (!ship) throw InputError("missing required section [ship]", {path, 1, 1, -1});
+  {
+    TableReader r(*ship, "ship", path);
+    ParseShip(r, c);
+  }
+  if (const toml::table* env = top.OptTable("environment")) {
+    TableReader r(*env, "environment", path);
+    ParseEnvironment(r, c, *env);
+  }
+  top.Find("compartment");
+  if (const toml::array* list = ArrayOfTables(root, "compartment", path)) {
+    int k = 0;
+    for (const toml::node& n : *list) {
+      TableReader r(*n.as_table(), "compartment[" + std::to_string(k++) + "]", path);
+      CompartmentSpec s;
+      s.line = r.line();
+      s.name = r.StringOr("name", "compartment" + std::to_string(k));
+      s.mesh_path = ResolvePath(r.StringOr("mesh", ""), c.directory);
+      if (const toml::table* box = r.OptTable("box")) {
+        TableReader b(*box, "compartment[" + std::to_string(k - 1) + "].box", path);
+        BoxSpec bs;
+        auto pair = [&](std::string_view key, double* lo, double* hi) {
+          const toml::node* kn = box->get(key);
+          auto v = b.Numbers(key);
+          if (!kn) b.Missing(key);
+          if (v.size() != 2 || !(v[0] < v[1])) b.Fail(*kn, key, "expected [min, max] with min < max");
+          *lo = v[0];
+          *hi = v[1];
+        };
+        pair("x_m", &bs.x_min, &bs.x_max);
+        pair("y_m", &bs.y_min, &bs.y_max);
+        pair("z_m", &bs.z_min, &bs.z_max);
+        b.RejectUnknown();
+        s.box = bs;
+      }
+      if (s.mesh_path.empty() == !s.box.has_value())
+        throw InputError("compartment '" + s.name + "': give exactly one of 'mesh' and 'box'", {path, s.line, 0, -1});
+      const toml::node* pn = n.as_table()->get("permeability");
+      s.permeability = r.NumberOr("permeability", 0.95);
+      if (!(s.permeability > 0.0 && s.permeability <= 1.0))
+        r.Fail(*pn, "permeability", "expected a value in (0, 1], found " + std::to_string(s.permeability));
+      s.connected_to = r.Strings("connected_to");
+      r.RejectUnknown();
+      c.compartments.push_back(std::move(s));
+    }
+  }
+  top.Find("opening");
+  if (const toml::array* list = ArrayOfTables(root, "opening", path)) {
+    int k = 0;
+    for (const toml::node& n : *list) {
+      const toml::table& t = *n.as_table();
+      TableReader r(t, "opening[" + std::to_string(k++) + "]", path);
+      OpeningSpec s;
+      s.line = r.line();
+      s.name = r.StringOr("name", "opening" + std::to_string(k));
+      s.kind = r.OneOf("kind", "shell", {"shell", "internal", "deck"});
+      if (const toml::node* pn = t.get("polygon_m")) {
+        r.Find("polygon_m");
+        const toml::array* a = pn->as_array();
+        if (!a || a->size() < 3) r.Fail(*pn, "polygon_m", "expected an array of at least 3 points [x, y, z]");
+        for (const toml::node& e : *a) {
+          const toml::array* p = e.as_array();
+          if (!p || p->size() != 3) r.Fail(e, "polygon_m", "expected a point [x, y, z]");
+          Vec3 x;
+          for (int i = 0; i < 3; ++i) x[i] = r.Number(*p->get(static_cast<std::size_t>(i)), "polygon_m");
+          s.polygon_m.push_back(x);
+        }
+      }
+      s.solas_position_x_m = r.OptNumber("solas_position_x_m");
+      s.side = r.OneOf("side", "starboard", {"port", "starboard"});
+      if (s.polygon_m.empty() == !s.solas_position_x_m.has_value())
+        throw InputError("opening '" + s.name + "': give exactly one of 'polygon_m' and 'solas_position_x_m'",
+                         {path, s.line, 0, -1});
+      const toml::node* cd = t.get("discharge_coefficient");
+      s.discharge_coefficient = r.NumberOr("discharge_coefficient", 0.6);
+      if (!(s.discharge_coefficient > 0.0 && s.discharge_coefficient <= 1.0))
+        r.Fail(*cd, "discharge_coefficient", "expected a value in (0, 1]");
+      s.connects = r.Strings("connects");
+      r.RejectUnknown();
+      c.openings.push_back(std::move(s));
+    }
+  }
+  if (const toml::table* bem = top.OptTable("bem")) {
+    TableReader r(*bem, "bem", path);
+    BemSpec s;
+    s.omega_rad_s = r.Numbers("omega_rad_s");
+    for (double w : s.omega_rad_s)
+      if (!(w > 0.0)) r.Fail(*bem->get("omega_rad_s"), "omega_rad_s", "expected positive frequencies");
+    s.headings_deg = r.Numbers("headings_deg");
+    s.lid = r.OneOf("lid", "auto", {"auto", "none"});
+    r.RejectUnknown();
+    c.bem = s;
+  }
+  if (const toml::table* sim = top.OptTable("simulation")) {
+    TableReader r(*sim, "simulation", path);
+    SimulationSpec s;
+    s.duration_s = r.Positive("duration_s", 600.0);
+    s.time_step_s = r.Positive("time_step_s", 0.05);
+    s.wave_period_s = r.Positive("wave_period_s", 10.0);
+    s.wave_amplitude_m = r.NumberOr("wave_amplitude_m", 0.0);
+    s.wave_heading_deg = r.NumberOr("wave_heading_deg", 90.0);
+    r.RejectUnknown();
+    c.simulation = s;
+  }
+  top.RejectUnknown();
+  return c;
+}
+
+Case LoadCase(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open case file (does it exist and is it readable?)", {path, 0, 0, -1});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseCase(ss.str(), path);
+}
+
+}  // namespace breach::core

@@ -1,0 +1,60 @@
+// Parametric meshes with outward normals (`breach mesh generate`). All dimensions in m.
+// Closed meshes are watertight; "open" variants end at the waterline z = 0 like WAMIT/NEMOH meshes.
+#pragma once
+
+#include "breach/core/mesh.h"
+
+namespace breach::meshtool {
+
+// Closed box [lo, hi] with n[k] quads along axis k.
+core::Mesh GenerateBox(const core::Vec3& lo, const core::Vec3& hi, int nx, int ny, int nz);
+
+// Closed vertical cylinder, axis x = y = 0, radius r, from z_bottom to z_top; n_theta segments
+// around, n_z along the side, n_r rings on the end discs (centre triangles). When open_top, the
+// top disc is left out (a wetted surface ending at z_top).
+core::Mesh GenerateCylinder(double radius, double z_bottom, double z_top, int n_theta, int n_z, int n_r,
+                            bool open_top = false);
+
+// Closed sphere of radius r centred at `centre`: n_lat bands from pole to pole, n_lon segments.
+// Quads, with triangles at the poles; every vertex on the sphere.
+core::Mesh GenerateSphere(double radius, const core::Vec3& centre, int n_lat, int n_lon);
+
+// Lower hemisphere (z <= 0) of radius r centred at the origin: n_lat bands from the waterline to
+// the pole. Open at z = 0, or closed by a flat lid disc (n_r rings) when closed is true.
+core::Mesh GenerateHemisphere(double radius, int n_lat, int n_lon, bool closed, int n_r = 0);
+
+// Wigley hull y = (B/2) (1 - (2x/L)^2) (1 - (z/T)^2), -L/2 <= x <= L/2, -T <= z <= 0, open at the
+// waterline (nx panels along, nz down each side). With closed, a flat deck at z = 0 closes it.
+core::Mesh GenerateWigley(double length, double beam, double draft, int nx, int nz, bool closed = false);
+
+// A generic ro-ro ferry hull, closed, ship frame: x from the transom (x = 0) to the stem, y to
+// port, z from the baseline. Flat bottom with a bilge radius, parallel midbody, fine ends with
+// flare, a wide transom stern and a raked-up forefoot; side walls rise to the top of an enclosed
+// full-length superstructure. The bulkhead deck height is a particular (for compartments and
+// down-flooding points). data/hulls/roro.md documents the defaults.
+struct RoroParticulars {
+  double length_m = 170.0;             // transom to stem
+  double beam_m = 27.0;
+  double bulkhead_deck_m = 9.5;        // height of the bulkhead (vehicle) deck above the baseline
+  double top_m = 15.0;                 // top of the enclosed superstructure: the mesh closes here
+  double bilge_radius_m = 2.5;
+  double midbody_start = 0.35;         // parallel midbody from midbody_start L ...
+  double midbody_end = 0.62;           // ... to midbody_end L
+  double transom_breadth_ratio = 0.88; // transom half-breadth / (B/2) at the top
+  double transom_bottom_m = 5.2;       // height of the transom's lower edge above the baseline
+  double stem_breadth_ratio = 0.0;     // stem half-breadth / (B/2): 0 = sharp stem, > 0 = flat stem cap
+  double forefoot_height_m = 3.0;      // height of the keel at the stem
+  double run_start = 0.28;             // bottom starts rising towards the transom aft of run_start L
+  double forefoot_start = 0.85;        // and towards the stem forward of forefoot_start L
+};
+// panel_size_m: target panel edge (stations and girth spacing follow it).
+core::Mesh GenerateRoro(const RoroParticulars& p, double panel_size_m);
+
+// Panel tags used by GenerateRoro.
+inline constexpr int kTagShell = 1;         // bottom and sides up to the bulkhead deck
+inline constexpr int kTagSuperstructure = 2;  // sides above the bulkhead deck
+inline constexpr int kTagDeck = 3;          // the top closing the hull
+inline constexpr int kTagTransom = 4;
+inline constexpr int kTagStem = 5;
+
+}  // namespace breach::meshtool

@@ -1,0 +1,250 @@
+// Our own readers and writers for the WAMIT GDF and NEMOH mesh formats.
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "breach/core/atomic_file.h"
+#include "breach/core/error.h"
+#include "breach/meshtool/io.h"
+#include "io_internal.h"
+
+namespace breach::meshtool {
+
+using core::InputError;
+using core::Mesh;
+using core::Panel;
+using core::Vec3;
+
+namespace {
+
+// Splits a text file into lines, keeping line numbers for messages.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw InputError("cannot open mesh file (does it exist and is it readable?)", {path, 0, 0, -1});
+  }
+  bool Next(std::string* line) {
+    if (!std::getline(in_, *line)) return false;
+    ++number_;
+    if (!line->empty() && line->back() == '\r') line->pop_back();
+    return true;
+  }
+  int number() const { return number_; }
+  const std::string& path() const { return path_; }
+  [[noreturn]] void Fail(const std::string& what, int line = -1) const {
+    throw InputError(what, {path_, line < 0 ? number_ : line, 0, -1});
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  int number_ = 0;
+};
+
+// Parses whitespace-separated numbers of one line; false if a token is not a number.
+bool ParseNumbers(const std::string& line, std::vector<double>* out, std::string* bad_token) {
+  out->clear();
+  const char* p = line.c_str();
+  while (*p) {
+    while (*p == ' ' || *p == '\t' || *p == ',') ++p;
+    if (!*p) break;
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(p, &end);
+    if (end == p || (*end && *end != ' ' && *end != '\t' && *end != ',')) {
+      const char* q = p;
+      while (*q && *q != ' ' && *q != '\t') ++q;
+      *bad_token = std::string(p, q);
+      return false;
+    }
+    out->push_back(v);
+    p = end;
+  }
+  return true;
+}
+
+std::vector<double> NumbersOrFail(LineReader& r, const std::string& line, const std::string& expected) {
+  std::vector<double> v;
+  std::string bad;
+  if (!ParseNumbers(line, &v, &bad)) r.Fail("expected " + expected + ", found '" + bad + "'");
+  return v;
+}
+
+// Header lines of a GDF may carry trailing comments ("1.0 9.80665   ULEN, GRAV"): take the
+// leading numbers and ignore the rest.
+std::vector<double> LeadingNumbers(const std::string& line) {
+  std::vector<double> out;
+  const char* p = line.c_str();
+  while (*p) {
+    while (*p == ' ' || *p == '\t' || *p == ',') ++p;
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p || (*end && *end != ' ' && *end != '\t' && *end != ',')) break;
+    out.push_back(v);
+    p = end;
+  }
+  return out;
+}
+
+bool IsInteger(double v) { return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 2e9; }
+
+}  // namespace
+
+Mesh ReadGdf(const std::string& path, MeshFileInfo* info) {
+  LineReader r(path);
+  MeshFileInfo local;
+  MeshFileInfo& fi = info ? *info : local;
+  fi = {};
+  fi.format = "gdf";
+  std::string line;
+  if (!r.Next(&fi.title)) r.Fail("empty file: expected a GDF title line", 1);
+  if (!r.Next(&line)) r.Fail("file ends after the title: expected 'ULEN GRAV' on line 2", 2);
+  auto v = LeadingNumbers(line);
+  if (v.size() < 2) r.Fail("expected 'ULEN GRAV' (two numbers), found '" + line + "'");
+  fi.ulen = v[0];
+  fi.gravity = v[1];
+  if (!(fi.ulen > 0)) r.Fail("ULEN must be positive, found " + std::to_string(fi.ulen));
+  if (!r.Next(&line)) r.Fail("file ends early: expected 'ISX ISY' on line 3", 3);
+  v = LeadingNumbers(line);
+  if (v.size() < 2 || !IsInteger(v[0]) || !IsInteger(v[1]) || (v[0] != 0 && v[0] != 1) || (v[1] != 0 && v[1] != 1))
+    r.Fail("expected 'ISX ISY' with each 0 or 1, found '" + line + "'");
+  fi.symmetric_x = v[0] == 1;
+  fi.symmetric_y = v[1] == 1;
+  if (!r.Next(&line)) r.Fail("file ends early: expected the panel count NPAN on line 4", 4);
+  v = LeadingNumbers(line);
+  if (v.empty() || !IsInteger(v[0]) || v[0] < 1) r.Fail("expected a positive panel count NPAN, found '" + line + "'");
+  const auto npan = static_cast<std::size_t>(v[0]);
+  const int npan_line = r.number();
+
+  // Free format: 12 coordinates per panel, however they are spread over lines.
+  std::vector<double> coords;
+  coords.reserve(12 * npan);
+  std::vector<int> panel_first_line;
+  while (r.Next(&line)) {
+    auto nums = NumbersOrFail(r, line, "vertex coordinates");
+    if (nums.empty()) continue;
+    if (coords.size() >= 12 * npan)
+      r.Fail("more data than the " + std::to_string(npan) + " panels announced by NPAN on line " +
+             std::to_string(npan_line) + " (extra numbers start here)");
+    for (double x : nums) {
+      if (coords.size() % 12 == 0) panel_first_line.push_back(r.number());
+      coords.push_back(x);
+    }
+  }
+  if (coords.size() > 12 * npan)
+    r.Fail("more data than the " + std::to_string(npan) + " panels announced by NPAN on line " + std::to_string(npan_line));
+  if (coords.size() < 12 * npan)
+    r.Fail("file ends inside panel " + std::to_string(coords.size() / 12 + 1) + " of " + std::to_string(npan) +
+           " announced by NPAN on line " + std::to_string(npan_line) + ": expected " + std::to_string(12 * npan) +
+           " coordinates, found " + std::to_string(coords.size()));
+
+  Mesh m;
+  m.vertices.reserve(4 * npan);
+  m.panels.reserve(npan);
+  for (std::size_t i = 0; i < npan; ++i) {
+    const auto base = static_cast<std::int32_t>(m.vertices.size());
+    for (int k = 0; k < 4; ++k) m.vertices.emplace_back(coords[12 * i + 3 * k], coords[12 * i + 3 * k + 1], coords[12 * i + 3 * k + 2]);
+    m.panels.push_back(Panel::Quad(base, base + 1, base + 2, base + 3));
+  }
+  fi.panels_in_file = npan;
+  detail::ExpandSymmetry(m, fi.symmetric_x, fi.symmetric_y);
+  core::MergeVertices(m, 0.0);
+  return m;
+}
+
+Mesh ReadNemoh(const std::string& path, MeshFileInfo* info) {
+  LineReader r(path);
+  MeshFileInfo local;
+  MeshFileInfo& fi = info ? *info : local;
+  fi = {};
+  fi.format = "nemoh";
+  std::string line;
+  if (!r.Next(&line)) r.Fail("empty file: expected the NEMOH header '2 isym'", 1);
+  auto v = NumbersOrFail(r, line, "the NEMOH header '2 isym'");
+  if (v.size() < 2 || v[0] != 2 || (v[1] != 0 && v[1] != 1))
+    r.Fail("expected the NEMOH header '2 isym' with isym 0 or 1, found '" + line + "'");
+  fi.symmetric_y = v[1] == 1;
+
+  Mesh m;
+  std::vector<std::int64_t> ids;
+  bool vertices_done = false;
+  while (r.Next(&line)) {
+    v = NumbersOrFail(r, line, "a vertex line 'id x y z'");
+    if (v.empty()) continue;
+    if (v.size() != 4) r.Fail("expected a vertex line 'id x y z' (4 numbers), found " + std::to_string(v.size()) + " numbers");
+    if (!IsInteger(v[0])) r.Fail("expected an integer vertex id, found '" + line + "'");
+    if (v[0] == 0) {
+      vertices_done = true;
+      break;
+    }
+    m.vertices.emplace_back(v[1], v[2], v[3]);
+  }
+  if (!vertices_done) r.Fail("file ends before the terminator line '0 0. 0. 0.' of the vertex list");
+  bool panels_done = false;
+  const auto nv = static_cast<double>(m.vertices.size());
+  while (r.Next(&line)) {
+    v = NumbersOrFail(r, line, "a panel line 'i j k l'");
+    if (v.empty()) continue;
+    if (v.size() != 4) r.Fail("expected a panel line 'i j k l' (4 vertex numbers), found " + std::to_string(v.size()) + " numbers");
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0) {
+      panels_done = true;
+      break;
+    }
+    Panel p;
+    for (int k = 0; k < 4; ++k) {
+      if (!IsInteger(v[k]) || v[k] < 1 || v[k] > nv)
+        r.Fail("vertex number " + line.substr(0, 0) + std::to_string(v[k]) + " is not between 1 and " +
+               std::to_string(m.vertices.size()) + " (the number of vertices)");
+      p.v[k] = static_cast<std::int32_t>(v[k]) - 1;
+    }
+    m.panels.push_back(p);
+  }
+  if (!panels_done) r.Fail("file ends before the terminator line '0 0 0 0' of the panel list");
+  if (m.panels.empty()) r.Fail("the panel list is empty");
+  fi.panels_in_file = m.panels.size();
+  detail::ExpandSymmetry(m, false, fi.symmetric_y);
+  core::MergeVertices(m, 0.0);
+  return m;
+}
+
+namespace detail {
+
+void ExpandSymmetry(Mesh& m, bool about_x, bool about_y) {
+  if (about_x) m.Append(m.Mirrored(0));
+  if (about_y) m.Append(m.Mirrored(1));
+}
+
+void WriteGdf(std::ostream& out, const Mesh& mesh, const WriteOptions& o) {
+  char buf[256];
+  out << o.title << "\n";
+  std::snprintf(buf, sizeof buf, "%.17g %.17g   ULEN GRAV\n0 0   ISX ISY\n%zu   NPAN\n", o.ulen, o.gravity, mesh.num_panels());
+  out << buf;
+  for (const auto& p : mesh.panels)
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& x = mesh.vertex(p, p.is_triangle() && k == 3 ? 2 : k);
+      std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", x[0], x[1], x[2]);
+      out << buf;
+    }
+}
+
+void WriteNemoh(std::ostream& out, const Mesh& mesh) {
+  char buf[256];
+  out << "2 0\n";
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& x = mesh.vertices[i];
+    std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g\n", i + 1, x[0], x[1], x[2]);
+    out << buf;
+  }
+  out << "0 0. 0. 0.\n";
+  for (const auto& p : mesh.panels) {
+    const int d = p.is_triangle() ? p.v[2] : p.v[3];
+    out << p.v[0] + 1 << " " << p.v[1] + 1 << " " << p.v[2] + 1 << " " << d + 1 << "\n";
+  }
+  out << "0 0 0 0\n";
+}
+
+}  // namespace detail
+}  // namespace breach::meshtool

@@ -1,0 +1,25 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(breach_tests
+  test_main.cpp
+  test_io.cpp
+  test_generate.cpp
+  test_check.cpp
+  test_render.cpp
+  test_case_file.cpp
+  test_bad_input.cpp)
+target_link_libraries(breach_tests PRIVATE breach_meshtool breach_core Catch2::Catch2 breach_build_flags)
+target_compile_definitions(breach_tests PRIVATE
+  BREACH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Each Catch test carries exactly one of these tags; it becomes the CTest label (ctest -L verification).
+foreach(label unit verification regression slow)
+  catch_discover_tests(breach_tests TEST_SPEC "[${label}]" PROPERTIES LABELS ${label} TIMEOUT 600)
+endforeach()
+
+# The command line: exit statuses and JSON output.
+add_test(NAME cli.exit_status_bad_input
+  COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+set_tests_properties(cli.exit_status_bad_input PROPERTIES LABELS "unit")

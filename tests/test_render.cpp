@@ -1,0 +1,62 @@
+// Rendering: silhouettes have the right size, inward faces are marked, pictures are written.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/meshtool/generate.h"
+#include "breach/meshtool/render.h"
+#include "test_util.h"
+
+using namespace breach;
+
+TEST_CASE("The picture of a sphere is a disc of area pi r^2 within 2 %", "[verification][render]") {
+  const double r = 3.0;
+  const auto sphere = meshtool::GenerateSphere(r, core::Vec3(10, -4, 2), 48, 96);
+  for (const char* view : {"iso", "top", "bow", "starboard"}) {
+    meshtool::RenderOptions o;
+    meshtool::SetNamedView(view, &o);
+    o.width_px = 600;
+    o.height_px = 400;
+    o.edges = false;
+    const auto res = meshtool::RenderMesh(sphere, o);
+    const double expected_px = core::kPi * r * r / (res.pixel_size_m * res.pixel_size_m);
+    INFO("view " << view << ": " << res.hit_pixels << " pixels, expected " << expected_px);
+    CHECK(std::abs(static_cast<double>(res.hit_pixels) - expected_px) / expected_px < 0.02);
+    CHECK(expected_px > 20000);  // the disc is large enough for 2 % to mean something
+  }
+}
+
+TEST_CASE("Faces seen from behind are shaded as inward", "[unit][render]") {
+  auto box = meshtool::GenerateBox({0, 0, 0}, {1, 1, 1}, 1, 1, 1);
+  meshtool::RenderOptions o;
+  o.width_px = o.height_px = 64;
+  o.edges = false;
+  auto centre_pixel = [&](const meshtool::Image& img) {
+    const auto* p = &img.rgb[static_cast<std::size_t>(3 * (32 * 64 + 32))];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  const auto good = centre_pixel(meshtool::RenderMesh(box, o).image);
+  CHECK(std::abs(good[0] - good[1]) < 10);  // grey
+  box.FlipAll();
+  const auto bad = centre_pixel(meshtool::RenderMesh(box, o).image);
+  CHECK(bad[0] > bad[1] + 50);  // magenta
+}
+
+TEST_CASE("Render writes a PNG with a field legend and rejects bad options", "[unit][render]") {
+  breach::test::TempDir tmp;
+  const auto m = meshtool::GenerateHemisphere(5, 8, 16, false);
+  meshtool::RenderOptions o;
+  o.width_px = 320;
+  o.height_px = 200;
+  o.waterplane_z = 0.0;
+  for (std::size_t i = 0; i < m.num_panels(); ++i) o.field.push_back(m.Geometry(i).centroid.z());
+  meshtool::WritePng(tmp.File("h.png"), meshtool::RenderMesh(m, o).image);
+  const auto png = breach::test::ReadText(tmp.File("h.png"));
+  REQUIRE(png.size() > 8);
+  CHECK(png.substr(1, 3) == "PNG");
+  o.field.pop_back();
+  CHECK_THROWS_AS(meshtool::RenderMesh(m, o), core::InputError);
+  CHECK_THROWS_AS(meshtool::SetNamedView("sideways", &o), core::InputError);
+}
