@@ -45,9 +45,11 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(meshtool)
+add_subdirectory(report)
 add_subdirectory(app)
 
 if(BREACH_BUILD_TESTS)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app::Runner run;
   app::AddRunCommand(app, &run);
   app::AddMeshCommands(app, &run);
+  app::AddStabilityCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,14 +1,16 @@
 // `breach run [CASE]`: the main job on a case (by default the bundled damaged ro-ro).
-// Today: read and check the hull, render it, export it for ParaView, and report its particulars.
+// Today: check, render and export the hull; hydrostatics, equilibrium and the intact GZ curve.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "breach/core/error.h"
+#include "breach/core/units.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/io.h"
 #include "breach/meshtool/render.h"
 #include "commands.h"
+#include "stability.h"
 
 namespace breach::app {
 namespace {
@@ -50,7 +52,26 @@ int Run(const RunArgs& a) {
   const std::string vtp = (fs::path(out_dir) / "hull.vtp").string();
   meshtool::WriteMesh(vtp, hull);
 
-  // 3. Report.
+  // 3. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
+  StabilitySetup st = LoadStability(case_path);
+  meshtool::FloatingPosition design;
+  design.z_m = st.draft_guess_m;
+  const auto hs_design = meshtool::ComputeHydrostatics(st.hull, design, st.options);
+  meshtool::FloatingPosition start = design;
+  start.heel_rad = core::DegToRad(cs->ship.heel_deg);
+  start.trim_rad = core::DegToRad(cs->ship.trim_deg);
+  const auto eq = meshtool::SolveEquilibrium(st.hull, st.options, start);
+  meshtool::GzOptions gz_options;
+  for (int d = -10; d <= 80; ++d) gz_options.heel_rad.push_back(core::DegToRad(d));
+  gz_options.downflooding_points_m = st.downflooding_points;
+  const auto gz = meshtool::ComputeGzCurve(st.hull, st.options, gz_options);
+  const std::string gz_png = (fs::path(out_dir) / "gz-intact.png").string();
+  const std::string gz_csv = (fs::path(out_dir) / "gz-intact.csv").string();
+  PlotGz(gz_png, {{"intact", &gz}}, cs->ship.name + " (intact)");
+  WriteGzCsv(gz_csv, gz);
+  pictures.push_back(gz_png);
+
+  // 4. Report.
   core::Vec3 lo, hi;
   hull.BoundingBox(&lo, &hi);
   nlohmann::json j;
@@ -63,7 +84,18 @@ int Run(const RunArgs& a) {
                {"draft_m", cs->ship.draft_m ? nlohmann::json(*cs->ship.draft_m) : nlohmann::json()},
                {"cog_m", {cs->ship.cog_m.x(), cs->ship.cog_m.y(), cs->ship.cog_m.z()}}};
   j["mesh_check"] = ToJson(check);
-  j["outputs"] = {{"pictures", pictures}, {"paraview", vtp}};
+  j["outputs"]["pictures"] = pictures;
+  j["outputs"]["paraview"] = vtp;
+  j["hydrostatics_design_draft"] = HydrostaticsJson(hs_design);
+  j["equilibrium"] = {{"z_at_pivot_m", eq.position.z_m},
+                      {"heel_deg", core::RadToDeg(eq.position.heel_rad)},
+                      {"trim_deg", core::RadToDeg(eq.position.trim_rad)},
+                      {"iterations", eq.iterations},
+                      {"residual_force_rel", eq.residual_force_rel},
+                      {"residual_moment_rel", eq.residual_moment_rel},
+                      {"hydrostatics", HydrostaticsJson(eq.hydrostatics)}};
+  j["gz_intact"] = GzJson(gz);
+  j["outputs"]["gz_table"] = gz_csv;
   j["compartments"] = cs->compartments.size();
   j["openings"] = cs->openings.size();
   if (a.json) {
@@ -73,6 +105,12 @@ int Run(const RunArgs& a) {
     std::printf("  hull %s: %.2f x %.2f x %.2f m (length x beam x height)\n", cs->ship.mesh_path.c_str(), hi.x() - lo.x(),
                 hi.y() - lo.y(), hi.z() - lo.z());
     PrintCheckReport(check, cs->ship.mesh_path);
+    std::printf("hydrostatics at the design draft %.3f m (even keel):\n", st.draft_guess_m);
+    PrintHydrostatics(hs_design);
+    std::printf("free-floating equilibrium: z %.4f m, heel %.4f deg, trim %.4f deg (%d iterations, residuals %.1e / %.1e)\n",
+                eq.position.z_m, core::RadToDeg(eq.position.heel_rad), core::RadToDeg(eq.position.trim_rad), eq.iterations,
+                eq.residual_force_rel, eq.residual_moment_rel);
+    PrintGz(gz);
     std::printf("  %zu compartment(s), %zu opening(s) declared (used by the damage analysis)\n", cs->compartments.size(),
                 cs->openings.size());
     for (const auto& p : pictures) std::printf("  picture: %s\n", p.c_str());

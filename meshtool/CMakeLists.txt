@@ -4,7 +4,8 @@ add_library(breach_meshtool
   src/check.cpp
   src/repair.cpp
   src/generate.cpp
-  src/render.cpp)
+  src/render.cpp
+  src/hydrostatics.cpp)
 target_include_directories(breach_meshtool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(breach_meshtool
   PUBLIC breach_core

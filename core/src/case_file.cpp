@@ -172,6 +172,17 @@ void ParseShip(TableReader& r, Case& c) {
   s.draft_m = r.OptNumber("draft_m");
   s.heel_deg = r.NumberOr("heel_deg", 0.0);
   s.trim_deg = r.NumberOr("trim_deg", 0.0);
+  if (const toml::node* n = r.Find("downflooding_points_m")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.Fail(*n, "downflooding_points_m", "expected an array of points [x, y, z]");
+    for (const toml::node& e : *a) {
+      const toml::array* q = e.as_array();
+      if (!q || q->size() != 3) r.Fail(e, "downflooding_points_m", "expected a point [x, y, z]");
+      Vec3 x;
+      for (int i = 0; i < 3; ++i) x[i] = r.Number(*q->get(static_cast<std::size_t>(i)), "downflooding_points_m");
+      s.downflooding_points_m.push_back(x);
+    }
+  }
   s.length_m = r.NumberOr("length_m", 0.0);
   s.beam_m = r.NumberOr("beam_m", 0.0);
   s.depth_m = r.NumberOr("depth_m", 0.0);

@@ -112,8 +112,14 @@ MeshIntegrals Integrate(const Mesh& mesh) {
     }
   };
   for (const auto& p : mesh.panels) {
-    add_triangle(mesh.vertex(p, 0), mesh.vertex(p, 1), mesh.vertex(p, 2));
-    if (!p.is_triangle()) add_triangle(mesh.vertex(p, 0), mesh.vertex(p, 2), mesh.vertex(p, 3));
+    if (p.is_triangle()) {
+      add_triangle(mesh.vertex(p, 0), mesh.vertex(p, 1), mesh.vertex(p, 2));
+      continue;
+    }
+    // A (possibly warped) quad is the four triangles around its vertex mean: the same surface
+    // whichever corner comes first and under mirroring, unlike a split along one diagonal.
+    const Vec3 c = 0.25 * (mesh.vertex(p, 0) + mesh.vertex(p, 1) + mesh.vertex(p, 2) + mesh.vertex(p, 3));
+    for (int k = 0; k < 4; ++k) add_triangle(mesh.vertex(p, k), mesh.vertex(p, (k + 1) % 4), c);
   }
   for (int k = 0; k < 3; ++k)
     out.volume_centroid[k] = out.volume[0] != 0.0 ? first[k] / (2.0 * out.volume[0]) : 0.0;

@@ -65,7 +65,8 @@ class Mesh {
   void BoundingBox(Vec3* lo, Vec3* hi) const;
 };
 
-// Surface integrals of a mesh, exact for its flat (triangulated) panels.
+// Surface integrals of a mesh, exact for its panels. A warped quad's surface is taken as the four
+// triangles joining its edges to its vertex mean (symmetric; equal to the flat quad when planar).
 struct MeshIntegrals {
   double area = 0.0;       // total panel area, m^2
   // Enclosed volume by the divergence theorem, one estimate per axis: V_k = integral of x_k n_k dS
