@@ -34,7 +34,10 @@ if(BREACH_WARNINGS_AS_ERRORS)
   target_compile_options(breach_build_flags INTERFACE -Werror)
 endif()
 if(BREACH_SANITIZERS)
-  target_compile_options(breach_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12 under -fsanitize reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, used by
+  # Catch2); the same code is clean in the normal build, which keeps the warning.
+  target_compile_options(breach_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -Wno-maybe-uninitialized)
   target_link_options(breach_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
