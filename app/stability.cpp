@@ -22,8 +22,9 @@ StabilitySetup LoadStability(const std::string& path) {
   std::optional<core::Case> cs;
   s.hull = LoadMeshOrCase(path, &cs);
   const std::string mesh_name = cs ? cs->ship.mesh_path : path;
-  s.info = meshtool::ValidateHullForHydrostatics(s.hull, mesh_name);
+  s.info = meshtool::ValidateHullForHydrostatics(s.hull, mesh_name, cs && cs->ship.open_deck);
   s.options.baseline_z_m = s.info.baseline_z_m;
+  s.options.open_edge_points_m = s.info.open_edge_points_m;
   s.name = path;
   if (cs) {
     const auto& sh = cs->ship;

@@ -42,7 +42,9 @@ int RunHydrostatics(const HydroArgs& a) {
   o.centroid_rule = a.centroid_rule;
   nlohmann::json j;
   j["input"] = a.input;
-  j["hull"] = s.info.kind == meshtool::HullKind::kClosed ? "closed" : "wetted surface cut at the waterline";
+  j["hull"] = s.info.kind == meshtool::HullKind::kClosed      ? "closed"
+              : s.info.kind == meshtool::HullKind::kOpenDeck ? "open at its deck (kept dry)"
+                                                               : "wetted surface cut at the waterline";
   meshtool::FloatingPosition pos;
   meshtool::Hydrostatics hs;
   if (s.info.kind == meshtool::HullKind::kWaterlineCut) {
@@ -110,8 +112,9 @@ std::vector<double> ParseRange(const std::string& text) {
 
 int RunGz(const GzArgs& a) {
   StabilitySetup s = LoadStability(a.input);
-  if (s.info.kind != meshtool::HullKind::kClosed)
-    throw InputError("a GZ curve needs a closed hull (this mesh is a wetted surface cut at its waterline)", {a.input, 0, 0, -1});
+  if (s.info.kind == meshtool::HullKind::kWaterlineCut)
+    throw InputError("a GZ curve needs a closed hull, or one declared open at its deck (this mesh is a wetted surface cut at its waterline)",
+                     {a.input, 0, 0, -1});
   meshtool::GzOptions g;
   g.heel_rad = ParseRange(a.heel_range);
   g.free_trim = !a.fixed_trim;

@@ -365,3 +365,38 @@ TEST_CASE("Criteria: areas, maximum and the down-flooding angle of a box", "[ver
   CHECK(c.gm0_m > 0.15);
   CHECK(c.imo_checks.size() == 6);
 }
+
+TEST_CASE("A hull declared open at its deck: valid while the deck edge is dry", "[unit][hydrostatics]") {
+  auto open = Box(2);
+  // Drop the top (the panels with an upward normal at z = D).
+  std::vector<core::Panel> kept;
+  for (std::size_t i = 0; i < open.num_panels(); ++i)
+    if (!(open.Geometry(i).normal.z() > 0.5 && open.Geometry(i).centroid.z() > kD - 1e-9)) kept.push_back(open.panels[i]);
+  open.panels = kept;
+  // Undeclared, a flat open top is indistinguishable from a wetted surface cut at the waterline.
+  CHECK(meshtool::ValidateHullForHydrostatics(open, "open.gdf").kind == meshtool::HullKind::kWaterlineCut);
+  const auto info = meshtool::ValidateHullForHydrostatics(open, "open.gdf", true);
+  REQUIRE(info.kind == meshtool::HullKind::kOpenDeck);
+  auto o = BoxOptions();
+  o.open_edge_points_m = info.open_edge_points_m;
+  FloatingPosition p;
+  p.z_m = kT;
+  const auto h = meshtool::ComputeHydrostatics(open, p, o);
+  CHECK(Rel(h.volume_m3, kL * kB * kT) < 1e-12);
+  CHECK(Rel(*h.gm_t_m, kT / 2 + kB * kB / (12 * kT) - kKG) < 1e-10);
+  meshtool::GzOptions g;
+  g.heel_rad = {0.0, DegToRad(20), DegToRad(50)};  // the deck edge immerses near 37 deg
+  const auto curve = meshtool::ComputeGzCurve(open, o, g);
+  CHECK(curve.points[1].converged);
+  CHECK(std::abs(curve.points[1].gz_m - (-kKG * std::sin(DegToRad(20)) - BoxSection(DegToRad(20))[0])) < 1e-9);
+  CHECK_FALSE(curve.points[2].converged);
+  CHECK_THAT(curve.points[2].failure, Catch::Matchers::Contains("open deck edge"));
+  // A heeled start (no trusted guess) still finds the dry equilibrium below the flooding angle.
+  FloatingPosition start;
+  start.z_m = kT;
+  start.heel_rad = DegToRad(25);
+  meshtool::EquilibriumOptions eo;
+  eo.fix_heel = true;
+  const auto eq = meshtool::SolveEquilibrium(open, o, start, eo);
+  CHECK(eq.residual_force_rel < 1e-9);
+}

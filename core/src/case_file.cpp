@@ -172,6 +172,11 @@ void ParseShip(TableReader& r, Case& c) {
   s.draft_m = r.OptNumber("draft_m");
   s.heel_deg = r.NumberOr("heel_deg", 0.0);
   s.trim_deg = r.NumberOr("trim_deg", 0.0);
+  if (const toml::node* n = r.Find("open_deck")) {
+    auto b = n->value_exact<bool>();
+    if (!b) r.Fail(*n, "open_deck", "expected true or false, found " + TypeName(*n));
+    s.open_deck = *b;
+  }
   if (const toml::node* n = r.Find("downflooding_points_m")) {
     const toml::array* a = n->as_array();
     if (!a) r.Fail(*n, "downflooding_points_m", "expected an array of points [x, y, z]");

@@ -231,6 +231,14 @@ Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, 
   const Vec3 pivot(o.pivot_m.x(), o.pivot_m.y(), pos.z_m);
   const double h = (r * (pivot - ref)).z();
 
+  for (const Vec3& q : o.open_edge_points_m) {
+    const Vec3 qe = r * (q - ref);
+    if (qe.z() < h)
+      throw NumericalError("the open deck edge is under water at this position (point (" + std::to_string(q.x()) + ", " +
+                           std::to_string(q.y()) + ", " + std::to_string(q.z()) + ") m, " + std::to_string(h - qe.z()) +
+                           " m below the waterplane at heel " + std::to_string(core::RadToDeg(pos.heel_rad)) +
+                           " deg): a hull open at its deck floods here");
+  }
   const WetIntegrals w = IntegrateWet(hull, xe, h, o.centroid_rule);
   Hydrostatics out;
   out.volume_m3 = w.v;
@@ -300,7 +308,7 @@ Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, 
   return out;
 }
 
-HullInfo ValidateHullForHydrostatics(const Mesh& hull, const std::string& name) {
+HullInfo ValidateHullForHydrostatics(const Mesh& hull, const std::string& name, bool open_deck) {
   const auto report = CheckMesh(hull);
   HullInfo info;
   Vec3 lo, hi;
@@ -308,6 +316,10 @@ HullInfo ValidateHullForHydrostatics(const Mesh& hull, const std::string& name) 
   info.baseline_z_m = lo.z();
   for (const auto& f : report.findings) {
     if (f.severity != Severity::kError) continue;
+    if (f.code == "boundary_edges" && open_deck) {
+      info.kind = HullKind::kOpenDeck;
+      continue;
+    }
     if (f.code == "boundary_edges")
       throw InputError("the hull is not closed: " + f.message +
                        ". Hydrostatics needs a closed hull, or a wetted surface that ends at one waterline; "
@@ -317,7 +329,25 @@ HullInfo ValidateHullForHydrostatics(const Mesh& hull, const std::string& name) 
                          " (see 'breach mesh check', 'breach mesh repair')",
                      {name, 0, 0, -1});
   }
-  if (report.stats.open_at_waterline) {
+  // A flat open deck and a waterline cut look alike (one horizontal boundary at the top): the
+  // user's declaration decides.
+  if (open_deck && report.stats.boundary_edges > 0) info.kind = HullKind::kOpenDeck;
+  if (info.kind == HullKind::kOpenDeck) {
+    // Every vertex on a boundary edge (an edge used by one panel) is a point of the open edge.
+    std::vector<int> uses;
+    std::unordered_map<std::uint64_t, int> count;
+    for (const auto& p : hull.panels)
+      for (int k = 0; k < p.size(); ++k) {
+        auto a = static_cast<std::uint32_t>(p.v[k]), b = static_cast<std::uint32_t>(p.v[(k + 1) % p.size()]);
+        if (a > b) std::swap(a, b);
+        ++count[(static_cast<std::uint64_t>(a) << 32) | b];
+      }
+    std::vector<std::uint8_t> on_edge(hull.num_vertices(), 0);
+    for (const auto& [key, n] : count)
+      if (n == 1) on_edge[key >> 32] = on_edge[key & 0xffffffffu] = 1;
+    for (std::size_t v = 0; v < on_edge.size(); ++v)
+      if (on_edge[v]) info.open_edge_points_m.push_back(hull.vertices[v]);
+  } else if (report.stats.open_at_waterline) {
     info.kind = HullKind::kWaterlineCut;
     info.waterline_z_m = report.stats.waterline_z;
   } else {
@@ -442,17 +472,34 @@ FloatingPosition MatchDisplacement(const Mesh& hull, const HydrostaticsOptions& 
   const Vec3 pivot0 = r * (Vec3(o.pivot_m.x(), o.pivot_m.y(), 0.0) - o.reference_point_m);
   // h = pivot0.z + up * z  =>  z = (h - pivot0.z) / up
   auto z_of_h = [&](double h) { return (h - pivot0.z()) / up; };
+  std::string why;
   auto volume = [&](double h) {
     FloatingPosition q = p;
     q.z_m = z_of_h(h);
     try {
       return ComputeHydrostatics(hull, q, o).volume_m3;
-    } catch (const NumericalError&) {
+    } catch (const NumericalError& e) {
+      why = e.what();
       return 0.0;
     }
   };
   double a = zmin, b = zmax, fa = -v0, fb = volume(zmax) - v0;
-  if (fb < 0) throw NumericalError("the hull cannot displace the required volume at this attitude");
+  if (!why.empty() && !o.open_edge_points_m.empty()) {
+    // An open deck floods before the hull is fully submerged: the upper bracket is the highest
+    // waterplane that keeps the open edge dry (bisection on validity).
+    double ok = zmin, bad = zmax;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (ok + bad);
+      why.clear();
+      const double vm = volume(mid);
+      (why.empty() && vm >= 0.0 ? ok : bad) = mid;
+    }
+    why.clear();
+    b = ok;
+    fb = volume(b) - v0;
+    if (fb < 0) why = "the open deck edge reaches the water before the hull displaces its weight";
+  }
+  if (fb < 0) throw NumericalError("the hull cannot displace the required volume at this attitude" + (why.empty() ? std::string() : ": " + why));
   int side = 0;
   for (int it = 0; it < 200 && (b - a) > 1e-13 * (zmax - zmin); ++it) {
     const double c = (a * fb - b * fa) / (fb - fa);

@@ -43,6 +43,9 @@ struct HydrostaticsOptions {
   // exact integrals; only for comparing with codes that use it. Volume and first moments of the
   // waterplane are the same either way; second moments differ at O(h^2).
   bool centroid_rule = false;
+  // For a hull declared open at its deck: points of the open edge (ship frame). A position where
+  // any of them is under water is refused (NumericalError): the hull would flood there.
+  std::vector<core::Vec3> open_edge_points_m;
 };
 
 struct Hydrostatics {
@@ -91,16 +94,18 @@ Hydrostatics ComputeHydrostatics(const core::Mesh& hull, const FloatingPosition&
 // Rotation earth_from_ship (without translation) of a floating position: Ry(trim) Rx(heel) Rz(-axis).
 core::Mat3 AttitudeRotation(const FloatingPosition& position);
 
-enum class HullKind { kClosed, kWaterlineCut };
+enum class HullKind { kClosed, kWaterlineCut, kOpenDeck };
 struct HullInfo {
   HullKind kind = HullKind::kClosed;
   double waterline_z_m = 0.0;  // for kWaterlineCut
   double total_volume_m3 = 0.0;  // for kClosed: the buoyancy available when fully submerged
   double baseline_z_m = 0.0;   // lowest vertex
+  std::vector<core::Vec3> open_edge_points_m;  // for kOpenDeck: the vertices of the open edge
 };
-// Checks that a mesh can carry hydrostatics: closed and outward, or open only at one waterline.
-// Throws InputError naming the defect otherwise (`name` is used in the message).
-HullInfo ValidateHullForHydrostatics(const core::Mesh& hull, const std::string& name);
+// Checks that a mesh can carry hydrostatics: closed and outward, or open only at one waterline, or
+// (when open_deck is declared) open along its deck edge, which must then stay dry. Throws
+// InputError naming the defect otherwise (`name` is used in the message).
+HullInfo ValidateHullForHydrostatics(const core::Mesh& hull, const std::string& name, bool open_deck = false);
 
 // Checks a loading condition against a closed hull: the centre of gravity inside it, the
 // displacement within the hull's total volume (otherwise the ship sinks: the message gives the
