@@ -116,9 +116,17 @@ MeshIntegrals Integrate(const Mesh& mesh) {
       add_triangle(mesh.vertex(p, 0), mesh.vertex(p, 1), mesh.vertex(p, 2));
       continue;
     }
-    // A (possibly warped) quad is the four triangles around its vertex mean: the same surface
-    // whichever corner comes first and under mirroring, unlike a split along one diagonal.
-    const Vec3 c = 0.25 * (mesh.vertex(p, 0) + mesh.vertex(p, 1) + mesh.vertex(p, 2) + mesh.vertex(p, 3));
+    // A warped quad is the four triangles around its vertex mean: the same surface whichever
+    // corner comes first and under mirroring, unlike a split along one diagonal. A planar quad
+    // (to round-off) is the same surface as its two triangles, which are cheaper.
+    const Vec3 &x0 = mesh.vertex(p, 0), &x1 = mesh.vertex(p, 1), &x2 = mesh.vertex(p, 2), &x3 = mesh.vertex(p, 3);
+    const Vec3 e1 = x1 - x0, e2 = x2 - x0, e3 = x3 - x0;
+    if (std::abs(e1.cross(e2).dot(e3)) <= 1e-12 * e1.norm() * e2.norm() * e3.norm()) {
+      add_triangle(x0, x1, x2);
+      add_triangle(x0, x2, x3);
+      continue;
+    }
+    const Vec3 c = 0.25 * (x0 + x1 + x2 + x3);
     for (int k = 0; k < 4; ++k) add_triangle(mesh.vertex(p, k), mesh.vertex(p, (k + 1) % 4), c);
   }
   for (int k = 0; k < 3; ++k)
