@@ -53,6 +53,7 @@ find_package(Freetype REQUIRED)
 add_subdirectory(core)
 add_subdirectory(meshtool)
 add_subdirectory(report)
+add_subdirectory(hrm)
 add_subdirectory(app)
 
 if(BREACH_BUILD_TESTS)

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app::AddRunCommand(app, &run);
   app::AddMeshCommands(app, &run);
   app::AddStabilityCommands(app, &run);
+  app::AddHrmCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,7 +10,9 @@
 #include "breach/meshtool/io.h"
 #include "breach/meshtool/render.h"
 #include "commands.h"
+#include "damage.h"
 #include "stability.h"
+#include "breach/hrm/damage.h"
 
 namespace breach::app {
 namespace {
@@ -65,13 +67,37 @@ int Run(const RunArgs& a) {
   for (int d = -10; d <= 80; ++d) gz_options.heel_rad.push_back(core::DegToRad(d));
   gz_options.downflooding_points_m = st.downflooding_points;
   const auto gz = meshtool::ComputeGzCurve(st.hull, st.options, gz_options);
-  const std::string gz_png = (fs::path(out_dir) / "gz-intact.png").string();
   const std::string gz_csv = (fs::path(out_dir) / "gz-intact.csv").string();
-  PlotGz(gz_png, {{"intact", &gz}}, cs->ship.name + " (intact)");
   WriteGzCsv(gz_csv, gz);
+
+  // 4. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings:
+  // lost-buoyancy and added-weight equilibria, damaged GZ, survival factor, the reshaped hull.
+  std::optional<DamagedCondition> damage;
+  std::string damaged_vtp;
+  if (!cs->compartments.empty() && !cs->openings.empty()) {
+    damage = AnalyseDamage(*cs, st);
+    const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
+    damaged_vtp = (fs::path(out_dir) / "hull-damaged.vtp").string();
+    meshtool::WriteMesh(damaged_vtp, reshaped);
+    WriteGzCsv((fs::path(out_dir) / "gz-damaged.csv").string(), damage->gz);
+    for (const char* view : {"iso", "starboard"}) {
+      meshtool::RenderOptions o;
+      meshtool::SetNamedView(view, &o);
+      o.waterplane_z = damage->lost_buoyancy.position.z_m;
+      o.colour_by_tag = true;
+      const std::string png = (fs::path(out_dir) / (std::string("hull-damaged-") + view + ".png")).string();
+      meshtool::WritePng(png, meshtool::RenderMesh(reshaped, o).image);
+      pictures.push_back(png);
+    }
+  }
+  const std::string gz_png = (fs::path(out_dir) / "gz.png").string();
+  if (damage)
+    PlotGz(gz_png, {{"intact", &gz}, {"damaged", &damage->gz}}, cs->ship.name + ": intact and damaged");
+  else
+    PlotGz(gz_png, {{"intact", &gz}}, cs->ship.name + " (intact)");
   pictures.push_back(gz_png);
 
-  // 4. Report.
+  // 5. Report.
   core::Vec3 lo, hi;
   hull.BoundingBox(&lo, &hi);
   nlohmann::json j;
@@ -96,6 +122,10 @@ int Run(const RunArgs& a) {
                       {"hydrostatics", HydrostaticsJson(eq.hydrostatics)}};
   j["gz_intact"] = GzJson(gz);
   j["outputs"]["gz_table"] = gz_csv;
+  if (damage) {
+    j["damaged"] = DamageJson(*damage);
+    j["outputs"]["damaged_paraview"] = damaged_vtp;
+  }
   j["compartments"] = cs->compartments.size();
   j["openings"] = cs->openings.size();
   if (a.json) {
@@ -111,6 +141,7 @@ int Run(const RunArgs& a) {
                 eq.position.z_m, core::RadToDeg(eq.position.heel_rad), core::RadToDeg(eq.position.trim_rad), eq.iterations,
                 eq.residual_force_rel, eq.residual_moment_rel);
     PrintGz(gz);
+    if (damage) PrintDamage(*damage);
     std::printf("  %zu compartment(s), %zu opening(s) declared (used by the damage analysis)\n", cs->compartments.size(),
                 cs->openings.size());
     for (const auto& p : pictures) std::printf("  picture: %s\n", p.c_str());

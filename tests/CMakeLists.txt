@@ -15,12 +15,13 @@ target_compile_definitions(breach_tests PRIVATE
   BREACH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Each Catch test carries exactly one of these tags; it becomes the CTest label (ctest -L verification).
+set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 foreach(label unit verification regression slow)
-  catch_discover_tests(breach_tests TEST_SPEC "[${label}]" PROPERTIES LABELS ${label} TIMEOUT 600)
+  catch_discover_tests(breach_tests TEST_SPEC "[${label}]" PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "${test_env}")
 endforeach()
 
 # The command line: exit statuses and JSON output.
 add_test(NAME cli.exit_status_bad_input
   COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
-set_tests_properties(cli.exit_status_bad_input PROPERTIES LABELS "unit")
+set_tests_properties(cli.exit_status_bad_input PROPERTIES LABELS "unit" ENVIRONMENT "${test_env}")

@@ -239,7 +239,23 @@ Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, 
                            " m below the waterplane at heel " + std::to_string(core::RadToDeg(pos.heel_rad)) +
                            " deg): a hull open at its deck floods here");
   }
-  const WetIntegrals w = IntegrateWet(hull, xe, h, o.centroid_rule);
+  WetIntegrals w = IntegrateWet(hull, xe, h, o.centroid_rule);
+  for (const auto& space : o.lost_spaces) {
+    std::vector<Vec3> xs(space.mesh->num_vertices());
+    for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = r * (space.mesh->vertices[i] - ref);
+    const WetIntegrals c = IntegrateWet(*space.mesh, xs, h, o.centroid_rule);
+    const double mu = space.permeability;
+    w.v -= mu * c.v;
+    w.m -= mu * c.m;
+    w.nz -= mu * c.nz;
+    w.x -= mu * c.x;
+    w.y -= mu * c.y;
+    w.xx -= mu * c.xx;
+    w.yy -= mu * c.yy;
+    w.xy -= mu * c.xy;
+    // The flooded free surface bounds the damaged waterplane: its loops run the other way.
+    for (const auto& e : c.cut_edges) w.cut_edges.push_back({e[1], e[0]});
+  }
   Hydrostatics out;
   out.volume_m3 = w.v;
   if (!(w.v > 0.0))

@@ -46,6 +46,15 @@ struct HydrostaticsOptions {
   // For a hull declared open at its deck: points of the open edge (ship frame). A position where
   // any of them is under water is refused (NumericalError): the hull would flood there.
   std::vector<core::Vec3> open_edge_points_m;
+  // Lost-buoyancy method: flooded spaces open to the sea, each a closed mesh inside the hull with its
+  // permeability mu. The body's integrals are the hull's minus mu times each space's, cut by the same
+  // waterplane: volume, centre of buoyancy, waterplane area and moments are those of the damaged
+  // ship (the flooded spaces' free surface is lost waterplane). The wetted area stays the hull's.
+  struct LostSpace {
+    const core::Mesh* mesh = nullptr;
+    double permeability = 1.0;
+  };
+  std::vector<LostSpace> lost_spaces;
 };
 
 struct Hydrostatics {

@@ -1,0 +1,92 @@
+// Damage model and the Hull Reshaped Method (Kong 2009): compartments, openings, flooded spaces,
+// damaged hydrostatics (lost buoyancy and added weight), the reshaped hull mesh and survival.
+//
+// All positions are in the ship frame (docs/conventions.md). A compartment is a closed mesh
+// inside the hull (a case-file box is intersected with the hull). Compartments reached by a shell
+// opening, and those connected to them (connected_to, internal openings), form the flooded space:
+// open to the sea, its water surface is at the sea level, so it is lost buoyancy.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "breach/core/case_file.h"
+#include "breach/core/mesh.h"
+#include "breach/meshtool/hydrostatics.h"
+
+namespace breach::hrm {
+
+struct Compartment {
+  std::string name;
+  core::Mesh mesh;          // closed, outward, inside the hull (hydrostatics, lost buoyancy)
+  // The solid cut out of the hull by the reshaping (a box). Faces of the compartment's box on the
+  // hull's extent are moved inward by the shell thickness, so the plating stays between the space
+  // and the sea except at the openings; with zero thickness they are pushed outward instead (the
+  // compartment is open to the sea there, the classic lost-buoyancy idealisation). No face is then
+  // coplanar with the shell, which keeps CGAL's output free of slivers. `mesh` = cutter within the hull.
+  core::Mesh cutter;
+  double permeability = 0.95;
+  double volume_m3 = 0.0;   // enclosed volume of the mesh (permeability-free)
+  bool flooded = false;     // open to the sea through the damage
+  std::vector<std::size_t> connected;  // indices, both directions
+};
+
+struct Opening {
+  std::string name;
+  std::string kind;                   // shell, internal, deck
+  core::Vec3 box_lo = core::Vec3::Zero(), box_hi = core::Vec3::Zero();  // extent (SOLAS: the damage box)
+  std::vector<std::size_t> reaches;   // compartments it opens
+  double discharge_coefficient = 0.6;
+  core::Mesh cutter;                  // the hole it makes in the plating (shell openings)
+};
+
+struct DamageModel {
+  std::vector<Compartment> compartments;
+  std::vector<Opening> openings;
+  double length_m = 0.0, beam_m = 0.0;  // hull extents used by the SOLAS damage
+  double shell_thickness_m = 0.02;
+};
+
+// SOLAS II-1 standard damage extent for a ship of length L (m): 3 m + 3 % L, at most 11 m.
+double SolasDamageLength(double length_m);
+
+// Builds compartments and openings from a case. Throws InputError naming the item for: a
+// compartment outside the hull or not closed, a permeability outside (0, 1], an unknown name in
+// connected_to or connects, an opening that reaches no compartment, an opening above the deck.
+DamageModel BuildDamageModel(const core::Case& c, const core::Mesh& hull);
+
+// The lost-buoyancy spaces of the flooded compartments, for meshtool::HydrostaticsOptions.
+std::vector<meshtool::HydrostaticsOptions::LostSpace> LostSpaces(const DamageModel& model);
+
+struct AddedWeightResult {
+  meshtool::Equilibrium equilibrium;  // of the intact hull carrying ship + floodwater
+  double floodwater_kg = 0.0;
+  core::Vec3 floodwater_centre_m = core::Vec3::Zero();
+  int iterations = 0;
+};
+
+// Added-weight method: the floodwater (mu times the flooded volume below the sea level, free surface
+// at the sea level inside) is a weight; the intact hull floats it. Found by fixed-point iteration
+// on the floating position to 1e-12 m. Throws NumericalError if it does not settle.
+AddedWeightResult SolveAddedWeight(const core::Mesh& hull, const DamageModel& model, const meshtool::HydrostaticsOptions& intact,
+                                   const meshtool::FloatingPosition& start);
+
+// SOLAS 2009 II-1 Regulation 7-2, final stage: s = K [ (GZmax / 0.12) (Range / 16) ]^(1/4),
+// GZmax (m) taken at most 0.12, Range (deg) at most 16, K = 1 for an equilibrium heel up to
+// theta_min, 0 beyond theta_max, sqrt((theta_max - theta_e) / (theta_max - theta_min)) between;
+// theta_min = 7 deg and theta_max = 15 deg for passenger ships (25 and 30 deg for cargo ships).
+struct SurvivalFactor {
+  double s = 0.0, k = 0.0;
+  double gz_max_m = 0.0, range_deg = 0.0, equilibrium_heel_deg = 0.0;
+};
+SurvivalFactor SolasSurvivalFactor(const meshtool::GzCurve& damaged, double equilibrium_heel_rad, bool passenger_ship = true);
+
+// The reshaped hull (Kong's HRM): hull solid minus the flooded spaces, one closed surface with
+// normals into the fluid. Panel tags: kTagShell, kTagCompartmentWall, kTagOpeningRim, kTagDeck.
+inline constexpr int kTagShell = 1;
+inline constexpr int kTagCompartmentWall = 2;
+inline constexpr int kTagOpeningRim = 3;
+inline constexpr int kTagDeck = 4;
+core::Mesh ReshapeHull(const core::Mesh& hull, const DamageModel& model);
+
+}  // namespace breach::hrm
