@@ -33,6 +33,9 @@ Mesh CompartmentMesh(const core::BoxSpec& b, const Mesh& hull, double t, const s
   hull.BoundingBox(&lo, &hi);
   const double size = (hi - lo).norm(), tol = 1e-9 * size, push = 0.01 * size;
   Vec3 clo(b.x_min, b.y_min, b.z_min), chi(b.x_max, b.y_max, b.z_max);
+  for (int k = 0; k < 3; ++k)
+    if (chi[k] <= lo[k] + t || clo[k] >= hi[k] - t)
+      throw InputError(what + " lies outside the hull (its box does not overlap the hull's extent)");
   for (int k = 0; k < 3; ++k) {
     if (clo[k] <= lo[k] + 1e-6 * size) clo[k] = t > 0 ? lo[k] + t : lo[k] - push;
     if (chi[k] >= hi[k] - 1e-6 * size) chi[k] = t > 0 ? hi[k] - t : hi[k] + push;
@@ -141,22 +144,29 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
       // The hole in the plating: the opening's extent, limited vertically to the compartments it
       // reaches (inside their cutters), extended through the shell; thin extents are widened
       // across the plating.
+      // Clamp it to the reached compartments' extent (it is a hole, not a new space), except across
+      // the plating: a face of that extent within the plating of the hull's extent reaches out
+      // beyond the hull.
       Vec3 olo = op.box_lo, ohi = op.box_hi;
-      double zlo = std::numeric_limits<double>::infinity(), zhi = -zlo;
+      Vec3 clo_all = Vec3::Constant(std::numeric_limits<double>::infinity()), chi_all = -clo_all;
       for (auto k : op.reaches) {
         Vec3 clo, chi;
         model.compartments[k].cutter.BoundingBox(&clo, &chi);
-        zlo = std::min(zlo, clo.z());
-        zhi = std::max(zhi, chi.z());
+        clo_all = clo_all.cwiseMin(clo);
+        chi_all = chi_all.cwiseMax(chi);
       }
-      olo.z() = std::max(olo.z(), zlo);
-      ohi.z() = std::min(ohi.z(), zhi);
-      for (int k = 0; k < 3; ++k)
-        if (ohi[k] - olo[k] < 0.5) {
-          olo[k] -= 0.5;
-          ohi[k] += 0.5;
-        }
-      if (ohi.z() > olo.z()) op.cutter = meshtool::GenerateBox(olo, ohi, 1, 1, 1);
+      // Across the shell means along the opening's thinnest extent (y for a SOLAS side damage).
+      const double size = (hi - lo).norm(), reach = model.shell_thickness_m + 1e-6 * size;
+      int across = 1;
+      if (!spec.solas_position_x_m) {
+        const Vec3 ext = op.box_hi - op.box_lo;
+        ext.minCoeff(&across);
+      }
+      if (clo_all[across] <= lo[across] + reach) clo_all[across] = lo[across] - 0.01 * size;
+      if (chi_all[across] >= hi[across] - reach) chi_all[across] = hi[across] + 0.01 * size;
+      olo = olo.cwiseMax(clo_all);
+      ohi = ohi.cwiseMin(chi_all);
+      if ((ohi - olo).minCoeff() > 0) op.cutter = meshtool::GenerateBox(olo, ohi, 1, 1, 1);
     }
     model.openings.push_back(std::move(op));
   }

@@ -1,0 +1,217 @@
+// Hull Reshaped Method and damaged stability: closed forms for box barges, agreement of the
+// lost-buoyancy and added-weight methods, the reshaped mesh's validity, merging and determinism.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "breach/core/case_file.h"
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/hrm/damage.h"
+#include "breach/meshtool/check.h"
+#include "breach/meshtool/generate.h"
+#include "breach/meshtool/io.h"
+#include "test_util.h"
+
+using namespace breach;
+using Catch::Matchers::Contains;
+using core::Vec3;
+
+namespace {
+
+constexpr double kL = 100, kB = 20, kD = 12, kT = 5, kKG = 7, kRho = 1025;
+
+core::Mesh Barge() { return meshtool::GenerateBox({0, -kB / 2, 0}, {kL, kB / 2, kD}, 10, 4, 3); }
+
+core::Case CaseWith(const std::string& extra, double shell_thickness = 0.0) {
+  const std::string text = "[ship]\nmesh = \"barge.gdf\"\nmass_kg = " + std::to_string(kRho * kL * kB * kT) +
+                           "\ncog_m = [50.0, 0.0, 7.0]\nlength_m = 100.0\nbeam_m = 20.0\ndepth_m = 12.0\nshell_thickness_m = " +
+                           std::to_string(shell_thickness) + "\n" + extra;
+  return core::ParseCase(text, "/cases/barge/case.toml");
+}
+
+meshtool::HydrostaticsOptions Intact() {
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = kRho;
+  o.reference_point_m = o.pivot_m = {kL / 2, 0, 0};
+  o.mass_kg = kRho * kL * kB * kT;
+  o.cog_m = {kL / 2, 0, kKG};
+  return o;
+}
+
+meshtool::FloatingPosition Start() {
+  meshtool::FloatingPosition p;
+  p.z_m = kT;
+  return p;
+}
+
+double Rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+const char* kCentral =
+    "[[compartment]]\nname = \"hold\"\nbox = { x_m = [45.0, 55.0], y_m = [-10.0, 10.0], z_m = [0.0, 12.0] }\npermeability = 0.9\n"
+    "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n";
+
+}  // namespace
+
+TEST_CASE("Box barge, central full-breadth compartment: draft and GM exact", "[verification][hrm]") {
+  const auto hull = Barge();
+  const auto model = hrm::BuildDamageModel(CaseWith(kCentral), hull);
+  REQUIRE(model.compartments.size() == 1);
+  CHECK(model.compartments[0].flooded);
+  CHECK(Rel(model.compartments[0].volume_m3, 10.0 * kB * kD) < 1e-12);
+  auto o = Intact();
+  o.lost_spaces = hrm::LostSpaces(model);
+  const auto eq = meshtool::SolveEquilibrium(hull, o, Start());
+  const double mu = 0.9, l = 10.0;
+  const double t_new = kT + mu * l * kB * kT / (kB * (kL - mu * l));
+  CHECK(Rel(eq.position.z_m, t_new) < 1e-9);
+  CHECK(std::abs(eq.position.heel_rad) < 1e-12);
+  CHECK(std::abs(eq.position.trim_rad) < 1e-12);
+  // Lost waterplane: I = (L - mu l) B^3 / 12 about the centreline, over the displacement L B T.
+  const double gm = t_new / 2 + (kL - mu * l) * std::pow(kB, 3) / 12 / (kL * kB * kT) - kKG;
+  CHECK(Rel(*eq.hydrostatics.gm_t_m, gm) < 1e-9);
+  CHECK(Rel(eq.hydrostatics.waterplane_area_m2, (kL - mu * l) * kB) < 1e-12);
+}
+
+TEST_CASE("Off-centre side compartment: lost buoyancy = added weight, and the hand calculation", "[verification][hrm]") {
+  const auto hull = Barge();
+  const auto c = CaseWith(
+      "[[compartment]]\nname = \"wing\"\nbox = { x_m = [45.0, 55.0], y_m = [-10.0, -8.0], z_m = [0.0, 12.0] }\npermeability = 0.95\n"
+      "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n");
+  const auto model = hrm::BuildDamageModel(c, hull);
+  auto o = Intact();
+  o.lost_spaces = hrm::LostSpaces(model);
+  const auto lb = meshtool::SolveEquilibrium(hull, o, Start());
+  const auto aw = hrm::SolveAddedWeight(hull, model, Intact(), Start());
+  const auto& p = lb.position;
+  const auto& q = aw.equilibrium.position;
+  CHECK(std::abs(p.heel_rad - q.heel_rad) < 1e-6);
+  CHECK(std::abs(p.trim_rad - q.trim_rad) < 1e-6);
+  CHECK(std::abs(p.z_m - q.z_m) < 1e-6);
+  CHECK(aw.floodwater_kg > 0);
+  // Hand calculation (linear, lost buoyancy): sinkage over the intact waterplane, B shifts by the
+  // lost volume's moment, tan(heel) = -(y_B - y_G) / GM' (B to port heels her to starboard? no:
+  // the lost buoyancy is to starboard, so B moves to port and she lists to starboard, heel > 0).
+  const double mu = 0.95, l = 10, b = 2, yc = -9;
+  const double a_lost = mu * l * b, a_int = kL * kB - a_lost;
+  const double t1 = kT + mu * l * b * kT / a_int;
+  const double v0 = kL * kB * kT;
+  const double y_b = -(mu * l * b * t1 * yc) / v0;
+  const double y_f = -(a_lost * yc) / a_int;
+  const double i_t = kL * std::pow(kB, 3) / 12 + kL * kB * y_f * y_f - (mu * l * std::pow(b, 3) / 12 + a_lost * (yc - y_f) * (yc - y_f));
+  const double gm = t1 / 2 + i_t / v0 - kKG;
+  const double heel_hand = std::atan(y_b / gm);
+  CHECK(p.heel_rad > 0);
+  CHECK(std::abs(std::tan(p.heel_rad) - std::tan(heel_hand)) / std::tan(heel_hand) < 0.01);
+  CHECK(std::abs(p.z_m - t1) < 0.01);
+}
+
+TEST_CASE("The reshaped hull is closed, outward and has the right volume", "[verification][hrm]") {
+  const auto hull = Barge();
+  const auto c = CaseWith(
+      "[[compartment]]\nname = \"wing\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\npermeability = 0.95\n"
+      "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n");
+  const auto model = hrm::BuildDamageModel(c, hull);
+  const auto reshaped = hrm::ReshapeHull(hull, model);
+  const auto report = meshtool::CheckMesh(reshaped);
+  CHECK(report.passed());
+  CHECK(report.stats.boundary_edges == 0);
+  const double v_hull = kL * kB * kD, v_comp = model.compartments[0].volume_m3;
+  CHECK(Rel(v_comp, 20.0 * 6.0 * 8.0) < 1e-12);
+  CHECK(Rel(report.stats.volume, v_hull - v_comp) < 1e-9);
+  std::size_t walls = 0;
+  for (auto t : reshaped.tags) walls += t == hrm::kTagCompartmentWall;
+  CHECK(walls > 0);
+  // With plating (the default 0.02 m), the shell stays except at the opening: a smaller hole.
+  const auto plated = hrm::BuildDamageModel(CaseWith(
+      "[[compartment]]\nname = \"wing\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+      "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n", 0.02), hull);
+  const auto plated_mesh = hrm::ReshapeHull(hull, plated);
+  CHECK(meshtool::CheckMesh(plated_mesh).passed());
+  CHECK(Rel(plated.compartments[0].volume_m3, 20.0 * 5.98 * 7.98) < 1e-12);
+}
+
+TEST_CASE("Two connected adjacent compartments equal one compartment of their union", "[verification][hrm]") {
+  const auto hull = Barge();
+  const auto two = hrm::BuildDamageModel(CaseWith(
+      "[[compartment]]\nname = \"a\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\nconnected_to = [\"b\"]\n"
+      "[[compartment]]\nname = \"b\"\nbox = { x_m = [50.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n"), hull);
+  const auto one = hrm::BuildDamageModel(CaseWith(
+      "[[compartment]]\nname = \"ab\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n"), hull);
+  REQUIRE(two.compartments[1].flooded);  // flooded through the connection
+  auto o2 = Intact(), o1 = Intact();
+  o2.lost_spaces = hrm::LostSpaces(two);
+  o1.lost_spaces = hrm::LostSpaces(one);
+  const auto e2 = meshtool::SolveEquilibrium(hull, o2, Start());
+  const auto e1 = meshtool::SolveEquilibrium(hull, o1, Start());
+  CHECK(std::abs(e2.position.z_m - e1.position.z_m) < 1e-9);
+  CHECK(std::abs(e2.position.heel_rad - e1.position.heel_rad) < 1e-9);
+  CHECK(std::abs(e2.position.trim_rad - e1.position.trim_rad) < 1e-9);
+  const double v2 = meshtool::CheckMesh(hrm::ReshapeHull(hull, two)).stats.volume;
+  const double v1 = meshtool::CheckMesh(hrm::ReshapeHull(hull, one)).stats.volume;
+  CHECK(Rel(v2, v1) < 1e-9);
+}
+
+TEST_CASE("Reshaping is deterministic: identical bytes", "[unit][hrm]") {
+  const auto hull = Barge();
+  const auto model = hrm::BuildDamageModel(CaseWith(kCentral, 0.02), hull);
+  test::TempDir tmp;
+  meshtool::WriteMesh(tmp.File("a.gdf"), hrm::ReshapeHull(hull, model));
+  meshtool::WriteMesh(tmp.File("b.gdf"), hrm::ReshapeHull(hull, hrm::BuildDamageModel(CaseWith(kCentral, 0.02), hull)));
+  CHECK(test::ReadText(tmp.File("a.gdf")) == test::ReadText(tmp.File("b.gdf")));
+}
+
+TEST_CASE("SOLAS damage length and survival factor", "[unit][hrm]") {
+  CHECK(hrm::SolasDamageLength(170) == Approx(8.1));
+  CHECK(hrm::SolasDamageLength(400) == Approx(11.0));
+  meshtool::GzCurve curve;
+  for (int d = 0; d <= 40; ++d) {
+    meshtool::GzPoint p;
+    p.heel_rad = core::DegToRad(d);
+    p.converged = true;
+    p.gz_m = 0.01 * (d - 5) * (d < 30 ? 1.0 : -1.0) + (d >= 30 ? 0.5 : 0.0);  // positive from 5 to ~35 deg
+    curve.points.push_back(p);
+  }
+  const auto s = hrm::SolasSurvivalFactor(curve, core::DegToRad(5));
+  CHECK(s.k == 1.0);
+  CHECK(s.gz_max_m >= 0.12);
+  CHECK(s.range_deg >= 16.0);
+  CHECK(s.s == Approx(1.0));
+  const auto s2 = hrm::SolasSurvivalFactor(curve, core::DegToRad(11));
+  CHECK(s2.k == Approx(std::sqrt((15.0 - 11.0) / 8.0)));
+}
+
+TEST_CASE("Damage bad input names the item", "[unit][hrm]") {
+  const auto hull = Barge();
+  auto err = [&](const std::string& extra) {
+    try {
+      hrm::BuildDamageModel(CaseWith(extra), hull);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(err("[[compartment]]\nname = \"out\"\nbox = { x_m = [200.0, 210.0], y_m = [0.0, 1.0], z_m = [0.0, 1.0] }\n"),
+             Contains("compartment 'out'") && Contains("outside the hull"));
+  CHECK_THAT(err("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+                 "[[opening]]\nname = \"far\"\npolygon_m = [[90.0, -10.0, 1.0], [92.0, -10.0, 1.0], [92.0, -10.0, 2.0]]\n"),
+             Contains("opening 'far'") && Contains("reaches no compartment"));
+  CHECK_THAT(err("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+                 "[[opening]]\nname = \"high\"\npolygon_m = [[44.0, -10.0, 13.0], [46.0, -10.0, 13.0], [46.0, -10.0, 14.0]]\n"),
+             Contains("opening 'high'") && Contains("above the deck"));
+  CHECK_THAT(err("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
+                 "connected_to = [\"nowhere\"]\n"),
+             Contains("unknown compartment 'nowhere'"));
+  CHECK_THROWS_WITH(CaseWith("[[compartment]]\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\npermeability = 0.0\n"),
+                    Contains("permeability"));
+  // A self-intersecting hull (two overlapping boxes, not merged) is refused by the Boolean step.
+  auto bad = Barge();
+  bad.Append(meshtool::GenerateBox({40, -12, 2}, {60, -5, 6}, 1, 1, 1));
+  try {
+    hrm::BuildDamageModel(CaseWith("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"), bad);
+    FAIL("no error for a self-intersecting hull");
+  } catch (const core::InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("intersects itself") || Contains("not"));
+  }
+}
