@@ -7,6 +7,7 @@
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/hrm/damage.h"
+#include "breach/hrm/lid.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
@@ -214,4 +215,24 @@ TEST_CASE("Damage bad input names the item", "[unit][hrm]") {
   } catch (const core::InputError& e) {
     CHECK_THAT(std::string(e.what()), Contains("intersects itself") || Contains("not"));
   }
+}
+
+TEST_CASE("Waterplane lid and flooded free surface of a plated box", "[verification][hrm]") {
+  const auto hull = Barge();
+  const double t = 0.02;
+  const auto model = hrm::BuildDamageModel(CaseWith(kCentral, t), hull);
+  auto o = Intact();
+  o.lost_spaces = hrm::LostSpaces(model);
+  const auto eq = meshtool::SolveEquilibrium(hull, o, Start());
+  const core::Mesh lid = hrm::TriangulateWaterplane(eq.hydrostatics.waterline_segments, eq.position, o.reference_point_m, 1.0);
+  auto co = Intact();
+  co.mass_kg.reset();
+  const auto hc = meshtool::ComputeHydrostatics(model.compartments[0].mesh, eq.position, co);
+  const core::Mesh free_surface = hrm::TriangulateWaterplane(hc.waterline_segments, eq.position, o.reference_point_m, 1.0);
+  // The compartment inside the plating: 10 m x (B - 2 t); the lid is the rest of L x B.
+  const double a_free = 10.0 * (kB - 2 * t);
+  CHECK(Rel(core::Integrate(free_surface).area, a_free) < 1e-9);
+  CHECK(Rel(core::Integrate(lid).area, kL * kB - a_free) < 1e-9);
+  for (std::size_t i = 0; i < lid.num_panels(); ++i) REQUIRE(lid.Geometry(i).normal.z() > 0.999);
+  for (const auto& x : lid.vertices) CHECK(std::abs(x.z() - eq.position.z_m) < 1e-9);
 }

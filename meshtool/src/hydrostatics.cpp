@@ -315,6 +315,8 @@ Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, 
     out.residual_moment_nm = (b_earth - g_earth).cross(fb);
   }
 
+  out.waterline_segments.reserve(w.cut_edges.size());
+  for (const auto& e : w.cut_edges) out.waterline_segments.push_back({r.transpose() * e[0] + ref, r.transpose() * e[1] + ref});
   out.waterlines = ChainLoops(w.cut_edges);
   for (auto& loop : out.waterlines) {
     for (std::size_t k = 0; k < loop.size(); ++k)

@@ -92,6 +92,9 @@ struct Hydrostatics {
   // Waterline polygons (ship frame), each a closed loop (last point not repeated).
   std::vector<std::vector<core::Vec3>> waterlines;
   double waterline_length_m = 0.0;       // total length of the loops
+  // The same waterline as unordered segments (ship frame), oriented as the wet surface runs them
+  // (flooded spaces' free-surface edges reversed): the boundary of the waterplane area.
+  std::vector<std::array<core::Vec3, 2>> waterline_segments;
 };
 
 // Hydrostatics of a hull at a floating position. The mesh must be closed, or open only along a

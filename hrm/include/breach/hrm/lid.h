@@ -1,0 +1,23 @@
+// Waterplane panels: the intact remainder's waterplane (the lid for irregular-frequency removal in
+// the BEM) and the flooded spaces' free surface (for resonance analysis), triangulated from the
+// waterline segments of a floating position (CGAL constrained Delaunay, hrm/src/lid.cpp only).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "breach/core/mesh.h"
+#include "breach/meshtool/hydrostatics.h"
+
+namespace breach::hrm {
+
+// Triangulates the region bounded by `segments` (ship frame, all in the waterplane of `position`):
+// the parts inside an odd number of boundaries (inside the hull's waterline, outside the flooded
+// free surfaces). Normals point up (out of the water into the air, +z' earth-aligned). The
+// triangles join the waterline points only (constrained Delaunay, no interior points yet:
+// max_edge_m is reserved for the refinement the BEM lid will want). Throws NumericalError if the
+// segments do not bound an area.
+core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& segments, const meshtool::FloatingPosition& position,
+                                 const core::Vec3& reference_point_m, double max_edge_m);
+
+}  // namespace breach::hrm
