@@ -37,6 +37,8 @@ DamagedCondition AnalyseDamage(const core::Case& c, const StabilitySetup& intact
   meshtool::GzOptions g;
   for (int deg = -10; deg <= 80; ++deg) g.heel_rad.push_back(DegToRad(deg));
   g.downflooding_points_m = intact.downflooding_points;
+  for (const auto& op : d.model.openings)
+    if (op.kind == "deck") g.downflooding_points_m.insert(g.downflooding_points_m.end(), op.polygon_m.begin(), op.polygon_m.end());
   d.gz = meshtool::ComputeGzCurve(intact.hull, d.options, g);
   d.survival = hrm::SolasSurvivalFactor(d.gz, d.lost_buoyancy.position.heel_rad);
 
@@ -48,7 +50,13 @@ DamagedCondition AnalyseDamage(const core::Case& c, const StabilitySetup& intact
     const double x = lo.x() + (hi.x() - lo.x()) * i / 100.0;
     for (double y : {lo.y(), hi.y()}) d.freeboard_deck_edge_m = std::min(d.freeboard_deck_edge_m, Freeboard(d.lost_buoyancy.position, d.options, {x, y, deck}));
   }
-  const auto& op = d.model.openings.front();
+  const hrm::Opening* shell = &d.model.openings.front();
+  for (const auto& o : d.model.openings)
+    if (o.kind == "shell") {
+      shell = &o;
+      break;
+    }
+  const auto& op = *shell;
   const double top = std::min(op.box_hi.z(), deck);
   const Vec3 at(0.5 * (op.box_lo.x() + op.box_hi.x()), std::abs(op.box_lo.y()) > std::abs(op.box_hi.y()) ? lo.y() : hi.y(), top);
   d.freeboard_opening_m = Freeboard(d.lost_buoyancy.position, d.options, at);

@@ -236,3 +236,20 @@ TEST_CASE("Waterplane lid and flooded free surface of a plated box", "[verificat
   for (std::size_t i = 0; i < lid.num_panels(); ++i) REQUIRE(lid.Geometry(i).normal.z() > 0.999);
   for (const auto& x : lid.vertices) CHECK(std::abs(x.z() - eq.position.z_m) < 1e-9);
 }
+
+TEST_CASE("Compartments from mesh files, deck openings as down-flooding points", "[unit][hrm]") {
+  const auto hull = Barge();
+  test::TempDir tmp;
+  meshtool::WriteMesh(tmp.File("wing.gdf"), meshtool::GenerateBox({40, -9, 1}, {60, -4, 8}, 2, 1, 1));
+  meshtool::WriteMesh(tmp.File("outside.gdf"), meshtool::GenerateBox({40, -12, 1}, {60, -4, 8}, 2, 1, 1));
+  const std::string base = "[ship]\nmesh = \"barge.gdf\"\nmass_kg = 1.0e7\ncog_m = [50.0, 0.0, 7.0]\ndepth_m = 12.0\n";
+  const auto c = core::ParseCase(base + "[[compartment]]\nname = \"wing\"\nmesh = \"wing.gdf\"\n"
+                                        "[[opening]]\nname = \"hatch\"\nkind = \"deck\"\npolygon_m = [[50.0, -6.0, 12.0], [51.0, -6.0, 12.0], [51.0, -5.0, 12.0]]\n"
+                                        "connects = [\"wing\"]\n",
+                                 tmp.File("case.toml"));
+  const auto model = hrm::BuildDamageModel(c, hull);
+  CHECK(Rel(model.compartments[0].volume_m3, 20.0 * 5.0 * 7.0) < 1e-12);
+  CHECK_FALSE(model.compartments[0].flooded);  // a deck opening does not flood by itself
+  const auto out = core::ParseCase(base + "[[compartment]]\nname = \"bad\"\nmesh = \"outside.gdf\"\n", tmp.File("case.toml"));
+  CHECK_THROWS_WITH(hrm::BuildDamageModel(out, hull), Contains("compartment 'bad'") && Contains("outside the hull"));
+}

@@ -11,6 +11,7 @@
 #include "breach/hrm/boolean.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/generate.h"
+#include "breach/meshtool/io.h"
 
 namespace breach::hrm {
 
@@ -81,7 +82,18 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
     if (spec.box) {
       comp.mesh = CompartmentMesh(*spec.box, hull, model.shell_thickness_m, what, &comp.cutter);
     } else {
-      throw InputError(what + ": compartments from mesh files are not supported yet; give a box");
+      // A closed mesh of the space (e.g. from the GA model): it must lie inside the hull (every
+      // vertex inside or on it, checked with a small step towards the space's centroid).
+      comp.mesh = meshtool::ReadMesh(spec.mesh_path);
+      const auto rep = meshtool::CheckMesh(comp.mesh);
+      if (!rep.passed() || rep.stats.boundary_edges > 0)
+        throw InputError(what + ": its mesh " + spec.mesh_path + " is not a closed, outward surface (see 'breach mesh check')");
+      const Vec3 centre = core::Integrate(comp.mesh).volume_centroid;
+      for (const auto& x : comp.mesh.vertices)
+        if (!Inside(hull, x + 1e-6 * (centre - x)))
+          throw InputError(what + ": its mesh reaches outside the hull (vertex (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
+                           ", " + std::to_string(x.z()) + ") m); clip it to the hull or give a box");
+      comp.cutter = comp.mesh;
     }
     const auto report = meshtool::CheckMesh(comp.mesh);
     if (!report.passed() || report.stats.boundary_edges > 0) throw InputError(what + ": its mesh is not a closed, outward surface");
@@ -106,6 +118,7 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
     op.name = spec.name;
     op.kind = spec.kind;
     op.discharge_coefficient = spec.discharge_coefficient;
+    op.polygon_m = spec.polygon_m;
     if (spec.solas_position_x_m) {
       // SOLAS II-1 standard damage: length 3 m + 3 % L (at most 11 m), penetration B/5 from the
       // side, from the baseline upward without limit.
@@ -180,8 +193,10 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
         for (auto b : op.reaches)
           if (a != b) adj[a].push_back(b);
   std::vector<std::size_t> stack;
+  // Shell openings flood what they reach; a deck opening is a down-flooding point (it floods only
+  // when immersed, which the GZ curve's down-flooding angle reports), an internal one only connects.
   for (const auto& op : model.openings)
-    if (op.kind != "internal")
+    if (op.kind == "shell")
       for (auto k : op.reaches) stack.push_back(k);
   while (!stack.empty()) {
     const auto k = stack.back();

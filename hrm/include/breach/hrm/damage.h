@@ -4,7 +4,8 @@
 // All positions are in the ship frame (docs/conventions.md). A compartment is a closed mesh
 // inside the hull (a case-file box is intersected with the hull). Compartments reached by a shell
 // opening, and those connected to them (connected_to, internal openings), form the flooded space:
-// open to the sea, its water surface is at the sea level, so it is lost buoyancy.
+// open to the sea, its water surface is at the sea level, so it is lost buoyancy. Deck openings do
+// not flood by themselves: their points are down-flooding points of the damaged GZ curve.
 #pragma once
 
 #include <string>
@@ -33,6 +34,7 @@ struct Compartment {
 
 struct Opening {
   std::string name;
+  std::vector<core::Vec3> polygon_m;  // as given (empty for a SOLAS damage)
   std::string kind;                   // shell, internal, deck
   core::Vec3 box_lo = core::Vec3::Zero(), box_hi = core::Vec3::Zero();  // extent (SOLAS: the damage box)
   std::vector<std::size_t> reaches;   // compartments it opens
