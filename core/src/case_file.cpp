@@ -120,6 +120,23 @@ class TableReader {
     }
     return out;
   }
+  // An array of points [[x, y, z], ...] with at least min_points entries (empty when absent).
+  std::vector<Vec3> Points(std::string_view key, std::size_t min_points) {
+    std::vector<Vec3> out;
+    const toml::node* n = Find(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() < min_points)
+      Fail(*n, key, "expected an array of at least " + std::to_string(min_points) + " points [x, y, z]");
+    for (const toml::node& e : *a) {
+      const toml::array* q = e.as_array();
+      if (!q || q->size() != 3) Fail(e, key, "expected a point [x, y, z]");
+      Vec3 x;
+      for (int i = 0; i < 3; ++i) x[i] = Number(*q->get(static_cast<std::size_t>(i)), key);
+      out.push_back(x);
+    }
+    return out;
+  }
   const toml::table* OptTable(std::string_view key) {
     const toml::node* n = Find(key);
     if (!n) return nullptr;
@@ -177,17 +194,7 @@ void ParseShip(TableReader& r, Case& c) {
     if (!b) r.Fail(*n, "open_deck", "expected true or false, found " + TypeName(*n));
     s.open_deck = *b;
   }
-  if (const toml::node* n = r.Find("downflooding_points_m")) {
-    const toml::array* a = n->as_array();
-    if (!a) r.Fail(*n, "downflooding_points_m", "expected an array of points [x, y, z]");
-    for (const toml::node& e : *a) {
-      const toml::array* q = e.as_array();
-      if (!q || q->size() != 3) r.Fail(e, "downflooding_points_m", "expected a point [x, y, z]");
-      Vec3 x;
-      for (int i = 0; i < 3; ++i) x[i] = r.Number(*q->get(static_cast<std::size_t>(i)), "downflooding_points_m");
-      s.downflooding_points_m.push_back(x);
-    }
-  }
+  s.downflooding_points_m = r.Points("downflooding_points_m", 0);
   s.shell_thickness_m = r.NumberOr("shell_thickness_m", 0.02);
   if (s.shell_thickness_m < 0.0 || s.shell_thickness_m > 1.0)
     throw InputError("key 'ship.shell_thickness_m': expected a thickness in [0, 1] m", {c.path, r.line(), 0, -1});
@@ -294,18 +301,7 @@ Case ParseCase(const std::string& text, const std::string& path) {
       s.line = r.line();
       s.name = r.StringOr("name", "opening" + std::to_string(k));
       s.kind = r.OneOf("kind", "shell", {"shell", "internal", "deck"});
-      if (const toml::node* pn = t.get("polygon_m")) {
-        r.Find("polygon_m");
-        const toml::array* a = pn->as_array();
-        if (!a || a->size() < 3) r.Fail(*pn, "polygon_m", "expected an array of at least 3 points [x, y, z]");
-        for (const toml::node& e : *a) {
-          const toml::array* p = e.as_array();
-          if (!p || p->size() != 3) r.Fail(e, "polygon_m", "expected a point [x, y, z]");
-          Vec3 x;
-          for (int i = 0; i < 3; ++i) x[i] = r.Number(*p->get(static_cast<std::size_t>(i)), "polygon_m");
-          s.polygon_m.push_back(x);
-        }
-      }
+      s.polygon_m = r.Points("polygon_m", 3);
       s.solas_position_x_m = r.OptNumber("solas_position_x_m");
       s.side = r.OneOf("side", "starboard", {"port", "starboard"});
       if (s.polygon_m.empty() == !s.solas_position_x_m.has_value())

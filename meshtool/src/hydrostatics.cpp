@@ -45,25 +45,26 @@ struct Point {
   bool on_plane;
 };
 
+// One quadrature sample of every integrand at p, weight f (= n_z dS of its share of the panel).
+void AddSample(WetIntegrals& w, const Vec3& p, double f, double h) {
+  const double d = p.z() - h;
+  w.v += f * d;
+  w.m += f * Vec3(p.x() * d, p.y() * d, p.z() * d - 0.5 * d * d);
+  w.nz += f;
+  w.x += f * p.x();
+  w.y += f * p.y();
+  w.xx += f * p.x() * p.x();
+  w.yy += f * p.y() * p.y();
+  w.xy += f * p.x() * p.y();
+}
+
 void AddTriangle(WetIntegrals& w, const Vec3& a, const Vec3& b, const Vec3& c, double h) {
   const Vec3 s = 0.5 * (b - a).cross(c - a);
   w.area += s.norm();
   const double sz = s.z();
   if (sz == 0.0) return;
   // Edge-midpoint rule: exact for quadratic integrands on a triangle.
-  const Vec3 mid[3] = {0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)};
-  for (const Vec3& p : mid) {
-    const double d = p.z() - h;
-    const double f = sz / 3.0;
-    w.v += f * d;
-    w.m += f * Vec3(p.x() * d, p.y() * d, p.z() * d - 0.5 * d * d);
-    w.nz += f;
-    w.x += f * p.x();
-    w.y += f * p.y();
-    w.xx += f * p.x() * p.x();
-    w.yy += f * p.y() * p.y();
-    w.xy += f * p.x() * p.y();
-  }
+  for (const Vec3& p : {Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a))}) AddSample(w, p, sz / 3.0, h);
 }
 
 // One-point rule at the polygon's area centroid (WAMIT-style), for comparisons only.
@@ -79,15 +80,7 @@ void AddPolygonCentroidRule(WetIntegrals& w, const std::vector<Point>& poly, dou
   if (area <= 0.0) return;
   c /= area;
   w.area += area;
-  const double f = s.z(), d = c.z() - h;
-  w.v += f * d;
-  w.m += f * Vec3(c.x() * d, c.y() * d, c.z() * d - 0.5 * d * d);
-  w.nz += f;
-  w.x += f * c.x();
-  w.y += f * c.y();
-  w.xx += f * c.x() * c.x();
-  w.yy += f * c.y() * c.y();
-  w.xy += f * c.x() * c.y();
+  AddSample(w, c, s.z(), h);
 }
 
 // Clips one flat polygon (corners with ids for a consistent crossing computation) by z <= h and
