@@ -1,0 +1,102 @@
+// BEM, Rankine part: exact panel integrals against quadrature, the sphere's added mass in infinite
+// fluid (closed form, convergence order), and the floating hemisphere's frequency limits against
+// WAMIT (../shared/reference/bem/wamit-hemisphere-R5-h50/sphere.out, copied figures below).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "breach/bem/limits.h"
+#include "breach/bem/rankine.h"
+#include "breach/core/units.h"
+#include "breach/meshtool/generate.h"
+
+using namespace breach;
+using core::Vec3;
+
+namespace {
+
+// Gauss-Legendre, 8 points on [0, 1].
+constexpr double kGx[8] = {0.019855071751231856, 0.10166676129318664, 0.2372337950418355, 0.4082826787521751,
+                           0.5917173212478249,   0.7627662049581645,  0.8983332387068134, 0.9801449282487681};
+constexpr double kGw[8] = {0.05061426814518813, 0.11119051722668724, 0.15685332293894363, 0.18134189168918100,
+                           0.18134189168918100, 0.15685332293894363, 0.11119051722668724, 0.05061426814518813};
+
+// Integral of 1/r and its gradient over the unit square in z = 0, by 8x8 Gauss on 40x40 cells.
+bem::SourceInfluence Quadrature(const Vec3& x) {
+  bem::SourceInfluence q;
+  const int cells = 40;
+  for (int ci = 0; ci < cells; ++ci)
+    for (int cj = 0; cj < cells; ++cj)
+      for (int a = 0; a < 8; ++a)
+        for (int b = 0; b < 8; ++b) {
+          const Vec3 y((ci + kGx[a]) / cells, (cj + kGx[b]) / cells, 0.0);
+          const double w = kGw[a] * kGw[b] / (cells * cells);
+          const Vec3 d = x - y;
+          const double r = d.norm();
+          q.s += w / r;
+          q.grad -= w * d / (r * r * r);
+          q.omega += w * d.z() / (r * r * r);
+        }
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("Rankine panel integrals are exact (against Gauss quadrature)", "[verification][bem]") {
+  const Vec3 c[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const auto panel = bem::MakePanel(c, 4);
+  for (const Vec3& x : {Vec3(0.5, 0.5, 1.0), Vec3(0.3, 0.2, 0.1), Vec3(2.0, 0.5, 0.3), Vec3(0.5, 0.5, -0.2), Vec3(1.5, 1.5, 0.0),
+                        Vec3(-0.3, 0.4, 0.25)}) {
+    INFO("x = " << x.transpose());
+    const auto e = bem::SourceIntegral(panel, x, 1e30);
+    const auto q = Quadrature(x);
+    CHECK(std::abs(e.s - q.s) < 1e-8 * std::abs(q.s));
+    CHECK((e.grad - q.grad).norm() < 1e-7 * q.grad.norm());
+    CHECK(std::abs(e.omega - q.omega) < 1e-7 * std::max(1.0, std::abs(q.omega)));
+  }
+  // On the panel itself: the principal value (no normal component) and a finite potential.
+  const auto self = bem::SourceIntegral(panel, {0.5, 0.5, 0.0}, 1e30);
+  CHECK(std::abs(self.grad.z()) < 1e-12);
+  CHECK(self.s == Approx(4.0 * std::log(1.0 + std::sqrt(2.0))).epsilon(1e-12));  // closed form for the unit square centre
+  // Far field (monopole) beyond 4 diameters: within 0.5 %.
+  const Vec3 far(0.5 + 4.0 * std::sqrt(2.0), 0.5, 0.3);
+  CHECK(std::abs(bem::SourceIntegral(panel, far).s - bem::SourceIntegral(panel, far, 1e30).s) < 5e-3 * bem::SourceIntegral(panel, far, 1e30).s);
+}
+
+TEST_CASE("Sphere in infinite fluid: added mass rho 2/3 pi R^3, second-order convergence", "[verification][bem]") {
+  const double exact = 2.0 / 3.0 * core::kPi;  // rho = 1, R = 1
+  std::vector<double> e11, e33;
+  for (int n : {8, 16, 32}) {
+    bem::LimitOptions o;
+    o.rho_kg_m3 = 1.0;
+    const auto a = bem::AddedMassLimit(meshtool::GenerateSphere(1.0, Vec3::Zero(), n, 2 * n), bem::FrequencyLimit::kInfiniteFluid, o);
+    e11.push_back(std::abs(a(0, 0) - exact) / exact);
+    e33.push_back(std::abs(a(2, 2) - exact) / exact);
+    CHECK(std::abs(a(3, 3)) < 1e-3 * exact);  // a sphere rotating about its centre moves no fluid
+  }
+  for (std::size_t i = 0; i + 1 < e33.size(); ++i) {
+    CHECK(std::log(e11[i] / e11[i + 1]) / std::log(2.0) > 1.8);
+    CHECK(std::log(e33[i] / e33[i + 1]) / std::log(2.0) > 1.8);
+  }
+  CHECK(e33.back() < 3e-3);
+}
+
+TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency against WAMIT", "[regression][bem]") {
+  // WAMIT v6.415, sphere.out: A / rho (L = 1) about the body origin 2 m below the waterline
+  // centre (ZBODY = -2). Zero frequency (period infinite) and infinite frequency (period zero).
+  const double w0_11 = 130.9275, w0_15 = 261.8457, w0_55 = 523.6732;
+  const double wi_11 = 71.70190, wi_33 = 130.9120, wi_15 = 143.3758, wi_55 = 286.6959;
+  const auto hull = meshtool::GenerateHemisphere(5.0, 24, 96, false);
+  bem::LimitOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.reference_point_m = {0, 0, -2};
+  const auto a0 = bem::AddedMassLimit(hull, bem::FrequencyLimit::kZero, o);
+  const auto ai = bem::AddedMassLimit(hull, bem::FrequencyLimit::kInfinite, o);
+  auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+  CHECK(rel(a0(0, 0), w0_11) < 0.02);
+  CHECK(rel(std::abs(a0(0, 4)), w0_15) < 0.02);
+  CHECK(rel(a0(4, 4), w0_55) < 0.02);
+  CHECK(rel(ai(0, 0), wi_11) < 0.02);
+  CHECK(rel(ai(2, 2), wi_33) < 0.02);
+  CHECK(rel(std::abs(ai(0, 4)), wi_15) < 0.02);
+  CHECK(rel(ai(4, 4), wi_55) < 0.02);
+}
