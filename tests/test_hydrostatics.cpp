@@ -400,3 +400,19 @@ TEST_CASE("A hull declared open at its deck: valid while the deck edge is dry", 
   const auto eq = meshtool::SolveEquilibrium(open, o, start, eo);
   CHECK(eq.residual_force_rel < 1e-9);
 }
+
+TEST_CASE("Heeling about a chosen axis: 90 deg turns the box's GZ into its longitudinal one", "[verification][hydrostatics]") {
+  const auto box = Box(2);
+  meshtool::GzOptions g;
+  g.heel_axis_rad = DegToRad(90);
+  for (double d : {1.0, 3.0, 5.0}) g.heel_rad.push_back(DegToRad(d));
+  const auto curve = meshtool::ComputeGzCurve(box, BoxOptions(), g);
+  // Wall-sided with L and B exchanged, valid until the bottom at the ends emerges (5.7 deg).
+  const double bm_l = kL * kL / (12 * kT), gm_l = kT / 2 + bm_l - kKG;
+  for (const auto& p : curve.points) {
+    REQUIRE(p.converged);
+    const double t = std::tan(p.heel_rad);
+    CHECK(std::abs(p.gz_m - std::sin(p.heel_rad) * (gm_l + bm_l * t * t / 2)) < 1e-8 * gm_l);
+  }
+  CHECK(curve.criteria.gm0_m == Approx(gm_l).epsilon(1e-9));  // GM0 about the chosen axis
+}
