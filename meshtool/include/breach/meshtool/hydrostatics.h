@@ -166,7 +166,7 @@ struct GzPoint {
 struct GzOptions {
   std::vector<double> heel_rad;    // angles to evaluate
   bool free_trim = true;
-  double heel_axis_rad = 0.0;
+  double heel_axis_rad = 0.0;      // heel about this direction; GZ, KN and GM0 are then about it too
   // Points (ship frame) whose first immersion defines the down-flooding angle (deck edge, vents).
   std::vector<core::Vec3> downflooding_points_m;
 };
