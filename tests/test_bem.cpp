@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "breach/bem/green_deep.h"
 #include "breach/bem/limits.h"
 #include "breach/bem/rankine.h"
 #include "breach/core/units.h"
@@ -99,4 +100,56 @@ TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency 
   CHECK(rel(ai(2, 2), wi_33) < 0.02);
   CHECK(rel(std::abs(ai(0, 4)), wi_15) < 0.02);
   CHECK(rel(ai(4, 4), wi_55) < 0.02);
+}
+
+namespace {
+
+// Direct quadrature of the defining integral of the deep-water wave function:
+// order 0: F = PV integral of e^{tv} J0(ta) / (t - 1); order 1: dF/da = -PV integral of
+// t e^{tv} J1(ta) / (t - 1). The pole is subtracted on [0, 2]; the tail runs until e^{tv} < e^-40.
+double WaveIntegralByQuadrature(double a, double v, int order) {
+  auto f = [&](double t) {
+    return order == 0 ? std::exp(t * v) * std::cyl_bessel_j(0.0, t * a) : -t * std::exp(t * v) * std::cyl_bessel_j(1.0, t * a);
+  };
+  const double f1 = f(1.0), h = std::min(0.05, 0.5 / a);
+  double s = 0.0;
+  for (double x = 0; x < 2 - 1e-12; x += h)
+    for (int k = 0; k < 8; ++k) {
+      const double t = x + kGx[k] * h;
+      s += kGw[k] * h * (f(t) - f1) / (t - 1);
+    }
+  for (double x = 2; x < 2 + 40.0 / std::abs(v); x += h)
+    for (int k = 0; k < 8; ++k) {
+      const double t = x + kGx[k] * h;
+      s += kGw[k] * h * f(t) / (t - 1);
+    }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Deep-water Green function: wave term against quadrature of its defining integral", "[verification][bem]") {
+
+  double worst = 0.0;
+  for (double a : {0.01, 0.1, 1.0, 3.0, 10.0, 100.0})
+    for (double v : {-0.05, -0.3, -1.0, -5.0, -20.0, -50.0}) {
+      const auto g = bem::DeepWaveFunction(a, v);
+      const double f = WaveIntegralByQuadrature(a, v, 0), fa = WaveIntegralByQuadrature(a, v, 1);
+      INFO("a = " << a << ", v = " << v);
+      CHECK(std::abs(g.f - f) <= 1e-6 * std::abs(f));
+      CHECK(std::abs(g.df_da - fa) <= 1e-6 * std::abs(fa));
+      worst = std::max(worst, std::abs(g.f - f) / std::abs(f));
+    }
+  CHECK(worst < 1e-9);  // observed: 2.4e-13
+  // Dimensional wave part: radiation term and derivative identities.
+  const double k = 0.4, r = 3.0, v = -1.5;
+  const auto w = bem::InfiniteDepthWavePart(k, r, v);
+  CHECK(w.w.imag() == Approx(-2.0 * core::kPi * k * std::exp(k * v) * std::cyl_bessel_j(0.0, k * r)));
+  const double dr = 1e-5;
+  const auto wp = bem::InfiniteDepthWavePart(k, r + dr, v), wm = bem::InfiniteDepthWavePart(k, r - dr, v);
+  CHECK(std::abs((wp.w - wm.w) / (2 * dr) - w.dw_dr) < 1e-7 * std::abs(w.dw_dr));
+  const auto vp = bem::InfiniteDepthWavePart(k, r, v + dr), vm = bem::InfiniteDepthWavePart(k, r, v - dr);
+  CHECK(std::abs((vp.w - vm.w) / (2 * dr) - w.dw_dv) < 1e-7 * std::abs(w.dw_dv));
+  // E1 against tabulated values (Abramowitz & Stegun table 5.6 / 5.1): E1(1) = 0.219383934395520.
+  CHECK(bem::ExpIntE1({1.0, 0.0}).real() == Approx(0.219383934395520).epsilon(1e-13));
 }
