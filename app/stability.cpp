@@ -197,7 +197,7 @@ void PlotGz(const std::string& path, const std::vector<std::pair<std::string, co
   }
   spec.series.push_back(gm);
   spec.fills.push_back({0, 0.0, 30.0, {0.3, 0.6, 0.9}, 0.22, "area 0-30 deg"});
-  spec.fills.push_back({0, 30.0, RadToDeg(c.area_limit_angle_rad), {0.9, 0.6, 0.2}, 0.22, "area 30-40 deg"});
+  spec.fills.push_back({0, 30.0, RadToDeg(c.area_limit_angle_rad), {0.9, 0.6, 0.2}, 0.22, "area 30-40 deg (or to down-flooding)"});
   if (c.downflooding_angle_rad) spec.vlines.push_back({RadToDeg(*c.downflooding_angle_rad), "down-flooding", {0.8, 0.1, 0.1}});
   if (c.vanishing_angle_rad) spec.vlines.push_back({RadToDeg(*c.vanishing_angle_rad), "vanishing", {0.3, 0.3, 0.3}});
   char buf[160];

@@ -152,7 +152,7 @@ meshtool::Image RenderPlot(const PlotSpec& s) {
   for (const auto& v : s.vlines) {
     if (v.x < xmin || v.x > xmax) continue;
     for (double y = top; y < top + ph; y += 12) cv.Line(px(v.x), y, px(v.x), std::min<double>(y + 7, top + ph), v.colour, 1.5);
-    cv.Text(v.label, px(v.x) + 5, top + 16, 13, v.colour);
+    cv.Text(v.label, px(v.x) + 5, top + ph - 10, 13, v.colour);  // at the bottom, clear of the legend
   }
   for (const auto& se : s.series) {
     double dash = 0.0;
@@ -185,14 +185,14 @@ meshtool::Image RenderPlot(const PlotSpec& s) {
   int ly = top + 22;
   for (const auto& se : s.series) {
     if (se.label.empty()) continue;
-    cv.Line(left + pw - 230, ly - 5, left + pw - 200, ly - 5, se.colour, se.width_px);
-    cv.Text(se.label, left + pw - 192, ly, 14, black);
+    cv.Line(left + pw - 320, ly - 5, left + pw - 290, ly - 5, se.colour, se.width_px);
+    cv.Text(se.label, left + pw - 282, ly, 14, black);
     ly += 22;
   }
   for (const auto& f : s.fills) {
     if (f.label.empty()) continue;
-    cv.Rect(left + pw - 230, ly - 12, left + pw - 200, ly, f.colour, f.alpha * 2);
-    cv.Text(f.label, left + pw - 192, ly, 14, black);
+    cv.Rect(left + pw - 320, ly - 12, left + pw - 290, ly, f.colour, f.alpha * 2);
+    cv.Text(f.label, left + pw - 282, ly, 14, black);
     ly += 22;
   }
   int ny = top + 22;
