@@ -234,6 +234,11 @@ TEST_CASE("Waterplane lid and flooded free surface of a plated box", "[verificat
   CHECK(Rel(core::Integrate(free_surface).area, a_free) < 1e-9);
   CHECK(Rel(core::Integrate(lid).area, kL * kB - a_free) < 1e-9);
   for (std::size_t i = 0; i < lid.num_panels(); ++i) REQUIRE(lid.Geometry(i).normal.z() > 0.999);
+  // Interior points at 1 m spacing: panels of about the grid size (mean area under 1 m^2).
+  CHECK(core::Integrate(lid).area / static_cast<double>(lid.num_panels()) < 1.0);
+  const auto lid_check = meshtool::CheckMesh(lid);
+  // A valid flat patch: no defect beyond being open along the waterline and enclosing no volume.
+  for (const auto& f : lid_check.findings) CHECK((f.code == "open_at_waterline" || f.code == "zero_volume"));
   for (const auto& x : lid.vertices) CHECK(std::abs(x.z() - eq.position.z_m) < 1e-9);
 }
 

@@ -5,7 +5,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <deque>
+#include <limits>
+#include <vector>
 #include <map>
 
 #include "breach/core/error.h"
@@ -63,10 +68,42 @@ core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& s
   }
   if (segments.empty()) throw core::NumericalError("no waterline: the waterplane has no area to panel");
   h /= static_cast<double>(segments.size());
-  // Interior points are added on a regular grid of spacing max_edge_m (inserted as plain points,
-  // kept only inside the region below). CGAL's Delaunay refiner is not used: the sharp angles of a
-  // waterline at a fine stem make it fail.
-  (void)max_edge_m;
+  // Interior points on a regular grid of spacing max_edge_m, inserted where they fall inside the
+  // region and at least 0.4 spacing from the waterline (no slivers along it). CGAL's Delaunay
+  // refiner is not used: the sharp angles of a waterline at a fine stem make it fail.
+  if (max_edge_m > 0) {
+    const auto inside = NestingLevels(cdt);
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+    std::vector<std::array<double, 4>> segs;
+    for (const auto& s : segments) {
+      const core::Vec3 a = r * (s[0] - ref), b = r * (s[1] - ref);
+      segs.push_back({a.x(), a.y(), b.x(), b.y()});
+      xmin = std::min({xmin, a.x(), b.x()});
+      xmax = std::max({xmax, a.x(), b.x()});
+      ymin = std::min({ymin, a.y(), b.y()});
+      ymax = std::max({ymax, a.y(), b.y()});
+    }
+    const double h_grid = max_edge_m, clearance = 0.4 * max_edge_m;
+    const auto nx = static_cast<long>(std::ceil((xmax - xmin) / h_grid)), ny = static_cast<long>(std::ceil((ymax - ymin) / h_grid));
+    if (nx * ny > 4000000) throw core::NumericalError("waterplane panels: max_edge_m is too small for this waterplane");
+    std::vector<Point> extra;
+    for (long i = 1; i < nx; ++i)
+      for (long j = 1; j < ny; ++j) {
+        const double x = xmin + i * h_grid, y = ymin + j * h_grid;
+        const auto f = cdt.locate(Point(x, y));
+        if (cdt.is_infinite(f)) continue;
+        const auto it = inside.find(f);
+        if (it == inside.end() || it->second % 2 == 0) continue;
+        double dmin = std::numeric_limits<double>::infinity();
+        for (const auto& sg : segs) {
+          const double ex = sg[2] - sg[0], ey = sg[3] - sg[1], l2 = ex * ex + ey * ey;
+          const double t = l2 > 0 ? std::clamp(((x - sg[0]) * ex + (y - sg[1]) * ey) / l2, 0.0, 1.0) : 0.0;
+          dmin = std::min(dmin, std::hypot(x - (sg[0] + t * ex), y - (sg[1] + t * ey)));
+        }
+        if (dmin >= clearance) extra.emplace_back(x, y);
+      }
+    for (const auto& q : extra) cdt.insert(q);
+  }
   const auto level = NestingLevels(cdt);
   core::Mesh m;
   std::map<Cdt::Vertex_handle, std::int32_t> index;

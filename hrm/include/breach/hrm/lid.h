@@ -13,9 +13,9 @@ namespace breach::hrm {
 
 // Triangulates the region bounded by `segments` (ship frame, all in the waterplane of `position`):
 // the parts inside an odd number of boundaries (inside the hull's waterline, outside the flooded
-// free surfaces). Normals point up (out of the water into the air, +z' earth-aligned). The
-// triangles join the waterline points only (constrained Delaunay, no interior points yet:
-// max_edge_m is reserved for the refinement the BEM lid will want). Throws NumericalError if the
+// free surfaces). Normals point up (out of the water into the air, +z' earth-aligned). Constrained
+// Delaunay triangulation of the waterline points plus interior points on a grid of spacing
+// max_edge_m (0: none) kept 0.4 spacing clear of the waterline. Throws NumericalError if the
 // segments do not bound an area.
 core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& segments, const meshtool::FloatingPosition& position,
                                  const core::Vec3& reference_point_m, double max_edge_m);
