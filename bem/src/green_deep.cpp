@@ -70,7 +70,7 @@ DeepWaveTerm DeepWaveFunction(double a, double v) {
   }
   DeepWaveTerm out;
   const cd ipi(0.0, core::kPi);
-  double f = 0.0, fa = 0.0, finv = 0.0;
+  double f = 0.0, fa = 0.0;
   for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
     const double lo = edges[s], len = edges[s + 1] - lo;
     for (int k = 0; k < 16; ++k) {
@@ -82,15 +82,12 @@ DeepWaveTerm DeepWaveFunction(double a, double v) {
       // d/dw [e^w (E1(w) + i pi)] = e^w (E1(w) + i pi) - 1/w;  dw/da = i sin(phi)
       const cd dg = g - 1.0 / w;
       fa += wgt * (cd(0.0, sp) * dg).real();
-      finv += wgt * (1.0 / w).real();
     }
   }
   out.f = 2.0 / core::kPi * f;
   out.df_da = 2.0 / core::kPi * fa;
-  // dF/dv = F + 1 / sqrt(a^2 + v^2) exactly (the t-integral of e^{tv} J0(ta)); the quadrature of
-  // Re(1/w) is kept only as its consistency check in the tests.
+  // dF/dv = F + 1 / sqrt(a^2 + v^2) exactly (the t-integral of e^{tv} J0(ta)).
   out.df_dv = out.f + 1.0 / std::hypot(a, v);
-  (void)finv;
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/check.h"
+#include "topology.h"
 
 namespace breach::meshtool {
 
@@ -345,17 +346,14 @@ HullInfo ValidateHullForHydrostatics(const Mesh& hull, const std::string& name, 
   if (open_deck && report.stats.boundary_edges > 0) info.kind = HullKind::kOpenDeck;
   if (info.kind == HullKind::kOpenDeck) {
     // Every vertex on a boundary edge (an edge used by one panel) is a point of the open edge.
-    std::vector<int> uses;
-    std::unordered_map<std::uint64_t, int> count;
-    for (const auto& p : hull.panels)
-      for (int k = 0; k < p.size(); ++k) {
-        auto a = static_cast<std::uint32_t>(p.v[k]), b = static_cast<std::uint32_t>(p.v[(k + 1) % p.size()]);
-        if (a > b) std::swap(a, b);
-        ++count[(static_cast<std::uint64_t>(a) << 32) | b];
-      }
+    const auto edges = detail::BuildEdgeMap(hull);
     std::vector<std::uint8_t> on_edge(hull.num_vertices(), 0);
-    for (const auto& [key, n] : count)
-      if (n == 1) on_edge[key >> 32] = on_edge[key & 0xffffffffu] = 1;
+    for (std::size_t e = 0; e < edges.num_edges(); ++e)
+      if (edges.group_size(e) == 1) {
+        const auto key = edges.use(e, 0).key;
+        on_edge[static_cast<std::size_t>(detail::EdgeMap::First(key))] = 1;
+        on_edge[static_cast<std::size_t>(detail::EdgeMap::Second(key))] = 1;
+      }
     for (std::size_t v = 0; v < on_edge.size(); ++v)
       if (on_edge[v]) info.open_edge_points_m.push_back(hull.vertices[v]);
   } else if (report.stats.open_at_waterline) {
