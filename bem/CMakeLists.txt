@@ -1,4 +1,9 @@
 # The panel method. No file I/O here: meshes in, coefficients out.
-add_library(breach_bem src/rankine.cpp src/limits.cpp src/green_deep.cpp)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+set(BLA_VENDOR OpenBLAS)
+find_package(LAPACK REQUIRED)
+add_library(breach_bem src/rankine.cpp src/limits.cpp src/green_deep.cpp src/green_fast.cpp src/solver.cpp)
 target_include_directories(breach_bem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(breach_bem PUBLIC breach_core PRIVATE breach_build_flags)
+target_link_libraries(breach_bem PUBLIC breach_core PRIVATE breach_build_flags OpenMP::OpenMP_CXX PkgConfig::LAPACKE LAPACK::LAPACK)

@@ -119,14 +119,34 @@ Mesh ReadGdf(const std::string& path, MeshFileInfo* info) {
   const auto npan = static_cast<std::size_t>(v[0]);
   const int npan_line = r.number();
 
-  // Free format: 12 coordinates per panel, however they are spread over lines.
-  std::vector<double> coords;
+  // Free format: 12 coordinates per panel, however they are spread over lines. WAMIT's ILOWGDF
+  // layout may follow the body with NPANL, the count of interior free-surface (lid) panels, and
+  // their 12 NPANL coordinates.
+  std::vector<double> coords, lid_coords;
   coords.reserve(12 * npan);
   std::vector<int> panel_first_line;
+  std::size_t npanl = 0;
+  int npanl_line = 0;
+  bool have_npanl = false;
   while (r.Next(&line)) {
     auto nums = NumbersOrFail(r, line, "vertex coordinates");
     if (nums.empty()) continue;
-    if (coords.size() >= 12 * npan)
+    if (coords.size() == 12 * npan && !have_npanl) {
+      if (nums.size() != 1 || !IsInteger(nums[0]) || nums[0] < 0)
+        r.Fail("more data than the " + std::to_string(npan) + " panels announced by NPAN on line " + std::to_string(npan_line) +
+               " (expected at most the lid panel count NPANL here)");
+      have_npanl = true;
+      npanl = static_cast<std::size_t>(nums[0]);
+      npanl_line = r.number();
+      continue;
+    }
+    if (have_npanl) {
+      if (lid_coords.size() + nums.size() > 12 * npanl)
+        r.Fail("more data than the " + std::to_string(npanl) + " lid panels announced by NPANL on line " + std::to_string(npanl_line));
+      lid_coords.insert(lid_coords.end(), nums.begin(), nums.end());
+      continue;
+    }
+    if (coords.size() + nums.size() > 12 * npan)
       r.Fail("more data than the " + std::to_string(npan) + " panels announced by NPAN on line " +
              std::to_string(npan_line) + " (extra numbers start here)");
     for (double x : nums) {
@@ -134,25 +154,30 @@ Mesh ReadGdf(const std::string& path, MeshFileInfo* info) {
       coords.push_back(x);
     }
   }
-  if (coords.size() > 12 * npan)
-    r.Fail("more data than the " + std::to_string(npan) + " panels announced by NPAN on line " + std::to_string(npan_line));
   if (coords.size() < 12 * npan)
     r.Fail("file ends inside panel " + std::to_string(coords.size() / 12 + 1) + " of " + std::to_string(npan) +
            " announced by NPAN on line " + std::to_string(npan_line) + ": expected " + std::to_string(12 * npan) +
            " coordinates, found " + std::to_string(coords.size()));
+  if (lid_coords.size() < 12 * npanl)
+    r.Fail("file ends inside lid panel " + std::to_string(lid_coords.size() / 12 + 1) + " of " + std::to_string(npanl) +
+           " announced by NPANL on line " + std::to_string(npanl_line));
 
-  Mesh m;
-  m.vertices.reserve(4 * npan);
-  m.panels.reserve(npan);
-  for (std::size_t i = 0; i < npan; ++i) {
-    const auto base = static_cast<std::int32_t>(m.vertices.size());
-    for (int k = 0; k < 4; ++k) m.vertices.emplace_back(coords[12 * i + 3 * k], coords[12 * i + 3 * k + 1], coords[12 * i + 3 * k + 2]);
-    m.panels.push_back(Panel::Quad(base, base + 1, base + 2, base + 3));
-  }
+  auto build = [&](const std::vector<double>& c, std::size_t count) {
+    Mesh m;
+    m.vertices.reserve(4 * count);
+    m.panels.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto base = static_cast<std::int32_t>(m.vertices.size());
+      for (int k = 0; k < 4; ++k) m.vertices.emplace_back(c[12 * i + 3 * k], c[12 * i + 3 * k + 1], c[12 * i + 3 * k + 2]);
+      m.panels.push_back(Panel::Quad(base, base + 1, base + 2, base + 3));
+    }
+    detail::ExpandSymmetry(m, fi.symmetric_x, fi.symmetric_y);
+    core::MergeVertices(m, 0.0);
+    return m;
+  };
   fi.panels_in_file = npan;
-  detail::ExpandSymmetry(m, fi.symmetric_x, fi.symmetric_y);
-  core::MergeVertices(m, 0.0);
-  return m;
+  if (npanl > 0) fi.lid = build(lid_coords, npanl);
+  return build(coords, npan);
 }
 
 Mesh ReadNemoh(const std::string& path, MeshFileInfo* info) {

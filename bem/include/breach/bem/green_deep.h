@@ -29,4 +29,23 @@ struct DeepWavePart {
 };
 DeepWavePart InfiniteDepthWavePart(double wavenumber_per_m, double r_m, double v_m);
 
+// The fast form used in assembly (docs/theory/bem.md, "fast wave term"), exact in its analysis:
+//   F(a, v) = e^v [F0(a) - I(a, b)],  b = -v,  F0(a) = F(a, 0) = -(pi/2) (H0(a) + Y0(a)),
+//   I(a, b) = integral over [0, b] of e^u / sqrt(a^2 + u^2) du,
+// from dF/dv = F + 1/rho (rho = sqrt(a^2 + v^2)). F0 comes from a table of its regular part
+// F0 + ln(a) J0(a) (power series in long double, Struve asymptotics beyond a = 20); I from its
+// power series in u (a < b) or Gauss-Legendre (a >= b); beyond rho = 30 the asymptotic expansion
+// F = -pi e^v Y0(a) - sum m! P_m(b / rho) / rho^(m+1). Relative accuracy about 1e-9 (tested against
+// DeepWaveFunction) at a cost of about 0.1 us.
+struct FastDeepTerm {
+  double f = 0.0, df_da = 0.0, df_dv = 0.0;  // as DeepWaveTerm
+  double j0 = 0.0, j1 = 0.0;                 // J0(a), J1(a), for the imaginary part
+  double exp_v = 0.0;                        // e^v
+};
+FastDeepTerm FastDeepWaveFunction(double a, double v);
+
+// Bessel J0, J1 (and Y0, Y1 for a > 0): tables below a = 32, Hankel's asymptotic series beyond.
+void BesselJ01(double x, double& j0, double& j1);
+void BesselY01(double x, double& y0, double& y1);
+
 }  // namespace breach::bem

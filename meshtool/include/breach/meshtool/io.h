@@ -27,6 +27,7 @@ struct MeshFileInfo {
   double ulen = 1.0;            // GDF length scale
   double gravity = 9.80665;     // GDF gravity
   std::string title;            // GDF first line
+  core::Mesh lid;               // GDF interior free-surface panels after the body (WAMIT ILOWGDF), if any
 };
 
 core::Mesh ReadMesh(const std::string& path, MeshFileInfo* info = nullptr);

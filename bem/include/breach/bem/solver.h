@@ -1,0 +1,102 @@
+// First-order frequency-domain panel method in infinite depth (docs/theory/bem.md).
+//
+// Potential formulation, constant phi on flat panels, collocation at centroids, with
+//   G = 1/r + 1/r1 + W(R, V)   (green_deep.h; e^{+i omega t}, docs/conventions.md),
+// Rankine terms integrated exactly over each panel and its free-surface image, the wave term W by
+// the panel's centroid (one point). Per frequency:
+//   D phi = S dphi/dn,   D_ik = 2 pi delta_ik - integral over panel k of dG/dn_q,
+//                        S_ik = -integral over panel k of G,
+// one LU (LAPACK zgetrf, OpenBLAS) for the 6 radiation problems (dphi_j/dn = n_j, unit velocity)
+// and one diffraction problem per heading (dphi_S/dn = -dphi_I/dn). Outputs:
+//   A_kj - i B_kj / omega = -rho integral of phi_j n_k dS,
+//   X_k = i omega rho integral of (phi_I + phi_S) n_k dS     (Froude-Krylov: phi_I alone),
+//   Haskind X_k = i omega rho integral of (phi_I n_k - phi_k dphi_I/dn) dS,
+// per metre of incident-wave amplitude, with phi_I = (i g / omega) e^{K z} e^{-i K (x cos b + y sin b)}
+// (wave travelling towards heading b, measured from +x towards +y; crest at the origin at t = 0).
+// DOF order surge..yaw, rotations about `reference_point_m`. The mesh is the wetted surface below
+// z = 0 with normals into the fluid.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "breach/bem/rankine.h"
+#include "breach/core/mesh.h"
+
+namespace breach::bem {
+
+using Complex = std::complex<double>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Matrix6Xcd = Eigen::Matrix<Complex, 6, Eigen::Dynamic>;
+
+struct BemOptions {
+  double rho_kg_m3 = 1025.0;
+  double gravity_m_s2 = 9.80665;
+  core::Vec3 reference_point_m = core::Vec3::Zero();
+  std::vector<double> headings_rad{0.0};
+  double far_ratio = 4.0;          // Rankine panel integrals exact within this many diameters
+  bool keep_potentials = false;    // keep the panel potentials in the result (field points)
+};
+
+struct FrequencyResult {
+  double omega_rad_s = 0.0;
+  double wavenumber_per_m = 0.0;
+  Matrix6d added_mass = Matrix6d::Zero();  // kg, kg m, kg m^2
+  Matrix6d damping = Matrix6d::Zero();     // kg/s, kg m/s, kg m^2/s
+  Matrix6Xcd froude_krylov, diffraction, haskind;  // 6 x headings, N/m and N m/m; X = FK + diffraction part
+  Matrix6Xcd excitation;                           // froude_krylov + diffraction
+  double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
+  double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
+  // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
+  // potential phi_S per heading; rows follow the panels.
+  Eigen::MatrixXcd potentials;
+};
+
+// Bytes of the two complex N x N influence matrices plus right-hand sides.
+std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings);
+
+class BemSolver {
+ public:
+  // Throws InputError for an empty mesh, a panel above z = 0 or touching it with its centroid,
+  // a zero-area panel, or no heading. `lid` (may be empty): panels on the interior waterplane z = 0
+  // for irregular-frequency removal (extended integral equation, docs/theory/bem.md); never a real
+  // free surface (a flooded compartment's or a moonpool's).
+  BemSolver(const core::Mesh& wetted, BemOptions options, const core::Mesh& lid = core::Mesh{});
+
+  // omega > 0. Throws NumericalError (with omega and a hint) if the system is singular or
+  // ill-conditioned (rcond below 1e-10).
+  FrequencyResult Solve(double omega_rad_s) const;
+
+  // The incident, radiated (unit velocity, columns 0..5) and scattered potentials at field points
+  // in the fluid (z <= 0, off the body), from a result computed with keep_potentials.
+  struct FieldPotentials {
+    Eigen::MatrixXcd incident;   // points x headings
+    Eigen::MatrixXcd radiation;  // points x 6
+    Eigen::MatrixXcd scattered;  // points x headings
+  };
+  FieldPotentials Field(const FrequencyResult& result, const std::vector<core::Vec3>& points) const;
+
+  std::size_t num_panels() const { return panels_.size(); }
+  std::size_t num_lid_panels() const { return lid_.size(); }
+  const BemOptions& options() const { return options_; }
+
+ private:
+  // Influence of panel k (with its image and the wave term) at x: dipole and source integrals.
+  void Influence(const core::Vec3& x, std::size_t k, double wavenumber, Complex& dipole, Complex& source) const;
+  // Integral over lid panel l of dG/dzeta = K G (zeta = 0) at x.
+  Complex LidInfluence(const core::Vec3& x, std::size_t l, double wavenumber, bool self) const;
+
+  BemOptions options_;
+  std::vector<FlatPanel> panels_, images_, lid_;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
+};
+
+// Motion RAOs (per metre of wave amplitude) from the equation of motion
+//   [-omega^2 (M + A) + i omega (B + B_ext) + C + C_ext] xi = X   for every heading (column).
+Matrix6Xcd MotionRao(double omega_rad_s, const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping,
+                     const Matrix6d& stiffness, const Matrix6Xcd& excitation);
+
+}  // namespace breach::bem

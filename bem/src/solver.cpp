@@ -1,0 +1,333 @@
+#include "breach/bem/solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
+#include <Eigen/LU>
+
+#include "breach/bem/green_deep.h"
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+
+namespace breach::bem {
+
+using core::Vec3;
+
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Incident potential (per metre of amplitude) and its gradient at x.
+void Incident(double omega, double k, double g, double heading, const Vec3& x, Complex& phi, Eigen::Vector3cd& grad) {
+  const double c = std::cos(heading), s = std::sin(heading);
+  const Complex i(0.0, 1.0);
+  phi = i * g / omega * std::exp(k * x.z()) * std::exp(-i * k * (x.x() * c + x.y() * s));
+  grad = Eigen::Vector3cd(-i * k * c * phi, -i * k * s * phi, k * phi);
+}
+
+}  // namespace
+
+std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings) {
+  // D (N x N complex, factorised in place), right-hand sides and solutions, one thread-local
+  // copy of the right-hand sides per thread (2 here), panel data.
+  const std::size_t m = 6 + headings;
+  return 16 * n * n + 16 * n * m * 4 + 512 * n;
+}
+
+BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid) : options_(std::move(options)) {
+  if (mesh.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
+  if (options_.headings_rad.empty()) throw core::InputError("bem: the heading list is empty");
+  panels_.reserve(mesh.num_panels());
+  images_.reserve(mesh.num_panels());
+  for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
+    const auto& p = mesh.panels[i];
+    Vec3 c[4], m[4];
+    double zmax = -1e300;
+    for (int k = 0; k < p.size(); ++k) {
+      c[k] = mesh.vertex(p, k);
+      zmax = std::max(zmax, c[k].z());
+    }
+    panels_.push_back(MakePanel(c, p.size()));
+    const FlatPanel& fp = panels_.back();
+    if (!(fp.area > 0.0)) throw core::InputError("bem: panel " + std::to_string(i) + " has zero area");
+    if (zmax > 1e-6 * fp.diameter || fp.centroid.z() > -1e-9 * fp.diameter)
+      throw core::InputError("bem: panel " + std::to_string(i) + " reaches above the free surface z = 0 (highest corner z = " +
+                             std::to_string(zmax) + " m); give the wetted surface below the waterline");
+    for (int k = 0; k < p.size(); ++k) {
+      m[k] = c[p.size() - 1 - k];
+      m[k].z() = -m[k].z();
+    }
+    images_.push_back(MakePanel(m, p.size()));
+  }
+  for (std::size_t i = 0; i < lid.num_panels(); ++i) {
+    const auto& p = lid.panels[i];
+    Vec3 c[4];
+    for (int k = 0; k < p.size(); ++k) {
+      c[k] = lid.vertex(p, k);
+      if (std::abs(c[k].z()) > 1e-6 * (1.0 + std::abs(c[k].x()) + std::abs(c[k].y())))
+        throw core::InputError("bem: lid panel " + std::to_string(i) + " is not on the free surface z = 0 (corner z = " + std::to_string(c[k].z()) + " m)");
+      c[k].z() = 0.0;
+    }
+    lid_.push_back(MakePanel(c, p.size()));
+    if (!(lid_.back().area > 0.0)) throw core::InputError("bem: lid panel " + std::to_string(i) + " has zero area");
+  }
+  generalized_normals_.resize(static_cast<Eigen::Index>(panels_.size()), 6);
+  for (std::size_t i = 0; i < panels_.size(); ++i) {
+    const FlatPanel& p = panels_[i];
+    const Vec3 r = p.centroid - options_.reference_point_m;
+    const Vec3 rot = r.cross(p.normal);
+    for (int k = 0; k < 3; ++k) {
+      generalized_normals_(static_cast<Eigen::Index>(i), k) = p.normal[k];
+      generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
+    }
+  }
+}
+
+void BemSolver::Influence(const Vec3& x, std::size_t k, double wavenumber, Complex& dipole, Complex& source) const {
+  const FlatPanel& p = panels_[k];
+  const SourceInfluence s = SourceIntegral(p, x, options_.far_ratio);
+  const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
+  // Wave term W(R, V), R = |x_h - q_h|, V = z_x + z_q, by the centroid q of panel k, or by 3 x 3
+  // Gauss points on the panel when x is within kNearRatio diameters (the wave term's logarithmic
+  // behaviour near the free surface and its gradient vary on the panel scale there).
+  const double kk = wavenumber;
+  const double two_k = 2.0 * kk, two_pi_k = 2.0 * core::kPi * kk;
+  auto wave = [&](const Vec3& q, Complex& w, Complex& dwn) {
+    const double dx = q.x() - x.x(), dy = q.y() - x.y();
+    const double r = std::sqrt(dx * dx + dy * dy), v = x.z() + q.z();
+    const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * v);
+    w = Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
+    const Complex dw_dr(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
+    const Complex dw_dv(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
+    // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dV n_z
+    const double radial = r > 0.0 ? (dx * p.normal.x() + dy * p.normal.y()) / r : 0.0;
+    dwn = dw_dr * radial + dw_dv * p.normal.z();
+  };
+  Complex w, dwn;
+  constexpr double kNearRatio = 2.0;
+  if ((x - p.centroid).squaredNorm() > kNearRatio * kNearRatio * p.diameter * p.diameter) {
+    wave(p.centroid, w, dwn);
+    w *= p.area;
+    dwn *= p.area;
+  } else {
+    w = dwn = 0.0;
+    static constexpr double gx[3] = {0.1127016653792583, 0.5, 0.8872983346207417};
+    static constexpr double gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+    const Vec3& c0 = p.corner[0];
+    const Vec3& c1 = p.corner[1];
+    const Vec3& c2 = p.corner[2];
+    const Vec3& c3 = p.n == 4 ? p.corner[3] : p.corner[2];  // a triangle as a quad collapsed at corner 2
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const double u = gx[a], t = gx[b];
+        const Vec3 q = (1 - u) * (1 - t) * c0 + u * (1 - t) * c1 + u * t * c2 + (1 - u) * t * c3;
+        const Vec3 du = (1 - t) * (c1 - c0) + t * (c2 - c3), dt = (1 - u) * (c3 - c0) + u * (c2 - c1);
+        const double jac = du.cross(dt).dot(p.normal);
+        Complex wq, dq;
+        wave(q, wq, dq);
+        w += gw[a] * gw[b] * jac * wq;
+        dwn += gw[a] * gw[b] * jac * dq;
+      }
+  }
+  dipole = s.omega + t.omega + dwn;
+  source = s.s + t.s + w;
+}
+
+Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, double kk, bool self) const {
+  const FlatPanel& p = lid_[l];
+  // Rankine part: the panel and its image coincide (2/r on zeta = 0).
+  const double rankine = 2.0 * SourceIntegral(p, x, options_.far_ratio).s;
+  auto wave = [&](const Vec3& q) {
+    const double r = std::hypot(q.x() - x.x(), q.y() - x.y());
+    const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * x.z());
+    return Complex(2.0 * kk * f.f, -2.0 * core::kPi * kk * f.exp_v * f.j0);
+  };
+  Complex w = 0.0;
+  if (!self) {
+    w = p.area * wave(p.centroid);
+  } else {
+    // The logarithmic singularity of W at x: Duffy-transformed 8 x 8 Gauss on the triangles
+    // (x, corner k, corner k+1), whose Jacobian u removes it.
+    static constexpr double gx[8] = {0.019855071751231856, 0.10166676129318664, 0.2372337950418355, 0.4082826787521751,
+                                     0.5917173212478249,   0.7627662049581645,  0.8983332387068134, 0.9801449282487681};
+    static constexpr double gw[8] = {0.05061426814518813, 0.11119051722668724, 0.15685332293894363, 0.18134189168918100,
+                                     0.18134189168918100, 0.15685332293894363, 0.11119051722668724, 0.05061426814518813};
+    for (int k = 0; k < p.n; ++k) {
+      const Vec3& a = p.corner[static_cast<std::size_t>(k)];
+      const Vec3& b = p.corner[static_cast<std::size_t>((k + 1) % p.n)];
+      const double jac = ((a - x).cross(b - a)).norm();
+      for (int iu = 0; iu < 8; ++iu)
+        for (int iv = 0; iv < 8; ++iv) {
+          const double u = gx[iu], v = gx[iv];
+          const Vec3 q = x + u * ((a - x) + v * (b - a));
+          if ((q - x).norm() <= 0.0) continue;
+          w += gw[iu] * gw[iv] * u * jac * wave(q);
+        }
+    }
+  }
+  return kk * (rankine + w);
+}
+
+FrequencyResult BemSolver::Solve(double omega) const {
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
+                           " rad/s); the limits 0 and infinity are computed by AddedMassLimit");
+  const auto t_start = std::chrono::steady_clock::now();
+  const double g = options_.gravity_m_s2, k = omega * omega / g, rho = options_.rho_kg_m3;
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
+  const Eigen::Index m = 6 + nh;
+  // Normal velocities: the six radiation modes, then -dphi_I/dn per heading.
+  Eigen::MatrixXcd vn(n, m);
+  Eigen::MatrixXcd phi_inc(n, nh), dphi_inc(n, nh);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 6; ++j) vn(i, j) = generalized_normals_(i, j);
+    for (Eigen::Index h = 0; h < nh; ++h) {
+      Complex phi;
+      Eigen::Vector3cd grad;
+      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
+      const Complex dn = grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z();
+      phi_inc(i, h) = phi;
+      dphi_inc(i, h) = dn;
+      vn(i, 6 + h) = -dn;
+    }
+  }
+  // Assembly by columns (panel k's influence on every collocation point), the right-hand side
+  // rhs = S vn accumulated per thread. With a lid, rows and columns n.. belong to its panels:
+  //   body rows:  2 pi phi_i - sum D phi - sum_L K G phi' = -sum S vn
+  //   lid rows:  -4 pi phi'_i - sum D phi - sum_L K G phi' = -sum S vn.
+  const auto nl = static_cast<Eigen::Index>(lid_.size());
+  const Eigen::Index nt = n + nl;
+  auto point = [&](Eigen::Index i) -> const Vec3& {
+    return i < n ? panels_[static_cast<std::size_t>(i)].centroid : lid_[static_cast<std::size_t>(i - n)].centroid;
+  };
+  Eigen::MatrixXcd dmat(nt, nt);
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(nt, m);
+#pragma omp parallel
+  {
+    Eigen::MatrixXcd local = Eigen::MatrixXcd::Zero(nt, m);
+#pragma omp for schedule(dynamic, 16)
+    for (Eigen::Index kc = 0; kc < nt; ++kc) {
+      const auto ks = static_cast<std::size_t>(kc);
+      if (kc < n) {
+        for (Eigen::Index i = 0; i < nt; ++i) {
+          Complex dip, src;
+          Influence(point(i), ks, k, dip, src);
+          dmat(i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - dip;
+          local.row(i) -= src * vn.row(kc);
+        }
+      } else {
+        for (Eigen::Index i = 0; i < nt; ++i)
+          dmat(i, kc) = (i == kc ? -4.0 * core::kPi : 0.0) - LidInfluence(point(i), ks - static_cast<std::size_t>(n), k, i == kc);
+      }
+    }
+#pragma omp critical
+    rhs += local;
+  }
+  FrequencyResult out;
+  out.omega_rad_s = omega;
+  out.wavenumber_per_m = k;
+  out.assembly_s = Seconds(t_start);
+  // LU with a condition estimate.
+  const auto t_lu = std::chrono::steady_clock::now();
+  const auto ln = static_cast<lapack_int>(nt);
+  const double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', ln, ln, dmat.data(), ln);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(nt));
+  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, ln, ln, dmat.data(), ln, ipiv.data());
+  double rcond = 0.0;
+  if (info == 0) LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', ln, dmat.data(), ln, anorm, &rcond);
+  out.rcond = rcond;
+  out.factor_s = Seconds(t_lu);
+  if (info != 0 || !(rcond > 1e-10))
+    throw core::NumericalError("bem: the influence matrix at omega = " + std::to_string(omega) + " rad/s is singular or ill-conditioned (rcond " +
+                               std::to_string(rcond) + "); an irregular frequency (try the lid) or a bad mesh (breach mesh check)");
+  const auto t_solve = std::chrono::steady_clock::now();
+  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(m), dmat.data(), ln, ipiv.data(), rhs.data(), ln);
+  if (info != 0) throw core::NumericalError("bem: the LU solve failed at omega = " + std::to_string(omega) + " rad/s (info " + std::to_string(info) + ")");
+  const Eigen::MatrixXcd phi = rhs.topRows(n);
+  // Integrals over the wetted surface.
+  Eigen::VectorXd area(n);
+  for (Eigen::Index i = 0; i < n; ++i) area[i] = panels_[static_cast<std::size_t>(i)].area;
+  const Eigen::MatrixXd na = (generalized_normals_.array().colwise() * area.array()).matrix();  // n_k A per panel
+  const Eigen::Matrix<Complex, 6, 6> z = -rho * na.transpose().cast<Complex>() * phi.leftCols(6);
+  out.added_mass = z.real();
+  out.damping = -omega * z.imag();
+  const Complex iwr(0.0, omega * rho);
+  out.froude_krylov = iwr * na.transpose().cast<Complex>() * phi_inc;
+  out.diffraction = iwr * na.transpose().cast<Complex>() * phi.rightCols(nh);
+  out.excitation = out.froude_krylov + out.diffraction;
+  // Haskind: X_k = i omega rho sum (phi_I n_k - phi_k dphi_I/dn) A
+  out.haskind = out.froude_krylov - iwr * phi.leftCols(6).transpose() * (dphi_inc.array().colwise() * area.array().cast<Complex>()).matrix();
+  out.solve_s = Seconds(t_solve);
+  if (options_.keep_potentials) out.potentials = rhs;  // body rows, then the lid's auxiliary unknowns
+  return out;
+}
+
+BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const std::vector<Vec3>& points) const {
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
+  const auto nl = static_cast<Eigen::Index>(lid_.size());
+  if (result.potentials.rows() != n + nl || result.potentials.cols() != 6 + nh)
+    throw core::InputError("bem: field points need a result solved with keep_potentials on the same mesh");
+  const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k = result.wavenumber_per_m;
+  Eigen::MatrixXcd vn(n, 6 + nh);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 6; ++j) vn(i, j) = generalized_normals_(i, j);
+    for (Eigen::Index h = 0; h < nh; ++h) {
+      Complex phi;
+      Eigen::Vector3cd grad;
+      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
+      vn(i, 6 + h) = -(grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z());
+    }
+  }
+  const auto np = static_cast<Eigen::Index>(points.size());
+  FieldPotentials out;
+  out.incident.resize(np, nh);
+  Eigen::MatrixXcd total(np, 6 + nh);
+  for (Eigen::Index pi = 0; pi < np; ++pi)
+    if (!(points[static_cast<std::size_t>(pi)].z() <= 1e-9))
+      throw core::InputError("bem: field point " + std::to_string(pi) + " lies above the free surface z = 0");
+#pragma omp parallel for schedule(dynamic, 4)
+  for (Eigen::Index pi = 0; pi < np; ++pi) {
+    const Vec3& x = points[static_cast<std::size_t>(pi)];
+    Eigen::RowVectorXcd acc = Eigen::RowVectorXcd::Zero(6 + nh);
+    for (Eigen::Index kc = 0; kc < n; ++kc) {
+      Complex dip, src;
+      Influence(x, static_cast<std::size_t>(kc), k, dip, src);
+      acc += dip * result.potentials.row(kc) - src * vn.row(kc);
+    }
+    for (Eigen::Index l = 0; l < nl; ++l) acc -= LidInfluence(x, static_cast<std::size_t>(l), k, false) * result.potentials.row(n + l);
+    total.row(pi) = acc / (4.0 * core::kPi);
+    for (Eigen::Index h = 0; h < nh; ++h) {
+      Complex phi;
+      Eigen::Vector3cd grad;
+      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], x, phi, grad);
+      out.incident(pi, h) = phi;
+    }
+  }
+  out.radiation = total.leftCols(6);
+  out.scattered = total.rightCols(nh);
+  return out;
+}
+
+Matrix6Xcd MotionRao(double omega, const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping, const Matrix6d& stiffness,
+                     const Matrix6Xcd& excitation) {
+  const Complex i(0.0, 1.0);
+  const Eigen::Matrix<Complex, 6, 6> h = (-omega * omega * (mass + added_mass) + stiffness).cast<Complex>() + i * omega * damping.cast<Complex>();
+  Eigen::FullPivLU<Eigen::Matrix<Complex, 6, 6>> lu(h);
+  Matrix6Xcd out(6, excitation.cols());
+  // Modes without mass, stiffness or coupling (e.g. yaw of a free body at rest) stay at zero.
+  for (Eigen::Index c = 0; c < excitation.cols(); ++c) out.col(c) = lu.solve(excitation.col(c));
+  return out;
+}
+
+}  // namespace breach::bem
