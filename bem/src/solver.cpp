@@ -94,48 +94,23 @@ void BemSolver::Influence(const Vec3& x, std::size_t k, double wavenumber, Compl
   const FlatPanel& p = panels_[k];
   const SourceInfluence s = SourceIntegral(p, x, options_.far_ratio);
   const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
-  // Wave term W(R, V), R = |x_h - q_h|, V = z_x + z_q, by the centroid q of panel k, or by 3 x 3
-  // Gauss points on the panel when x is within kNearRatio diameters (the wave term's logarithmic
-  // behaviour near the free surface and its gradient vary on the panel scale there).
+  // Wave term W(R, V), R = |x_h - q_h|, V = z_x + z_q, at the centroid q of panel k (one point).
+  // Tried: 3 x 3 Gauss points on panels within two diameters. It moved test02's values by up to
+  // 2 % but made the small pitch and roll damping of test01 worse (-3.5 % against +0.8 %) and could
+  // turn it negative: the gradient of W has a 1/rho part at the image of x, which sits just above
+  // the waterline panels, and needs singularity subtraction rather than more points.
   const double kk = wavenumber;
   const double two_k = 2.0 * kk, two_pi_k = 2.0 * core::kPi * kk;
-  auto wave = [&](const Vec3& q, Complex& w, Complex& dwn) {
-    const double dx = q.x() - x.x(), dy = q.y() - x.y();
-    const double r = std::sqrt(dx * dx + dy * dy), v = x.z() + q.z();
-    const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * v);
-    w = Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
-    const Complex dw_dr(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
-    const Complex dw_dv(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
-    // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dV n_z
-    const double radial = r > 0.0 ? (dx * p.normal.x() + dy * p.normal.y()) / r : 0.0;
-    dwn = dw_dr * radial + dw_dv * p.normal.z();
-  };
-  Complex w, dwn;
-  constexpr double kNearRatio = 2.0;
-  if ((x - p.centroid).squaredNorm() > kNearRatio * kNearRatio * p.diameter * p.diameter) {
-    wave(p.centroid, w, dwn);
-    w *= p.area;
-    dwn *= p.area;
-  } else {
-    w = dwn = 0.0;
-    static constexpr double gx[3] = {0.1127016653792583, 0.5, 0.8872983346207417};
-    static constexpr double gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-    const Vec3& c0 = p.corner[0];
-    const Vec3& c1 = p.corner[1];
-    const Vec3& c2 = p.corner[2];
-    const Vec3& c3 = p.n == 4 ? p.corner[3] : p.corner[2];  // a triangle as a quad collapsed at corner 2
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const double u = gx[a], t = gx[b];
-        const Vec3 q = (1 - u) * (1 - t) * c0 + u * (1 - t) * c1 + u * t * c2 + (1 - u) * t * c3;
-        const Vec3 du = (1 - t) * (c1 - c0) + t * (c2 - c3), dt = (1 - u) * (c3 - c0) + u * (c2 - c1);
-        const double jac = du.cross(dt).dot(p.normal);
-        Complex wq, dq;
-        wave(q, wq, dq);
-        w += gw[a] * gw[b] * jac * wq;
-        dwn += gw[a] * gw[b] * jac * dq;
-      }
-  }
+  const Vec3& q = p.centroid;
+  const double dx = q.x() - x.x(), dy = q.y() - x.y();
+  const double r = std::sqrt(dx * dx + dy * dy), v = x.z() + q.z();
+  const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * v);
+  const Complex w = p.area * Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
+  const Complex dw_dr(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
+  const Complex dw_dv(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
+  // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dV n_z
+  const double radial = r > 0.0 ? (dx * p.normal.x() + dy * p.normal.y()) / r : 0.0;
+  const Complex dwn = p.area * (dw_dr * radial + dw_dv * p.normal.z());
   dipole = s.omega + t.omega + dwn;
   source = s.s + t.s + w;
 }
