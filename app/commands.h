@@ -25,6 +25,7 @@ void AddMeshCommands(CLI::App& app, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
 void AddStabilityCommands(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
+void AddBemCommand(CLI::App& app, Runner* run);
 
 // Loads a mesh file, or the mesh of a case file (*.toml) with its scale applied.
 core::Mesh LoadMeshOrCase(const std::string& path, std::optional<core::Case>* case_out = nullptr);

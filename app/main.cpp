@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app::AddMeshCommands(app, &run);
   app::AddStabilityCommands(app, &run);
   app::AddHrmCommand(app, &run);
+  app::AddBemCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

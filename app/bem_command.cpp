@@ -1,0 +1,301 @@
+// `breach bem CASE|MESH --omega LIST|RANGE --heading LIST [--lid auto|none] [--json] [-o result.json]`:
+// radiation and diffraction at each frequency, the zero- and infinite-frequency added mass, and
+// (for a case, which gives the mass) motion RAOs.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "breach/bem/limits.h"
+#include "breach/bem/solver.h"
+#include "breach/core/atomic_file.h"
+#include "breach/core/error.h"
+#include "breach/core/progress.h"
+#include "breach/core/units.h"
+#include "breach/hrm/lid.h"
+#include "breach/meshtool/hydrostatics.h"
+#include "breach/meshtool/io.h"
+#include "commands.h"
+#include "stability.h"
+
+namespace breach::app {
+namespace {
+
+using core::InputError;
+using core::Vec3;
+
+struct BemArgs {
+  std::string input, omega, heading = "0", lid = "auto", output;
+  std::optional<double> depth;
+  bool json = false, quiet = false;
+};
+
+// "a,b,c" or "start:stop:count" (count values, both ends included).
+std::vector<double> ParseList(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  auto number = [&](const std::string& s) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != s.size() || !std::isfinite(v))
+      throw InputError(option + ": expected a number, found '" + s + "' in '" + text + "'");
+    return v;
+  };
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+    if (parts.size() != 3) throw InputError(option + ": expected start:stop:count, found '" + text + "'");
+    const double a = number(parts[0]), b = number(parts[1]), c = number(parts[2]);
+    if (!(c >= 1) || c != std::floor(c) || c > 100000) throw InputError(option + ": the count must be a positive integer, found '" + parts[2] + "'");
+    const int n = static_cast<int>(c);
+    for (int i = 0; i < n; ++i) out.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
+  } else {
+    std::stringstream ss(text);
+    for (std::string p; std::getline(ss, p, ',');) out.push_back(number(p));
+  }
+  if (out.empty()) throw InputError(option + ": the list is empty");
+  return out;
+}
+
+struct Wetted {
+  core::Mesh mesh;
+  std::vector<std::array<Vec3, 2>> waterline;
+};
+
+// The part of `hull` below z = 0 (the hull already in the earth-aligned frame, waterplane z = 0):
+// each panel clipped by Sutherland-Hodgman, kept as a triangle or quad, fanned beyond four corners;
+// the cut edges form the waterline.
+Wetted ClipBelowWaterplane(const core::Mesh& hull) {
+  Wetted w;
+  const double tol = 1e-9;
+  for (std::size_t i = 0; i < hull.num_panels(); ++i) {
+    const auto& p = hull.panels[i];
+    std::vector<Vec3> in, out;
+    for (int k = 0; k < p.size(); ++k) in.push_back(hull.vertex(p, k));
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const Vec3& a = in[k];
+      const Vec3& b = in[(k + 1) % in.size()];
+      const bool ia = a.z() <= tol, ib = b.z() <= tol;
+      if (ia) out.push_back(a);
+      if (ia != ib) {
+        const double t = a.z() / (a.z() - b.z());
+        Vec3 c = a + t * (b - a);
+        c.z() = 0.0;
+        out.push_back(c);
+      }
+    }
+    if (out.size() < 3) continue;
+    for (auto& v : out)
+      if (std::abs(v.z()) <= tol) v.z() = 0.0;
+    // Waterline: consecutive corners both on z = 0.
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const Vec3& a = out[k];
+      const Vec3& b = out[(k + 1) % out.size()];
+      if (a.z() == 0.0 && b.z() == 0.0 && (a - b).norm() > 0) w.waterline.push_back({a, b});
+    }
+    auto add = [&](std::initializer_list<Vec3> c) {
+      const auto base = static_cast<std::int32_t>(w.mesh.vertices.size());
+      for (const Vec3& v : c) w.mesh.vertices.push_back(v);
+      if (c.size() == 3) w.mesh.panels.push_back(core::Panel::Triangle(base, base + 1, base + 2));
+      else w.mesh.panels.push_back(core::Panel::Quad(base, base + 1, base + 2, base + 3));
+    };
+    // Skip panels lying in the waterplane itself (a deck at the waterline) and slivers.
+    double zc = 0.0;
+    for (const auto& v : out) zc += v.z();
+    if (zc / static_cast<double>(out.size()) > -1e-6) continue;
+    if (out.size() == 3) add({out[0], out[1], out[2]});
+    else if (out.size() == 4) add({out[0], out[1], out[2], out[3]});
+    else
+      for (std::size_t k = 1; k + 1 < out.size(); ++k) add({out[0], out[k], out[k + 1]});
+  }
+  core::MergeVertices(w.mesh, 1e-9);
+  return w;
+}
+
+nlohmann::json Matrix(const bem::Matrix6d& m) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < 6; ++k) row.push_back(m(i, k));
+    j.push_back(row);
+  }
+  return j;
+}
+
+nlohmann::json ComplexColumns(const bem::Matrix6Xcd& m) {
+  nlohmann::json j = nlohmann::json::array();
+  for (Eigen::Index h = 0; h < m.cols(); ++h) {
+    nlohmann::json col = nlohmann::json::array();
+    for (int i = 0; i < 6; ++i) col.push_back({m(i, h).real(), m(i, h).imag()});
+    j.push_back(col);
+  }
+  return j;
+}
+
+int RunBem(const BemArgs& a) {
+  if (a.lid != "auto" && a.lid != "none") throw InputError("--lid: expected 'auto' or 'none', found '" + a.lid + "'");
+  const std::vector<double> omegas = ParseList(a.omega, "--omega");
+  for (double w : omegas)
+    if (!(w > 0)) throw InputError("--omega: frequencies must be positive (rad/s), found " + std::to_string(w) +
+                                   "; the zero- and infinite-frequency added mass are always reported");
+  std::vector<double> headings;
+  for (double d : ParseList(a.heading, "--heading")) headings.push_back(core::DegToRad(d));
+
+  // The wetted surface in the earth-aligned frame with the waterplane at z = 0.
+  core::Mesh hull;
+  bem::BemOptions options;
+  std::optional<bem::Matrix6d> mass, stiffness;
+  Vec3 reference = Vec3::Zero();
+  std::optional<double> water_depth = a.depth;
+  const bool is_case = meshtool::Extension(a.input) == "toml";
+  if (is_case) {
+    StabilitySetup s = LoadStability(a.input);
+    const core::Case c = core::LoadCase(a.input);
+    options.rho_kg_m3 = c.environment.rho_kg_m3;
+    options.gravity_m_s2 = c.environment.g_m_s2;
+    if (!water_depth) water_depth = c.environment.water_depth_m;
+    if (!s.options.mass_kg) throw InputError("bem: the case gives no mass", {a.input, 0, 0, -1});
+    meshtool::FloatingPosition start;
+    start.z_m = s.draft_guess_m;
+    const auto eq = meshtool::SolveEquilibrium(s.hull, s.options, start);
+    const core::Mat3 r = meshtool::AttitudeRotation(eq.position);
+    core::Mesh moved = s.hull;
+    for (auto& v : moved.vertices) {
+      v = r * (v - s.options.reference_point_m);
+      v.z() -= eq.hydrostatics.waterplane_z_earth_m;
+    }
+    hull = moved;
+    reference = Vec3(0, 0, -eq.hydrostatics.waterplane_z_earth_m);
+    stiffness = eq.hydrostatics.stiffness;
+    // Rigid-body mass matrix about the reference point (earth-aligned), radii of gyration about G.
+    const double m = *s.options.mass_kg;
+    const Vec3 g = eq.hydrostatics.cog_earth_m;
+    const Vec3 k = c.ship.radii_of_gyration_m;
+    bem::Matrix6d mm = bem::Matrix6d::Zero();
+    mm.topLeftCorner<3, 3>() = m * core::Mat3::Identity();
+    core::Mat3 sk;
+    sk << 0, -g.z(), g.y(), g.z(), 0, -g.x(), -g.y(), g.x(), 0;
+    mm.block<3, 3>(0, 3) = -m * sk;
+    mm.block<3, 3>(3, 0) = m * sk;
+    core::Mat3 ig = core::Mat3::Zero();
+    ig.diagonal() << m * k.x() * k.x(), m * k.y() * k.y(), m * k.z() * k.z();
+    mm.block<3, 3>(3, 3) = ig - m * sk * sk;
+    mass = mm;
+  } else {
+    hull = LoadMeshOrCase(a.input);
+  }
+  if (water_depth)
+    throw InputError("bem: finite water depth (" + std::to_string(*water_depth) +
+                     " m) is not implemented yet; only infinite depth is solved (leave out --depth and environment.water_depth_m)");
+  options.headings_rad = headings;
+  options.reference_point_m = reference;
+  Wetted wet = ClipBelowWaterplane(hull);
+  if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
+  core::Mesh lid;
+  if (a.lid == "auto") {
+    double size = 0.0;
+    for (const auto& s : wet.waterline) size += (s[1] - s[0]).norm();
+    size /= std::max<std::size_t>(1, wet.waterline.size());
+    lid = hrm::TriangulateWaterplane(wet.waterline, meshtool::FloatingPosition{}, Vec3::Zero(), 2.0 * size);
+  }
+  const std::size_t n = wet.mesh.num_panels() + lid.num_panels();
+  const double need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, headings.size())) / (1024.0 * 1024.0 * 1024.0);
+  double avail_gb = 0.0;
+  {
+    std::ifstream mi("/proc/meminfo");
+    std::string key;
+    double kb;
+    std::string unit;
+    while (mi >> key >> kb >> unit)
+      if (key == "MemAvailable:") avail_gb = kb / (1024.0 * 1024.0);
+  }
+  std::fprintf(stderr, "bem: %zu body panels + %zu lid panels, %zu frequencies, %zu headings; memory estimate %.2f GiB (available %.1f GiB)\n",
+               wet.mesh.num_panels(), lid.num_panels(), omegas.size(), headings.size(), need_gb, avail_gb);
+  if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
+    throw InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " + std::to_string(avail_gb) +
+                     " GiB are available: coarsen the mesh");
+
+  bem::BemSolver solver(wet.mesh, options, lid);
+  nlohmann::json j;
+  j["input"] = a.input;
+  j["conventions"] = "SI; e^{+i omega t}; DOF surge, sway, heave, roll, pitch, yaw about reference_point_m (earth-aligned, waterplane z = 0); "
+                     "excitation per metre of wave amplitude, complex [re, im]; heading from +x towards +y";
+  j["rho_kg_m3"] = options.rho_kg_m3;
+  j["g_m_s2"] = options.gravity_m_s2;
+  j["reference_point_m"] = {reference.x(), reference.y(), reference.z()};
+  j["panels"] = wet.mesh.num_panels();
+  j["lid_panels"] = lid.num_panels();
+  j["headings_deg"] = a.heading;
+  nlohmann::json hd = nlohmann::json::array();
+  for (double h : headings) hd.push_back(core::RadToDeg(h));
+  j["headings_deg"] = hd;
+  bem::LimitOptions lo;
+  lo.rho_kg_m3 = options.rho_kg_m3;
+  lo.reference_point_m = reference;
+  j["added_mass_zero_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo));
+  j["added_mass_infinite_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo));
+  if (stiffness) j["hydrostatic_stiffness"] = Matrix(*stiffness);
+  if (mass) j["mass_matrix"] = Matrix(*mass);
+  nlohmann::json freqs = nlohmann::json::array();
+  core::Progress progress("bem: frequency", omegas.size(), a.quiet);
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const auto r = solver.Solve(omegas[i]);
+    nlohmann::json f;
+    f["omega_rad_s"] = r.omega_rad_s;
+    f["wavenumber_per_m"] = r.wavenumber_per_m;
+    f["added_mass"] = Matrix(r.added_mass);
+    f["damping"] = Matrix(r.damping);
+    f["excitation"] = ComplexColumns(r.excitation);
+    f["froude_krylov"] = ComplexColumns(r.froude_krylov);
+    f["diffraction"] = ComplexColumns(r.diffraction);
+    f["haskind"] = ComplexColumns(r.haskind);
+    if (mass && stiffness) f["rao"] = ComplexColumns(bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation));
+    f["rcond"] = r.rcond;
+    f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};
+    freqs.push_back(f);
+    progress.Update(i + 1);
+  }
+  progress.Finish();
+  j["frequencies"] = freqs;
+  if (!a.output.empty()) {
+    if (meshtool::Extension(a.output) != "json")
+      throw InputError("-o: only JSON output (.json) is written so far; HDF5 comes with the database", {a.output, 0, 0, -1});
+    core::WriteFileAtomically(a.output, [&](std::ostream& os) { os << j.dump(1) << "\n"; });
+  }
+  if (a.json) {
+    PrintJson(j);
+  } else {
+    std::printf("%s: %zu panels (+%zu lid), reference point (%.3f, %.3f, %.3f) m\n", a.input.c_str(), wet.mesh.num_panels(), lid.num_panels(),
+                reference.x(), reference.y(), reference.z());
+    std::printf("%10s %12s %12s %12s %12s %12s %12s\n", "omega", "A11", "A33", "A55", "B11", "B33", "B55");
+    for (const auto& f : freqs)
+      std::printf("%10.4f %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g\n", f["omega_rad_s"].get<double>(), f["added_mass"][0][0].get<double>(),
+                  f["added_mass"][2][2].get<double>(), f["added_mass"][4][4].get<double>(), f["damping"][0][0].get<double>(),
+                  f["damping"][2][2].get<double>(), f["damping"][4][4].get<double>());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddBemCommand(CLI::App& app, Runner* run) {
+  auto args = std::make_shared<BemArgs>();
+  auto* c = app.add_subcommand("bem", "Radiation and diffraction (infinite depth): added mass, damping, excitation, RAOs");
+  c->add_option("input", args->input, "Case file (.toml: equilibrium, mass, RAOs) or mesh (wetted surface or closed hull, waterplane z = 0)")->required();
+  c->add_option("--omega", args->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
+  c->add_option("--heading", args->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
+  c->add_option("--depth", args->depth, "Water depth in m (finite depth is not implemented yet)");
+  c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane) or none");
+  c->add_option("-o,--output", args->output, "Write the results to this file (.json)");
+  c->add_flag("--json", args->json, "Print the results as JSON on stdout");
+  c->add_flag("--quiet", args->quiet, "No progress line");
+  c->callback([args, run]() { *run = [args]() { return RunBem(*args); }; });
+}
+
+}  // namespace breach::app
