@@ -1,7 +1,7 @@
 # The panel method. No file I/O here: meshes in, coefficients out.
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET GLOBAL lapacke)
 set(BLA_VENDOR OpenBLAS)
 find_package(LAPACK REQUIRED)
 add_library(breach_bem src/rankine.cpp src/limits.cpp src/green_deep.cpp src/green_fast.cpp src/solver.cpp)

@@ -1,0 +1,66 @@
+// Per-frequency cost of the panel method (infinite depth, no symmetry, no lid) on floating
+// hemispheres of N = 1024 ... 7744 panels: Green-function assembly, LU, solves; the bare LAPACK LU
+// of a random complex matrix of the same N on the same run; influence evaluations per second; peak
+// memory against the two complex N x N matrices of a source-and-dipole method.
+//   bench_bem [max_n_lat]   (default 44: N = 7744)
+#include <sys/resource.h>
+
+#include <chrono>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
+#include "breach/bem/solver.h"
+#include "breach/meshtool/generate.h"
+
+using namespace breach;
+
+namespace {
+double PeakMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int max_lat = argc > 1 ? std::atoi(argv[1]) : 44;
+  const double omega = 1.5;  // rad/s: K R = 1.15 on the R = 5 m hemisphere
+  std::printf("omega = %.2f rad/s, deep water, 1 heading; OPENBLAS_CORETYPE=%s\n", omega,
+              std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : "(unset)");
+  std::printf("%6s %10s %8s %8s %8s %10s %10s %12s %10s %10s\n", "N", "assembly", "LU", "solve", "total", "bare LU", "total/LU",
+              "Mevals/s", "peak MiB", "2 NxN MiB");
+  for (int nl : {16, 24, 32, 44}) {
+    if (nl > max_lat) break;
+    const auto hull = meshtool::GenerateHemisphere(5.0, nl, 4 * nl, false);
+    const auto n = static_cast<lapack_int>(hull.num_panels());
+    bem::BemOptions o;
+    bem::BemSolver solver(hull, o);
+    const auto r = solver.Solve(omega);
+    // The bare LU: random complex matrix of the same size, factorised in place.
+    std::vector<std::complex<double>> m(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (auto& x : m) x = {u(rng), u(rng)};
+    std::vector<lapack_int> piv(static_cast<std::size_t>(n));
+    const auto t0 = std::chrono::steady_clock::now();
+    LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, m.data(), n, piv.data());
+    const double bare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.clear();
+    m.shrink_to_fit();
+    const double total = r.assembly_s + r.factor_s + r.solve_s;
+    // Each panel pair evaluates the exact (or monopole) Rankine source and dipole of the panel and
+    // of its image, and the wave term with its gradient.
+    const double pairs = static_cast<double>(n) * static_cast<double>(n);
+    const double two_matrices = 2.0 * 16.0 * pairs / (1024.0 * 1024.0);
+    std::printf("%6d %9.2fs %7.2fs %7.2fs %7.2fs %9.2fs %10.2f %12.1f %10.0f %10.0f\n", n, r.assembly_s, r.factor_s, r.solve_s, total, bare,
+                total / bare, pairs / r.assembly_s / 1e6, PeakMiB(), two_matrices);
+  }
+  return 0;
+}
