@@ -282,3 +282,25 @@ TEST_CASE("BEM bad input: clear errors", "[unit][bem]") {
   REQUIRE(sunk.num_panels() > 0);
   CHECK_THROWS_WITH(bem::BemSolver(hull, o, sunk), Catch::Contains("not on the free surface"));
 }
+
+TEST_CASE("Field points: radiated wave energy flux equals the near-field heave damping", "[verification][bem]") {
+  // Heave at unit velocity radiates the power B33 / 2; an outgoing ring wave of elevation
+  // eta = -(i omega / g) phi at radius R carries (1/2) rho g |eta|^2 c_g 2 pi R (deep water,
+  // c_g = g / (2 omega)), so B33 = pi rho omega R |phi3(R, z = 0)|^2 far from the body.
+  const auto mesh = meshtool::ReadGdf(kData + "/wamit-test01/test01.gdf");
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.keep_potentials = true;
+  bem::BemSolver solver(mesh, o);
+  const double omega = 3.0, radius = 60.0;  // K R = 55: the non-radiating part is below 1e-3
+  const auto r = solver.Solve(omega);
+  std::vector<Vec3> ring;
+  for (int i = 0; i < 8; ++i) ring.emplace_back(radius * std::cos(0.25 * core::kPi * i), radius * std::sin(0.25 * core::kPi * i), 0.0);
+  const auto f = solver.Field(r, ring);
+  double mean = 0.0;
+  for (int i = 0; i < 8; ++i) mean += std::norm(f.radiation(i, 2)) / 8.0;
+  const double far = core::kPi * o.rho_kg_m3 * omega * radius * mean;
+  INFO("B33 near " << r.damping(2, 2) << ", from the ring " << far);
+  CHECK(Rel(far, r.damping(2, 2)) < 0.01);
+  CHECK_THROWS_WITH(solver.Field(r, {Vec3(0, 0, 1.0)}), Catch::Contains("above the free surface"));
+}
