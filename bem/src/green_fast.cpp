@@ -71,39 +71,44 @@ Bessel01 HankelAsymptotic(double x) {
   return out;
 }
 
-// g(a) = F0(a) + ln(a) J0(a) (an entire function) and g'(a), from power series in long double
-// (a <= 20) or from Y0, Y1 and the Struve asymptotic series of H0 - Y0 (a > 20).
+// g(x) = F0(x) + ln(x) J0(x), an entire function, and g'(x) from their power series in long double
+// (used for |x| <= 20, also at the table's node below zero):
+//   g = -(gamma - ln 2) J0 - sum_{k>=1} (-1)^(k+1) H_k (x^2/4)^k / (k!)^2 - sum_{k>=0} (-1)^k x^(2k+1) / ((2k+1)!!)^2.
+void SeriesG(double a, double& g, double& gp) {
+  const long double x = a, q = x * x / 4.0L, ax = std::abs(x);
+  const long double c0 = kEulerGamma - std::log(2.0L);
+  long double t = 1.0L, dt = 0.0L, j0 = 1.0L, dj0 = 0.0L, hsum = 0.0L, dhsum = 0.0L, harm = 0.0L;
+  for (int k = 1; k < 200; ++k) {
+    const long double kk = k;
+    dt = (k == 1) ? x / 2.0L : dt * q / (kk * (kk - 1.0L));
+    t *= q / (kk * kk);
+    harm += 1.0L / kk;
+    const long double sgn = (k % 2) ? -1.0L : 1.0L;  // (-1)^k
+    j0 += sgn * t;
+    dj0 += sgn * dt;
+    hsum += -sgn * harm * t;  // (-1)^(k+1) H_k t_k
+    dhsum += -sgn * harm * dt;
+    if (t < 1e-22L && k > ax) break;
+  }
+  long double u = x, du = 1.0L, ssum = x, dssum = 1.0L;
+  for (int k = 1; k < 200; ++k) {
+    const long double o = 2.0L * k + 1.0L;
+    u *= x * x / (o * o);
+    du *= x * x / (o * (o - 2.0L));
+    const long double sgn = (k % 2) ? -1.0L : 1.0L;
+    ssum += sgn * u;
+    dssum += sgn * du;
+    if (std::abs(u) < 1e-22L && k > ax) break;
+  }
+  g = static_cast<double>(-c0 * j0 - hsum - ssum);
+  gp = static_cast<double>(-c0 * dj0 - dhsum - dssum);
+}
+
+// g(a) and g'(a) for a >= 0: the series up to a = 20, Y0 and the Struve asymptotic series of
+// H0 - Y0 beyond.
 void RegularPartF0(double a, double& g, double& gp) {
   if (a <= 20.0) {
-    const long double x = a, q = x * x / 4.0L;
-    const long double c0 = kEulerGamma - std::log(2.0L);
-    // J0 and its harmonic-weighted companion (from Y0), with derivatives.
-    long double t = 1.0L, dt = 0.0L, j0 = 1.0L, dj0 = 0.0L, hsum = 0.0L, dhsum = 0.0L, harm = 0.0L;
-    for (int k = 1; k < 200; ++k) {
-      const long double kk = k;
-      dt = (k == 1) ? x / 2.0L : dt * q / (kk * (kk - 1.0L));
-      t *= q / (kk * kk);
-      harm += 1.0L / kk;
-      const long double sgn = (k % 2) ? -1.0L : 1.0L;  // (-1)^k
-      j0 += sgn * t;
-      dj0 += sgn * dt;
-      hsum += -sgn * harm * t;   // (-1)^(k+1) H_k t_k
-      dhsum += -sgn * harm * dt;
-      if (t < 1e-22L && k > x) break;
-    }
-    // Struve part: -(pi/2) H0 = -sum (-1)^k a^(2k+1) / ((2k+1)!!)^2
-    long double u = x, du = 1.0L, ssum = x, dssum = 1.0L;
-    for (int k = 1; k < 200; ++k) {
-      const long double o = 2.0L * k + 1.0L;
-      u *= x * x / (o * o);
-      du *= x * x / (o * (o - 2.0L));
-      const long double sgn = (k % 2) ? -1.0L : 1.0L;
-      ssum += sgn * u;
-      dssum += sgn * du;
-      if (u < 1e-22L && k > x) break;
-    }
-    g = static_cast<double>(-c0 * j0 - hsum - ssum);
-    gp = static_cast<double>(-c0 * dj0 - dhsum - dssum);
+    SeriesG(a, g, gp);
     return;
   }
   // F0 = -pi Y0 - sum (-1)^k ((2k-1)!!)^2 / a^(2k+1), truncated at its smallest term.
@@ -144,8 +149,7 @@ class Table {
       nd.j1 = std::cyl_bessel_j(1.0, aa);
       if (a < 0) {
         // g at -h from its power series (the J0-like part is even, the Struve part odd).
-        nd.g = EvenOddAt(-aa, false);
-        nd.gp = EvenOddAt(-aa, true);
+        SeriesG(a, nd.g, nd.gp);
         nd.j1 = -nd.j1;
       }
     }
@@ -167,33 +171,6 @@ class Table {
   }
 
  private:
-  // The power series of g at a negative argument (for the node below zero).
-  static double EvenOddAt(double a, bool derivative) {
-    const long double x = a, q = x * x / 4.0L;
-    const long double c0 = kEulerGamma - std::log(2.0L);
-    long double t = 1.0L, dt = 0.0L, j0 = 1.0L, dj0 = 0.0L, hsum = 0.0L, dhsum = 0.0L, harm = 0.0L;
-    for (int k = 1; k < 60; ++k) {
-      const long double kk = k;
-      dt = (k == 1) ? x / 2.0L : dt * q / (kk * (kk - 1.0L));
-      t *= q / (kk * kk);
-      harm += 1.0L / kk;
-      const long double sgn = (k % 2) ? -1.0L : 1.0L;
-      j0 += sgn * t;
-      dj0 += sgn * dt;
-      hsum += -sgn * harm * t;
-      dhsum += -sgn * harm * dt;
-    }
-    long double u = x, du = 1.0L, ssum = x, dssum = 1.0L;
-    for (int k = 1; k < 60; ++k) {
-      const long double o = 2.0L * k + 1.0L;
-      u *= x * x / (o * o);
-      du *= x * x / (o * (o - 2.0L));
-      const long double sgn = (k % 2) ? -1.0L : 1.0L;
-      ssum += sgn * u;
-      dssum += sgn * du;
-    }
-    return static_cast<double>(derivative ? (-c0 * dj0 - dhsum - dssum) : (-c0 * j0 - hsum - ssum));
-  }
   std::vector<Node> nodes_;
 };
 

@@ -150,6 +150,30 @@ Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, double kk, bool se
   return kk * (rankine + w);
 }
 
+void BemSolver::BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const {
+  // Normal velocities: the six radiation modes, then -dphi_I/dn per heading; the incident
+  // potential and its normal derivative at the centroids.
+  const double g = options_.gravity_m_s2, k = omega * omega / g;
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
+  vn.resize(n, 6 + nh);
+  if (phi_inc) phi_inc->resize(n, nh);
+  if (dphi_inc) dphi_inc->resize(n, nh);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 6; ++j) vn(i, j) = generalized_normals_(i, j);
+    for (Eigen::Index h = 0; h < nh; ++h) {
+      Complex phi;
+      Eigen::Vector3cd grad;
+      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
+      const Complex dn = grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z();
+      if (phi_inc) (*phi_inc)(i, h) = phi;
+      if (dphi_inc) (*dphi_inc)(i, h) = dn;
+      vn(i, 6 + h) = -dn;
+    }
+  }
+}
+
 FrequencyResult BemSolver::Solve(double omega) const {
   if (!(omega > 0.0) || !std::isfinite(omega))
     throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
@@ -159,22 +183,8 @@ FrequencyResult BemSolver::Solve(double omega) const {
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   const Eigen::Index m = 6 + nh;
-  // Normal velocities: the six radiation modes, then -dphi_I/dn per heading.
-  Eigen::MatrixXcd vn(n, m);
-  Eigen::MatrixXcd phi_inc(n, nh), dphi_inc(n, nh);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
-    for (int j = 0; j < 6; ++j) vn(i, j) = generalized_normals_(i, j);
-    for (Eigen::Index h = 0; h < nh; ++h) {
-      Complex phi;
-      Eigen::Vector3cd grad;
-      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
-      const Complex dn = grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z();
-      phi_inc(i, h) = phi;
-      dphi_inc(i, h) = dn;
-      vn(i, 6 + h) = -dn;
-    }
-  }
+  Eigen::MatrixXcd vn, phi_inc, dphi_inc;
+  BoundaryData(omega, vn, &phi_inc, &dphi_inc);
   // Assembly by columns (panel k's influence on every collocation point), the right-hand side
   // rhs = S vn accumulated per thread. With a lid, rows and columns n.. belong to its panels:
   //   body rows:  2 pi phi_i - sum D phi - sum_L K G phi' = -sum S vn
@@ -253,17 +263,8 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   if (result.potentials.rows() != n + nl || result.potentials.cols() != 6 + nh)
     throw core::InputError("bem: field points need a result solved with keep_potentials on the same mesh");
   const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k = result.wavenumber_per_m;
-  Eigen::MatrixXcd vn(n, 6 + nh);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
-    for (int j = 0; j < 6; ++j) vn(i, j) = generalized_normals_(i, j);
-    for (Eigen::Index h = 0; h < nh; ++h) {
-      Complex phi;
-      Eigen::Vector3cd grad;
-      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
-      vn(i, 6 + h) = -(grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z());
-    }
-  }
+  Eigen::MatrixXcd vn;
+  BoundaryData(omega, vn, nullptr, nullptr);
   const auto np = static_cast<Eigen::Index>(points.size());
   FieldPotentials out;
   out.incident.resize(np, nh);

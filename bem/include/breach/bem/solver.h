@@ -86,6 +86,8 @@ class BemSolver {
  private:
   // Influence of panel k (with its image and the wave term) at x: dipole and source integrals.
   void Influence(const core::Vec3& x, std::size_t k, double wavenumber, Complex& dipole, Complex& source) const;
+  // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
+  void BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
   // Integral over lid panel l of dG/dzeta = K G (zeta = 0) at x.
   Complex LidInfluence(const core::Vec3& x, std::size_t l, double wavenumber, bool self) const;
 
