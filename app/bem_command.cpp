@@ -63,61 +63,6 @@ std::vector<double> ParseList(const std::string& text, const std::string& option
   return out;
 }
 
-struct Wetted {
-  core::Mesh mesh;
-  std::vector<std::array<Vec3, 2>> waterline;
-};
-
-// The part of `hull` below z = 0 (the hull already in the earth-aligned frame, waterplane z = 0):
-// each panel clipped by Sutherland-Hodgman, kept as a triangle or quad, fanned beyond four corners;
-// the cut edges form the waterline.
-Wetted ClipBelowWaterplane(const core::Mesh& hull) {
-  Wetted w;
-  const double tol = 1e-9;
-  for (std::size_t i = 0; i < hull.num_panels(); ++i) {
-    const auto& p = hull.panels[i];
-    std::vector<Vec3> in, out;
-    for (int k = 0; k < p.size(); ++k) in.push_back(hull.vertex(p, k));
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      const Vec3& a = in[k];
-      const Vec3& b = in[(k + 1) % in.size()];
-      const bool ia = a.z() <= tol, ib = b.z() <= tol;
-      if (ia) out.push_back(a);
-      if (ia != ib) {
-        const double t = a.z() / (a.z() - b.z());
-        Vec3 c = a + t * (b - a);
-        c.z() = 0.0;
-        out.push_back(c);
-      }
-    }
-    if (out.size() < 3) continue;
-    for (auto& v : out)
-      if (std::abs(v.z()) <= tol) v.z() = 0.0;
-    // Waterline: consecutive corners both on z = 0.
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      const Vec3& a = out[k];
-      const Vec3& b = out[(k + 1) % out.size()];
-      if (a.z() == 0.0 && b.z() == 0.0 && (a - b).norm() > 0) w.waterline.push_back({a, b});
-    }
-    auto add = [&](std::initializer_list<Vec3> c) {
-      const auto base = static_cast<std::int32_t>(w.mesh.vertices.size());
-      for (const Vec3& v : c) w.mesh.vertices.push_back(v);
-      if (c.size() == 3) w.mesh.panels.push_back(core::Panel::Triangle(base, base + 1, base + 2));
-      else w.mesh.panels.push_back(core::Panel::Quad(base, base + 1, base + 2, base + 3));
-    };
-    // Skip panels lying in the waterplane itself (a deck at the waterline) and slivers.
-    double zc = 0.0;
-    for (const auto& v : out) zc += v.z();
-    if (zc / static_cast<double>(out.size()) > -1e-6) continue;
-    if (out.size() == 3) add({out[0], out[1], out[2]});
-    else if (out.size() == 4) add({out[0], out[1], out[2], out[3]});
-    else
-      for (std::size_t k = 1; k + 1 < out.size(); ++k) add({out[0], out[k], out[k + 1]});
-  }
-  core::MergeVertices(w.mesh, 1e-9);
-  return w;
-}
-
 nlohmann::json Matrix(const bem::Matrix6d& m) {
   nlohmann::json j = nlohmann::json::array();
   for (int i = 0; i < 6; ++i) {
@@ -147,31 +92,24 @@ int RunBem(const BemArgs& a) {
   std::vector<double> headings;
   for (double d : ParseList(a.heading, "--heading")) headings.push_back(core::DegToRad(d));
 
-  // The wetted surface in the earth-aligned frame with the waterplane at z = 0.
-  core::Mesh hull;
+  // The wetted surface in the earth-aligned frame with the waterplane at z = 0: a case at its
+  // intact equilibrium, a mesh as it lies (its z = 0 is the waterplane).
   bem::BemOptions options;
   std::optional<bem::Matrix6d> mass, stiffness;
   Vec3 reference = Vec3::Zero();
   std::optional<double> water_depth = a.depth;
-  const bool is_case = meshtool::Extension(a.input) == "toml";
-  if (is_case) {
+  meshtool::WettedSurface wet;
+  if (meshtool::Extension(a.input) == "toml") {
     StabilitySetup s = LoadStability(a.input);
-    const core::Case c = core::LoadCase(a.input);
+    const core::Case& c = *s.case_file;
     options.rho_kg_m3 = c.environment.rho_kg_m3;
     options.gravity_m_s2 = c.environment.g_m_s2;
     if (!water_depth) water_depth = c.environment.water_depth_m;
-    if (!s.options.mass_kg) throw InputError("bem: the case gives no mass", {a.input, 0, 0, -1});
     meshtool::FloatingPosition start;
     start.z_m = s.draft_guess_m;
     const auto eq = meshtool::SolveEquilibrium(s.hull, s.options, start);
-    const core::Mat3 r = meshtool::AttitudeRotation(eq.position);
-    core::Mesh moved = s.hull;
-    for (auto& v : moved.vertices) {
-      v = r * (v - s.options.reference_point_m);
-      v.z() -= eq.hydrostatics.waterplane_z_earth_m;
-    }
-    hull = moved;
-    reference = Vec3(0, 0, -eq.hydrostatics.waterplane_z_earth_m);
+    wet = meshtool::ExtractWettedSurface(s.hull, eq.position, s.options);
+    reference = Vec3(0, 0, -wet.waterplane_z_earth_m);
     stiffness = eq.hydrostatics.stiffness;
     // Rigid-body mass matrix about the reference point (earth-aligned), radii of gyration about G.
     const double m = *s.options.mass_kg;
@@ -188,14 +126,13 @@ int RunBem(const BemArgs& a) {
     mm.block<3, 3>(3, 3) = ig - m * sk * sk;
     mass = mm;
   } else {
-    hull = LoadMeshOrCase(a.input);
+    wet = meshtool::ExtractWettedSurface(LoadMeshOrCase(a.input), meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
   }
   if (water_depth)
     throw InputError("bem: finite water depth (" + std::to_string(*water_depth) +
                      " m) is not implemented yet; only infinite depth is solved (leave out --depth and environment.water_depth_m)");
   options.headings_rad = headings;
   options.reference_point_m = reference;
-  Wetted wet = ClipBelowWaterplane(hull);
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   core::Mesh lid;
   if (a.lid == "auto") {
@@ -231,7 +168,6 @@ int RunBem(const BemArgs& a) {
   j["reference_point_m"] = {reference.x(), reference.y(), reference.z()};
   j["panels"] = wet.mesh.num_panels();
   j["lid_panels"] = lid.num_panels();
-  j["headings_deg"] = a.heading;
   nlohmann::json hd = nlohmann::json::array();
   for (double h : headings) hd.push_back(core::RadToDeg(h));
   j["headings_deg"] = hd;

@@ -38,6 +38,7 @@ StabilitySetup LoadStability(const std::string& path) {
     s.draft_guess_m = sh.draft_m.value_or(s.info.kind == meshtool::HullKind::kWaterlineCut ? s.info.waterline_z_m : 0.0);
     s.downflooding_points = sh.downflooding_points_m;
     meshtool::ValidateLoadingCondition(s.hull, s.info, s.options, cs->path);
+    s.case_file = std::move(cs);
   } else {
     s.draft_guess_m = s.info.kind == meshtool::HullKind::kWaterlineCut ? s.info.waterline_z_m : 0.0;
   }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "breach/core/case_file.h"
 #include "breach/core/mesh.h"
 #include "breach/meshtool/hydrostatics.h"
 
@@ -19,6 +20,7 @@ struct StabilitySetup {
   meshtool::HydrostaticsOptions options;
   double draft_guess_m = 0.0;
   std::vector<core::Vec3> downflooding_points;
+  std::optional<core::Case> case_file;  // when loaded from a case file
 };
 
 // From a case file (mass, centre of gravity, environment) or a bare mesh (rho = 1025, no mass).

@@ -4,6 +4,7 @@
 #include <limits>
 #include <vector>
 
+#include "breach/bem/quadrature.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 
@@ -40,19 +41,6 @@ cd ExpIntE1(cd z) {
   return h * std::exp(-z);
 }
 
-namespace {
-
-constexpr double kGx[16] = {0.0052995325041750, 0.0277124884633837, 0.0671843988060841, 0.1222977958224985,
-                            0.1910618777986781, 0.2709916111713863, 0.3591982246103705, 0.4524937450811813,
-                            0.5475062549188188, 0.6408017753896295, 0.7290083888286137, 0.8089381222013219,
-                            0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.9947004674958250};
-constexpr double kGw[16] = {0.0135762297058770, 0.0311267619693240, 0.0475792558412464, 0.0623144856277669,
-                            0.0747979944082884, 0.0845782596975013, 0.0913017075224618, 0.0947253052275342,
-                            0.0947253052275342, 0.0913017075224618, 0.0845782596975013, 0.0747979944082884,
-                            0.0623144856277669, 0.0475792558412464, 0.0311267619693240, 0.0135762297058770};
-
-}  // namespace
-
 DeepWaveTerm DeepWaveFunction(double a, double v) {
   if (!(a >= 0.0) || !(v <= 0.0) || (a == 0.0 && v == 0.0))
     throw core::NumericalError("deep-water wave function outside its domain (a >= 0, v <= 0, not both 0)");
@@ -71,10 +59,11 @@ DeepWaveTerm DeepWaveFunction(double a, double v) {
   DeepWaveTerm out;
   const cd ipi(0.0, core::kPi);
   double f = 0.0, fa = 0.0;
+  const auto& rule = GaussLegendre01<16>();
   for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
     const double lo = edges[s], len = edges[s + 1] - lo;
     for (int k = 0; k < 16; ++k) {
-      const double phi = lo + kGx[k] * len, wgt = kGw[k] * len;
+      const double phi = lo + rule.x[static_cast<std::size_t>(k)] * len, wgt = rule.w[static_cast<std::size_t>(k)] * len;
       const double sp = std::sin(phi);
       const cd w(v, a * sp);
       const cd g = std::exp(w) * (ExpIntE1(w) + ipi);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "breach/bem/green_deep.h"
+#include "breach/bem/quadrature.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 
@@ -104,8 +105,9 @@ void SeriesG(double a, double& g, double& gp) {
   gp = static_cast<double>(-c0 * dj0 - dhsum - dssum);
 }
 
-// g(a) and g'(a) for a >= 0: the series up to a = 20, Y0 and the Struve asymptotic series of
-// H0 - Y0 beyond.
+// g(a) and g'(a): the power series up to a = 20 (also at the table's node a = -h, where the
+// J0-like part is even and the Struve part odd), Y0 and the Struve asymptotic series of H0 - Y0
+// beyond.
 void RegularPartF0(double a, double& g, double& gp) {
   if (a <= 20.0) {
     SeriesG(a, g, gp);
@@ -143,15 +145,9 @@ class Table {
     for (int i = 0; i < n; ++i) {
       const double a = (i - 1) * kTableStep;  // node 0 at -h: the functions are even/odd extensions
       Node& nd = nodes_[static_cast<std::size_t>(i)];
-      const double aa = std::abs(a);
-      RegularPartF0(aa, nd.g, nd.gp);
-      nd.j0 = std::cyl_bessel_j(0.0, aa);
-      nd.j1 = std::cyl_bessel_j(1.0, aa);
-      if (a < 0) {
-        // g at -h from its power series (the J0-like part is even, the Struve part odd).
-        SeriesG(a, nd.g, nd.gp);
-        nd.j1 = -nd.j1;
-      }
+      RegularPartF0(a, nd.g, nd.gp);
+      nd.j0 = std::cyl_bessel_j(0.0, std::abs(a));
+      nd.j1 = (a < 0 ? -1.0 : 1.0) * std::cyl_bessel_j(1.0, std::abs(a));  // J1 is odd
     }
   }
   Node At(double a) const {
@@ -177,44 +173,6 @@ class Table {
 const Table& TheTable() {
   static const Table table;
   return table;
-}
-
-// Gauss-Legendre nodes and weights on [0, 1] by Newton iteration on P_n.
-template <int N>
-struct GaussRule {
-  std::array<double, N> x{}, w{};
-  GaussRule() {
-    for (int i = 0; i < N; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (N + 0.5)), pp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p1 = 1.0, p2 = 0.0;
-        for (int j = 1; j <= N; ++j) {
-          const double p3 = p2;
-          p2 = p1;
-          p1 = ((2.0 * j - 1.0) * z * p2 - (j - 1.0) * p3) / j;
-        }
-        pp = N * (z * p1 - p2) / (z * z - 1.0);
-        const double dz = p1 / pp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      x[static_cast<std::size_t>(i)] = 0.5 * (1.0 - z);
-      w[static_cast<std::size_t>(i)] = 1.0 / ((1.0 - z * z) * pp * pp);
-    }
-  }
-};
-
-const GaussRule<8>& Rule8() {
-  static const GaussRule<8> r;
-  return r;
-}
-const GaussRule<12>& Rule12() {
-  static const GaussRule<12> r;
-  return r;
-}
-const GaussRule<20>& Rule20() {
-  static const GaussRule<20> r;
-  return r;
 }
 
 // e^{-b} I(a, b) and its a-derivative by Gauss-Legendre (a >= b > 0).
@@ -323,9 +281,9 @@ FastDeepTerm FastDeepWaveFunction(double a, double v) {
     double ei = 0.0, ei_a = 0.0;
     if (b > 0.0) {
       // Points for the nearest singularity (u = +-i a) and for the growth of e^u over [0, b].
-      if (a >= 2.0 * b && b <= 1.5) IntegralGauss(Rule8(), a, b, ei, ei_a);
-      else if (b <= 6.0) IntegralGauss(Rule12(), a, b, ei, ei_a);
-      else IntegralGauss(Rule20(), a, b, ei, ei_a);
+      if (a >= 2.0 * b && b <= 1.5) IntegralGauss(GaussLegendre01<8>(), a, b, ei, ei_a);
+      else if (b <= 6.0) IntegralGauss(GaussLegendre01<12>(), a, b, ei, ei_a);
+      else IntegralGauss(GaussLegendre01<20>(), a, b, ei, ei_a);
     }
     out.f = eb * f0 - ei;
     out.df_da = eb * f0p - ei_a;

@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 
 #include "breach/bem/green_deep.h"
+#include "breach/bem/quadrature.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 
@@ -130,20 +131,17 @@ Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, double kk, bool se
   } else {
     // The logarithmic singularity of W at x: Duffy-transformed 8 x 8 Gauss on the triangles
     // (x, corner k, corner k+1), whose Jacobian u removes it.
-    static constexpr double gx[8] = {0.019855071751231856, 0.10166676129318664, 0.2372337950418355, 0.4082826787521751,
-                                     0.5917173212478249,   0.7627662049581645,  0.8983332387068134, 0.9801449282487681};
-    static constexpr double gw[8] = {0.05061426814518813, 0.11119051722668724, 0.15685332293894363, 0.18134189168918100,
-                                     0.18134189168918100, 0.15685332293894363, 0.11119051722668724, 0.05061426814518813};
+    const auto& rule = GaussLegendre01<8>();
     for (int k = 0; k < p.n; ++k) {
       const Vec3& a = p.corner[static_cast<std::size_t>(k)];
       const Vec3& b = p.corner[static_cast<std::size_t>((k + 1) % p.n)];
       const double jac = ((a - x).cross(b - a)).norm();
       for (int iu = 0; iu < 8; ++iu)
         for (int iv = 0; iv < 8; ++iv) {
-          const double u = gx[iu], v = gx[iv];
+          const double u = rule.x[static_cast<std::size_t>(iu)], v = rule.x[static_cast<std::size_t>(iv)];
           const Vec3 q = x + u * ((a - x) + v * (b - a));
           if ((q - x).norm() <= 0.0) continue;
-          w += gw[iu] * gw[iv] * u * jac * wave(q);
+          w += rule.w[static_cast<std::size_t>(iu)] * rule.w[static_cast<std::size_t>(iv)] * u * jac * wave(q);
         }
     }
   }

@@ -84,16 +84,15 @@ void AddPolygonCentroidRule(WetIntegrals& w, const std::vector<Point>& poly, dou
   AddSample(w, c, s.z(), h);
 }
 
-// Clips one flat polygon (corners with ids for a consistent crossing computation) by z <= h and
-// adds it to the integrals.
-void ClipAndAdd(WetIntegrals& w, const Vec3* x, const std::int64_t* id, int n, double h, bool centroid_rule,
-                std::vector<Point>& poly) {
+// Clips one flat polygon (corners with ids for a consistent crossing computation) by z <= h into
+// `poly`; false when nothing of it is wet.
+bool ClipPolygon(const Vec3* x, const std::int64_t* id, int n, double h, std::vector<Point>& poly) {
   double dmax = -std::numeric_limits<double>::infinity(), dmin = -dmax;
   for (int k = 0; k < n; ++k) {
     dmax = std::max(dmax, x[k].z() - h);
     dmin = std::min(dmin, x[k].z() - h);
   }
-  if (dmin > 0.0) return;  // dry
+  if (dmin > 0.0) return false;  // dry
   poly.clear();
   if (dmax <= 0.0) {
     for (int k = 0; k < n; ++k) poly.push_back({x[k], x[k].z() == h});
@@ -116,20 +115,53 @@ void ClipAndAdd(WetIntegrals& w, const Vec3* x, const std::int64_t* id, int n, d
       }
     }
   }
-  if (poly.size() < 3) return;
+  return poly.size() >= 3;
+}
+
+// The waterline edges of a clipped polygon (none for a polygon lying in the waterplane); true if
+// the polygon lies in the waterplane.
+bool AddCutEdges(const std::vector<Point>& poly, std::vector<std::array<Vec3, 2>>& edges) {
   bool all_on = true;
   for (const auto& q : poly) all_on &= q.on_plane;
-  if (!all_on) {
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      const auto& a = poly[k];
-      const auto& b = poly[(k + 1) % poly.size()];
-      if (a.on_plane && b.on_plane && a.x != b.x) w.cut_edges.push_back({a.x, b.x});
-    }
+  if (all_on) return true;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const auto& a = poly[k];
+    const auto& b = poly[(k + 1) % poly.size()];
+    if (a.on_plane && b.on_plane && a.x != b.x) edges.push_back({a.x, b.x});
   }
-  if (centroid_rule) {
-    AddPolygonCentroidRule(w, poly, h);
-  } else {
-    for (std::size_t k = 1; k + 1 < poly.size(); ++k) AddTriangle(w, poly[0].x, poly[k].x, poly[k + 1].x, h);
+  return false;
+}
+
+// Calls fn(corners, ids, count) for each flat polygon of a panel: the panel itself (triangle, or a
+// quad planar to round-off: |triple product| <= 1e-12 |e1| |e2| |e3|, clipped as one polygon, the same
+// surface as its four triangles at a quarter of the work), or the four triangles around a warped
+// quad's vertex mean (core::Mesh's definition of its surface, the same under mirroring and under
+// reversal of the vertex order). With one_point, every panel is one polygon (WAMIT's centroid rule).
+template <class Fn>
+void ForEachFlatPolygon(const core::Panel& p, const std::vector<Vec3>& xe, bool one_point, Fn fn) {
+  constexpr std::int64_t kCentre = std::numeric_limits<std::int64_t>::max();
+  Vec3 x[4];
+  std::int64_t id[4];
+  for (int k = 0; k < p.size(); ++k) {
+    id[k] = p.v[k];
+    x[k] = xe[static_cast<std::size_t>(p.v[k])];
+  }
+  if (p.is_triangle() || one_point) {
+    fn(x, id, p.size());
+    return;
+  }
+  const Vec3 e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
+  const double triple = std::abs(e1.cross(e2).dot(e3));
+  if (triple <= 1e-12 * e1.norm() * e2.norm() * e3.norm()) {
+    fn(x, id, 4);
+    return;
+  }
+  const Vec3 c = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  for (int k = 0; k < 4; ++k) {
+    const int k1 = (k + 1) % 4;
+    const Vec3 t[3] = {x[k], x[k1], c};
+    const std::int64_t tid[3] = {id[k], id[k1], kCentre};
+    fn(t, tid, 3);
   }
 }
 
@@ -137,36 +169,16 @@ WetIntegrals IntegrateWet(const Mesh& hull, const std::vector<Vec3>& xe, double 
   WetIntegrals w;
   std::vector<Point> poly;
   poly.reserve(8);
-  constexpr std::int64_t kCentre = std::numeric_limits<std::int64_t>::max();
-  for (const auto& p : hull.panels) {
-    Vec3 x[4];
-    std::int64_t id[4];
-    for (int k = 0; k < p.size(); ++k) {
-      id[k] = p.v[k];
-      x[k] = xe[static_cast<std::size_t>(p.v[k])];
-    }
-    if (p.is_triangle() || centroid_rule) {
-      ClipAndAdd(w, x, id, p.size(), h, centroid_rule, poly);
-      continue;
-    }
-    // A planar quad is clipped as one polygon (the same surface as its four triangles, at a quarter
-    // of the work); planar to round-off: |triple product| <= 1e-12 |e1| |e2| |e3|.
-    const Vec3 e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
-    const double triple = std::abs(e1.cross(e2).dot(e3));
-    if (triple <= 1e-12 * e1.norm() * e2.norm() * e3.norm()) {
-      ClipAndAdd(w, x, id, 4, h, false, poly);
-      continue;
-    }
-    // A quad is the four triangles around its vertex mean (core::Mesh's definition of a warped
-    // quad's surface, the same under mirroring and under reversal of the vertex order).
-    const Vec3 c = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-    for (int k = 0; k < 4; ++k) {
-      const int k1 = (k + 1) % 4;
-      const Vec3 t[3] = {x[k], x[k1], c};
-      const std::int64_t tid[3] = {id[k], id[k1], kCentre};
-      ClipAndAdd(w, t, tid, 3, h, false, poly);
-    }
-  }
+  for (const auto& p : hull.panels)
+    ForEachFlatPolygon(p, xe, centroid_rule, [&](const Vec3* x, const std::int64_t* id, int n) {
+      if (!ClipPolygon(x, id, n, h, poly)) return;
+      AddCutEdges(poly, w.cut_edges);
+      if (centroid_rule) {
+        AddPolygonCentroidRule(w, poly, h);
+      } else {
+        for (std::size_t k = 1; k + 1 < poly.size(); ++k) AddTriangle(w, poly[0].x, poly[k].x, poly[k + 1].x, h);
+      }
+    });
   return w;
 }
 
@@ -217,13 +229,59 @@ std::vector<std::vector<Vec3>> ChainLoops(const std::vector<std::array<Vec3, 2>>
 
 }  // namespace
 
-Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, const HydrostaticsOptions& o) {
+namespace {
+
+// The hull's vertices in the earth-aligned frame and the height h of the waterplane there.
+std::vector<Vec3> EarthVertices(const Mesh& hull, const FloatingPosition& pos, const HydrostaticsOptions& o, double& h) {
   const Mat3 r = AttitudeRotation(pos);
   const Vec3& ref = o.reference_point_m;
   std::vector<Vec3> xe(hull.num_vertices());
   for (std::size_t i = 0; i < xe.size(); ++i) xe[i] = r * (hull.vertices[i] - ref);
   const Vec3 pivot(o.pivot_m.x(), o.pivot_m.y(), pos.z_m);
-  const double h = (r * (pivot - ref)).z();
+  h = (r * (pivot - ref)).z();
+  return xe;
+}
+
+}  // namespace
+
+WettedSurface ExtractWettedSurface(const Mesh& hull, const FloatingPosition& pos, const HydrostaticsOptions& o) {
+  WettedSurface out;
+  double h = 0.0;
+  std::vector<Vec3> xe = EarthVertices(hull, pos, o, h);
+  for (auto& x : xe) x.z() -= h;
+  out.waterplane_z_earth_m = h;
+  std::vector<Point> poly;
+  auto add = [&](std::initializer_list<Vec3> c) {
+    const auto base = static_cast<std::int32_t>(out.mesh.vertices.size());
+    for (const Vec3& v : c) out.mesh.vertices.push_back(v);
+    out.mesh.panels.push_back(c.size() == 3 ? core::Panel::Triangle(base, base + 1, base + 2) : core::Panel::Quad(base, base + 1, base + 2, base + 3));
+  };
+  for (const auto& p : hull.panels) {
+    bool wet = true;
+    for (int k = 0; k < p.size(); ++k) wet = wet && xe[static_cast<std::size_t>(p.v[k])].z() <= 0.0;
+    // A panel wholly below the waterplane is kept as it is (a warped quad stays one panel).
+    const bool whole = wet;
+    ForEachFlatPolygon(p, xe, whole, [&](const Vec3* x, const std::int64_t* id, int n) {
+      if (!ClipPolygon(x, id, n, 0.0, poly)) return;
+      if (AddCutEdges(poly, out.waterline)) return;  // in the waterplane itself (a deck at the waterline)
+      double zc = 0.0;
+      for (const auto& q : poly) zc += q.x.z();
+      if (zc / static_cast<double>(poly.size()) > -1e-6) return;  // a sliver along the waterline
+      if (poly.size() == 3) add({poly[0].x, poly[1].x, poly[2].x});
+      else if (poly.size() == 4) add({poly[0].x, poly[1].x, poly[2].x, poly[3].x});
+      else
+        for (std::size_t k = 1; k + 1 < poly.size(); ++k) add({poly[0].x, poly[k].x, poly[k + 1].x});
+    });
+  }
+  core::MergeVertices(out.mesh, 0.0);
+  return out;
+}
+
+Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, const HydrostaticsOptions& o) {
+  const Mat3 r = AttitudeRotation(pos);
+  const Vec3& ref = o.reference_point_m;
+  double h = 0.0;
+  const std::vector<Vec3> xe = EarthVertices(hull, pos, o, h);
 
   for (const Vec3& q : o.open_edge_points_m) {
     const Vec3 qe = r * (q - ref);

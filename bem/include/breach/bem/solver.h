@@ -51,7 +51,7 @@ struct FrequencyResult {
   double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
   // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
-  // potential phi_S per heading; rows follow the panels.
+  // potential phi_S per heading; rows follow the panels, then the lid's auxiliary unknowns.
   Eigen::MatrixXcd potentials;
 };
 

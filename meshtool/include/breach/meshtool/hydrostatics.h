@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -105,6 +106,19 @@ Hydrostatics ComputeHydrostatics(const core::Mesh& hull, const FloatingPosition&
 
 // Rotation earth_from_ship (without translation) of a floating position: Ry(trim) Rx(heel) Rz(-axis).
 core::Mat3 AttitudeRotation(const FloatingPosition& position);
+
+// The wetted surface at a floating position, for the panel method: in the earth-aligned frame
+// shifted so that the calm waterplane is z = 0 (x = R (x_ship - reference_point) - h e_z).
+// Panels wholly below are kept as they are; panels crossing the waterplane are clipped exactly as
+// the hydrostatics clip them (a warped quad as its four triangles, polygons of five corners fanned
+// into triangles); panels in the waterplane or above it, and slivers whose corners average less
+// than 1e-6 m below it, are dropped. `waterline` holds the cut edges (same frame).
+struct WettedSurface {
+  core::Mesh mesh;
+  std::vector<std::array<core::Vec3, 2>> waterline;
+  double waterplane_z_earth_m = 0.0;  // h: the waterplane height in the earth-aligned frame, subtracted
+};
+WettedSurface ExtractWettedSurface(const core::Mesh& hull, const FloatingPosition& position, const HydrostaticsOptions& options);
 
 enum class HullKind { kClosed, kWaterlineCut, kOpenDeck };
 struct HullInfo {
