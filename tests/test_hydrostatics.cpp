@@ -416,3 +416,37 @@ TEST_CASE("Heeling about a chosen axis: 90 deg turns the box's GZ into its longi
   }
   CHECK(curve.criteria.gm0_m == Approx(gm_l).epsilon(1e-9));  // GM0 about the chosen axis
 }
+
+TEST_CASE("Wetted surface for the panel method: the hydrostatics' own clip, waterplane at z = 0", "[verification][hydrostatics]") {
+  // Box 10 x 4 x 3 (z from -1 to 2 in its own frame) floating at z = 0.5, heeled 10 deg: the
+  // extracted surface lies below z = 0, its area is the hydrostatics' wetted area, its cut edges
+  // are the waterline (length = the hydrostatics' waterline length), and the divergence theorem
+  // on it closed by the waterplane gives the displaced volume.
+  const auto box = meshtool::GenerateBox({0, -2, -1}, {10, 2, 2}, 10, 4, 6);
+  meshtool::HydrostaticsOptions o;
+  o.reference_point_m = {5, 0, 0};
+  o.pivot_m = {5, 0, 0};
+  meshtool::FloatingPosition pos;
+  pos.z_m = 0.5;
+  pos.heel_rad = core::DegToRad(10.0);
+  const auto hs = meshtool::ComputeHydrostatics(box, pos, o);
+  const auto wet = meshtool::ExtractWettedSurface(box, pos, o);
+  CHECK(wet.waterplane_z_earth_m == Approx(hs.waterplane_z_earth_m).margin(1e-12));
+  double zmax = -1e300, area = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < wet.mesh.num_panels(); ++i) {
+    const auto& p = wet.mesh.panels[i];
+    for (int k = 0; k < p.size(); ++k) zmax = std::max(zmax, wet.mesh.vertex(p, k).z());
+    for (int k = 1; k + 1 < p.size(); ++k) {
+      const core::Vec3 a = wet.mesh.vertex(p, 0), b = wet.mesh.vertex(p, k), c = wet.mesh.vertex(p, k + 1);
+      const core::Vec3 s = 0.5 * (b - a).cross(c - a);
+      area += s.norm();
+      volume += s.z() * (a.z() + b.z() + c.z()) / 3.0;  // V = integral of z n_z dS (outward n; 0 on z = 0)
+    }
+  }
+  CHECK(zmax <= 0.0);
+  CHECK(area == Approx(hs.wetted_area_m2).epsilon(1e-12));
+  CHECK(volume == Approx(hs.volume_m3).epsilon(1e-12));
+  double length = 0.0;
+  for (const auto& e : wet.waterline) length += (e[1] - e[0]).norm();
+  CHECK(length == Approx(hs.waterline_length_m).epsilon(1e-12));
+}
