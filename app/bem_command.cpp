@@ -128,9 +128,11 @@ int RunBem(const BemArgs& a) {
   } else {
     wet = meshtool::ExtractWettedSurface(LoadMeshOrCase(a.input), meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
   }
-  if (water_depth)
-    throw InputError("bem: finite water depth (" + std::to_string(*water_depth) +
-                     " m) is not implemented yet; only infinite depth is solved (leave out --depth and environment.water_depth_m)");
+  if (water_depth) {
+    if (!(*water_depth > 0.0) || !std::isfinite(*water_depth))
+      throw InputError("bem: the water depth must be positive and finite, found " + std::to_string(*water_depth) + " m");
+    options.depth_m = *water_depth;
+  }
   options.headings_rad = headings;
   options.reference_point_m = reference;
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
@@ -166,6 +168,8 @@ int RunBem(const BemArgs& a) {
   j["rho_kg_m3"] = options.rho_kg_m3;
   j["g_m_s2"] = options.gravity_m_s2;
   j["reference_point_m"] = {reference.x(), reference.y(), reference.z()};
+  if (water_depth) j["depth_m"] = *water_depth;
+  else j["depth_m"] = nullptr;  // infinite depth
   j["panels"] = wet.mesh.num_panels();
   j["lid_panels"] = lid.num_panels();
   nlohmann::json hd = nlohmann::json::array();
@@ -173,6 +177,7 @@ int RunBem(const BemArgs& a) {
   j["headings_deg"] = hd;
   bem::LimitOptions lo;
   lo.rho_kg_m3 = options.rho_kg_m3;
+  lo.depth_m = options.depth_m;
   lo.reference_point_m = reference;
   j["added_mass_zero_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo));
   j["added_mass_infinite_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo));
@@ -222,11 +227,11 @@ int RunBem(const BemArgs& a) {
 
 void AddBemCommand(CLI::App& app, Runner* run) {
   auto args = std::make_shared<BemArgs>();
-  auto* c = app.add_subcommand("bem", "Radiation and diffraction (infinite depth): added mass, damping, excitation, RAOs");
+  auto* c = app.add_subcommand("bem", "Radiation and diffraction (infinite or finite depth): added mass, damping, excitation, RAOs");
   c->add_option("input", args->input, "Case file (.toml: equilibrium, mass, RAOs) or mesh (wetted surface or closed hull, waterplane z = 0)")->required();
   c->add_option("--omega", args->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
   c->add_option("--heading", args->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
-  c->add_option("--depth", args->depth, "Water depth in m (finite depth is not implemented yet)");
+  c->add_option("--depth", args->depth, "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
   c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane) or none");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json)");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");

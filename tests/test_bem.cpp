@@ -3,6 +3,7 @@
 // WAMIT (../shared/reference/bem/wamit-hemisphere-R5-h50/sphere.out, copied figures below).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "breach/bem/green_deep.h"
 #include "breach/bem/limits.h"
@@ -83,23 +84,36 @@ TEST_CASE("Sphere in infinite fluid: added mass rho 2/3 pi R^3, second-order con
 
 TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency against WAMIT", "[regression][bem]") {
   // WAMIT v6.415, sphere.out: A / rho (L = 1) about the body origin 2 m below the waterline
-  // centre (ZBODY = -2). Zero frequency (period infinite) and infinite frequency (period zero).
+  // centre (ZBODY = -2), in 50 m depth. Zero frequency (period infinite) and infinite frequency
+  // (period zero). A33 at zero frequency is not compared: in finite depth it grows without bound
+  // as omega -> 0 (WAMIT's own 225-234 for T = 40-60 s) and its value at omega = 0 depends on the
+  // additive constant of the two-wall Green function (docs/theory/bem.md); ours gives 217.5 (the
+  // deep-water value, Hulme's 0.83 rho V), WAMIT's 201.7.
   const double w0_11 = 130.9275, w0_15 = 261.8457, w0_55 = 523.6732;
   const double wi_11 = 71.70190, wi_33 = 130.9120, wi_15 = 143.3758, wi_55 = 286.6959;
   const auto hull = meshtool::GenerateHemisphere(5.0, 24, 96, false);
-  bem::LimitOptions o;
-  o.rho_kg_m3 = 1.0;
-  o.reference_point_m = {0, 0, -2};
-  const auto a0 = bem::AddedMassLimit(hull, bem::FrequencyLimit::kZero, o);
-  const auto ai = bem::AddedMassLimit(hull, bem::FrequencyLimit::kInfinite, o);
   auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
-  CHECK(rel(a0(0, 0), w0_11) < 0.02);
-  CHECK(rel(std::abs(a0(0, 4)), w0_15) < 0.02);
-  CHECK(rel(a0(4, 4), w0_55) < 0.02);
-  CHECK(rel(ai(0, 0), wi_11) < 0.02);
-  CHECK(rel(ai(2, 2), wi_33) < 0.02);
-  CHECK(rel(std::abs(ai(0, 4)), wi_15) < 0.02);
-  CHECK(rel(ai(4, 4), wi_55) < 0.02);
+  for (double depth : {50.0, std::numeric_limits<double>::infinity()}) {
+    INFO("depth " << depth);
+    bem::LimitOptions o;
+    o.rho_kg_m3 = 1.0;
+    o.reference_point_m = {0, 0, -2};
+    o.depth_m = depth;
+    const auto a0 = bem::AddedMassLimit(hull, bem::FrequencyLimit::kZero, o);
+    const auto ai = bem::AddedMassLimit(hull, bem::FrequencyLimit::kInfinite, o);
+    CHECK(rel(a0(0, 0), w0_11) < 0.02);
+    CHECK(rel(std::abs(a0(0, 4)), w0_15) < 0.02);
+    CHECK(rel(a0(4, 4), w0_55) < 0.02);
+    CHECK(rel(ai(0, 0), wi_11) < 0.02);
+    CHECK(rel(ai(2, 2), wi_33) < 0.02);
+    CHECK(rel(std::abs(ai(0, 4)), wi_15) < 0.02);
+    CHECK(rel(ai(4, 4), wi_55) < 0.02);
+    if (std::isfinite(depth)) {
+      // In 50 m the bottom images bring A33(inf) to WAMIT's within 0.02 % (deep water: 0.08 %).
+      CHECK(rel(ai(2, 2), wi_33) < 0.0003);
+      CHECK(rel(a0(2, 2), 217.44) < 0.005);  // the deep-water value: our constant leaves it there
+    }
+  }
 }
 
 namespace {

@@ -172,8 +172,8 @@ TEST_CASE("WAMIT test02: the lid removes the irregular frequencies", "[verificat
 }
 
 TEST_CASE("WAMIT hemisphere R = 5: radiation and excitation over periods", "[verification][bem]") {
-  // WAMIT's run is in 50 m depth; periods up to 7 s are deep water to better than 0.1 % (K h >= 4.1).
-  // Finite depth is not implemented yet, so longer periods are not compared.
+  // WAMIT's run is in 50 m depth; periods up to 7 s are deep water to better than 0.1 % (K h >= 4.1),
+  // so the deep-water solver is compared there (all periods in finite depth: test_bem_finite.cpp).
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-hemisphere-R5-h50.out");
   const auto closed = meshtool::GenerateHemisphere(5.0, 16, 64, true, 8);
   const auto hull = TopPanels(closed, false), lid = TopPanels(closed, true);

@@ -16,6 +16,20 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   const auto n = static_cast<Eigen::Index>(mesh.num_panels());
   if (n == 0) throw core::InputError("added mass: the mesh has no panels");
   std::vector<FlatPanel> panels, images;
+  const bool finite = std::isfinite(o.depth_m) && limit != FrequencyLimit::kInfiniteFluid;
+  if (finite && !(o.depth_m > 0.0)) throw core::InputError("added mass: the water depth must be positive (got " + std::to_string(o.depth_m) + " m)");
+  // Bottom images (finite depth): for n = +-1 .. +-kImages, the panel shifted by 2nh and its
+  // free-surface mirror shifted by 2nh, with their signs; n = +-1 integrated over the panel, the
+  // farther ones (at least 2h away) as point sources at their centroids. The truncation leaves
+  // terms of relative size (draft / h)^2 / kImages^2 (the pairs n, -n cancel to that order).
+  constexpr int kImages = 24;
+  struct Image {
+    std::size_t panel;
+    FlatPanel p;
+    double sign;
+  };
+  std::vector<std::vector<Image>> bottom(finite ? mesh.num_panels() : 0);
+  double constant = 0.0;  // the zero-frequency subtraction, sum of 1/(|n| h)
   panels.reserve(mesh.num_panels());
   const double zfs = o.free_surface_z_m;
   for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
@@ -33,13 +47,33 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
         m[k].z() = 2 * zfs - m[k].z();
       }
       images.push_back(MakePanel(m, p.size()));
+      if (finite) {
+        if (panels.back().centroid.z() < zfs - o.depth_m)
+          throw core::InputError("added mass: panel " + std::to_string(i) + " lies below the sea bed (depth " + std::to_string(o.depth_m) + " m)");
+        for (int nn = -kImages; nn <= kImages; ++nn) {
+          if (nn == 0) continue;
+          const double shift = 2.0 * nn * o.depth_m;
+          const double alt = (nn % 2 == 0) ? 1.0 : -1.0;
+          Vec3 a[4], b[4];
+          for (int k = 0; k < p.size(); ++k) {
+            a[k] = c[k] + Vec3(0, 0, shift);
+            b[k] = m[k] + Vec3(0, 0, shift);
+          }
+          const double sa = limit == FrequencyLimit::kZero ? 1.0 : alt, sb = limit == FrequencyLimit::kZero ? 1.0 : -alt;
+          bottom[i].push_back({i, MakePanel(a, p.size()), sa});
+          bottom[i].push_back({i, MakePanel(b, p.size()), sb});
+        }
+      }
     }
   }
   const double sign = limit == FrequencyLimit::kZero ? 1.0 : -1.0;
+  if (finite && limit == FrequencyLimit::kZero)
+    for (int nn = 1; nn <= kImages; ++nn) constant += 2.0 / (nn * o.depth_m);
   // Potential formulation (Green's second identity, x on the body, n into the fluid):
   //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik dphi/dn_k,
   // D_ik the solid angle of panel k (and its image) at x_i, S_ik the source integral.
   Eigen::MatrixXd dipole(n, n), source(n, n);
+#pragma omp parallel for schedule(dynamic, 8)
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vec3& x = panels[static_cast<std::size_t>(i)].centroid;
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -48,6 +82,22 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
         const SourceInfluence t = SourceIntegral(images[static_cast<std::size_t>(k)], x, o.far_ratio);
         s.s += sign * t.s;
         s.omega += sign * t.omega;
+      }
+      if (finite) {
+        for (const Image& im : bottom[static_cast<std::size_t>(k)]) {
+          if (std::abs(im.p.centroid.z() - panels[static_cast<std::size_t>(k)].centroid.z()) < 3.0 * o.depth_m) {
+            const SourceInfluence t = SourceIntegral(im.p, x, o.far_ratio);
+            s.s += im.sign * t.s;
+            s.omega += im.sign * t.omega;
+          } else {
+            // Point source of strength area at the centroid: integral of 1/r and of d(1/r)/dn_q.
+            const Vec3 d = x - im.p.centroid;
+            const double r2 = d.squaredNorm(), inv = 1.0 / std::sqrt(r2);
+            s.s += im.sign * im.p.area * inv;
+            s.omega += im.sign * im.p.area * d.dot(im.p.normal) * inv * inv * inv;
+          }
+        }
+        s.s -= constant * panels[static_cast<std::size_t>(k)].area;
       }
       dipole(i, k) = -s.omega;
       source(i, k) = -s.s;

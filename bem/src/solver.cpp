@@ -25,12 +25,19 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Incident potential (per metre of amplitude) and its gradient at x.
-void Incident(double omega, double k, double g, double heading, const Vec3& x, Complex& phi, Eigen::Vector3cd& grad) {
+// Incident potential (per metre of amplitude) and its gradient at x; depth h (infinity: deep water),
+// k the wavenumber k0. The depth profile cosh k(z + h) / cosh kh and its tanh written without overflow.
+void Incident(double omega, double k, double g, double depth, double heading, const Vec3& x, Complex& phi, Eigen::Vector3cd& grad) {
   const double c = std::cos(heading), s = std::sin(heading);
   const Complex i(0.0, 1.0);
-  phi = i * g / omega * std::exp(k * x.z()) * std::exp(-i * k * (x.x() * c + x.y() * s));
-  grad = Eigen::Vector3cd(-i * k * c * phi, -i * k * s * phi, k * phi);
+  double profile = std::exp(k * x.z()), slope = 1.0;
+  if (std::isfinite(depth)) {
+    const double a = std::exp(-2.0 * k * (x.z() + depth)), b = std::exp(-2.0 * k * depth);
+    profile *= (1.0 + a) / (1.0 + b);
+    slope = (1.0 - a) / (1.0 + a);
+  }
+  phi = i * g / omega * profile * std::exp(-i * k * (x.x() * c + x.y() * s));
+  grad = Eigen::Vector3cd(-i * k * c * phi, -i * k * s * phi, k * slope * phi);
 }
 
 }  // namespace
@@ -45,6 +52,8 @@ std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings) {
 BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid) : options_(std::move(options)) {
   if (mesh.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
   if (options_.headings_rad.empty()) throw core::InputError("bem: the heading list is empty");
+  const double depth = options_.depth_m;
+  if (!(depth > 0.0)) throw core::InputError("bem: the water depth must be positive (got " + std::to_string(depth) + " m)");
   panels_.reserve(mesh.num_panels());
   images_.reserve(mesh.num_panels());
   for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
@@ -66,6 +75,18 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       m[k].z() = -m[k].z();
     }
     images_.push_back(MakePanel(m, p.size()));
+    if (std::isfinite(depth)) {
+      double zmin = 1e300;
+      for (int k = 0; k < p.size(); ++k) zmin = std::min(zmin, c[k].z());
+      if (zmin < -depth * (1.0 + 1e-9))
+        throw core::InputError("bem: panel " + std::to_string(i) + " reaches below the sea bed (corner z = " + std::to_string(zmin) + " m, depth " +
+                               std::to_string(depth) + " m): the depth is shallower than the draft");
+      for (int k = 0; k < p.size(); ++k) {
+        m[k] = c[p.size() - 1 - k];
+        m[k].z() = -2.0 * depth - m[k].z();
+      }
+      bottom_images_.push_back(MakePanel(m, p.size()));
+    }
   }
   for (std::size_t i = 0; i < lid.num_panels(); ++i) {
     const auto& p = lid.panels[i];
@@ -91,43 +112,90 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
   }
 }
 
-void BemSolver::Influence(const Vec3& x, std::size_t k, double wavenumber, Complex& dipole, Complex& source) const {
+void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta) const {
+  const double dx = q.x() - x.x(), dy = q.y() - x.y();
+  const double r = std::sqrt(dx * dx + dy * dy);
+  if (finite) {
+    const FiniteDepthWavePart p = finite->Evaluate(r, x.z(), q.z());
+    w = p.w;
+    dw_dr = p.dw_dr;
+    dw_dzeta = p.dw_dzeta;
+    return;
+  }
+  // Deep water: W = 2K F(KR, KV) - 2 pi i K e^{KV} J0(KR), V = z_x + z_q.
+  const double kk = nu, two_k = 2.0 * kk, two_pi_k = 2.0 * core::kPi * kk;
+  const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * (x.z() + q.z()));
+  w = Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
+  dw_dr = Complex(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
+  dw_dzeta = Complex(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
+}
+
+std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(double nu, const std::vector<Vec3>& extra) const {
+  if (!finite_depth()) return nullptr;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, zmin = 0.0;
+  auto add = [&](const Vec3& p) {
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
+    zmin = std::min(zmin, p.z());
+  };
+  for (const FlatPanel& p : panels_) add(p.centroid);
+  for (const FlatPanel& p : lid_) add(p.centroid);
+  for (const Vec3& p : extra) add(p);
+  // The lid's self term samples points inside its panels: cover the panels' corners too.
+  for (const FlatPanel& p : lid_)
+    for (int k = 0; k < p.n; ++k) add(p.corner[static_cast<std::size_t>(k)]);
+  const double r_max = std::hypot(xmax - xmin, ymax - ymin);
+  return std::make_unique<FiniteDepthGreen>(nu, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m));
+}
+
+double BemSolver::IncidentWavenumber(double omega) const {
+  const double nu = omega * omega / options_.gravity_m_s2;
+  return finite_depth() ? FiniteDepthWavenumber(nu, options_.depth_m) : nu;
+}
+
+void BemSolver::Influence(const Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const {
   const FlatPanel& p = panels_[k];
   const SourceInfluence s = SourceIntegral(p, x, options_.far_ratio);
   const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
-  // Wave term W(R, V), R = |x_h - q_h|, V = z_x + z_q, at the centroid q of panel k (one point).
+  // Wave term W at the centroid q of panel k (one point).
   // Tried: 3 x 3 Gauss points on panels within two diameters. It moved test02's values by up to
   // 2 % but made the small pitch and roll damping of test01 worse (-3.5 % against +0.8 %) and could
   // turn it negative: the gradient of W has a 1/rho part at the image of x, which sits just above
   // the waterline panels, and needs singularity subtraction rather than more points.
-  const double kk = wavenumber;
-  const double two_k = 2.0 * kk, two_pi_k = 2.0 * core::kPi * kk;
   const Vec3& q = p.centroid;
+  Complex w, dw_dr, dw_dv;
+  wave.Evaluate(x, q, w, dw_dr, dw_dv);
   const double dx = q.x() - x.x(), dy = q.y() - x.y();
-  const double r = std::sqrt(dx * dx + dy * dy), v = x.z() + q.z();
-  const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * v);
-  const Complex w = p.area * Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
-  const Complex dw_dr(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
-  const Complex dw_dv(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
-  // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dV n_z
+  const double r = std::sqrt(dx * dx + dy * dy);
+  // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dzeta n_z
   const double radial = r > 0.0 ? (dx * p.normal.x() + dy * p.normal.y()) / r : 0.0;
   const Complex dwn = p.area * (dw_dr * radial + dw_dv * p.normal.z());
   dipole = s.omega + t.omega + dwn;
-  source = s.s + t.s + w;
+  source = s.s + t.s + p.area * w;
+  if (!bottom_images_.empty()) {
+    const SourceInfluence b = SourceIntegral(bottom_images_[k], x, options_.far_ratio);
+    dipole += b.omega;
+    source += b.s;
+  }
 }
 
-Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, double kk, bool self) const {
+Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wave, bool self) const {
   const FlatPanel& p = lid_[l];
-  // Rankine part: the panel and its image coincide (2/r on zeta = 0).
+  // Rankine part: the panel and its image coincide (2/r on zeta = 0); in finite depth the bottom
+  // image (at distance >= 2h + z from x, smooth) joins the wave term.
   const double rankine = 2.0 * SourceIntegral(p, x, options_.far_ratio).s;
-  auto wave = [&](const Vec3& q) {
-    const double r = std::hypot(q.x() - x.x(), q.y() - x.y());
-    const FastDeepTerm f = FastDeepWaveFunction(kk * r, kk * x.z());
-    return Complex(2.0 * kk * f.f, -2.0 * core::kPi * kk * f.exp_v * f.j0);
+  const double depth = options_.depth_m;
+  auto value = [&](const Vec3& q) {
+    Complex w, dr, dz;
+    wave.Evaluate(x, q, w, dr, dz);
+    if (std::isfinite(depth)) w += 1.0 / std::hypot(std::hypot(q.x() - x.x(), q.y() - x.y()), x.z() + 2.0 * depth);
+    return w;
   };
   Complex w = 0.0;
   if (!self) {
-    w = p.area * wave(p.centroid);
+    w = p.area * value(p.centroid);
   } else {
     // The logarithmic singularity of W at x: Duffy-transformed 8 x 8 Gauss on the triangles
     // (x, corner k, corner k+1), whose Jacobian u removes it.
@@ -141,17 +209,17 @@ Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, double kk, bool se
           const double u = rule.x[static_cast<std::size_t>(iu)], v = rule.x[static_cast<std::size_t>(iv)];
           const Vec3 q = x + u * ((a - x) + v * (b - a));
           if ((q - x).norm() <= 0.0) continue;
-          w += rule.w[static_cast<std::size_t>(iu)] * rule.w[static_cast<std::size_t>(iv)] * u * jac * wave(q);
+          w += rule.w[static_cast<std::size_t>(iu)] * rule.w[static_cast<std::size_t>(iv)] * u * jac * value(q);
         }
     }
   }
-  return kk * (rankine + w);
+  return wave.nu * (rankine + w);
 }
 
 void BemSolver::BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const {
   // Normal velocities: the six radiation modes, then -dphi_I/dn per heading; the incident
   // potential and its normal derivative at the centroids.
-  const double g = options_.gravity_m_s2, k = omega * omega / g;
+  const double g = options_.gravity_m_s2, k = IncidentWavenumber(omega);
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   vn.resize(n, 6 + nh);
@@ -163,7 +231,7 @@ void BemSolver::BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXc
     for (Eigen::Index h = 0; h < nh; ++h) {
       Complex phi;
       Eigen::Vector3cd grad;
-      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
+      Incident(omega, k, g, options_.depth_m, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
       const Complex dn = grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z();
       if (phi_inc) (*phi_inc)(i, h) = phi;
       if (dphi_inc) (*dphi_inc)(i, h) = dn;
@@ -177,8 +245,10 @@ FrequencyResult BemSolver::Solve(double omega) const {
     throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
                            " rad/s); the limits 0 and infinity are computed by AddedMassLimit");
   const auto t_start = std::chrono::steady_clock::now();
-  const double g = options_.gravity_m_s2, k = omega * omega / g, rho = options_.rho_kg_m3;
+  const double g = options_.gravity_m_s2, nu = omega * omega / g, rho = options_.rho_kg_m3;
   const auto n = static_cast<Eigen::Index>(panels_.size());
+  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
+  const WaveTerm wave{nu, table.get()};
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   const Eigen::Index m = 6 + nh;
   Eigen::MatrixXcd vn, phi_inc, dphi_inc;
@@ -203,13 +273,13 @@ FrequencyResult BemSolver::Solve(double omega) const {
       if (kc < n) {
         for (Eigen::Index i = 0; i < nt; ++i) {
           Complex dip, src;
-          Influence(point(i), ks, k, dip, src);
+          Influence(point(i), ks, wave, dip, src);
           dmat(i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - dip;
           local.row(i) -= src * vn.row(kc);
         }
       } else {
         for (Eigen::Index i = 0; i < nt; ++i)
-          dmat(i, kc) = (i == kc ? -4.0 * core::kPi : 0.0) - LidInfluence(point(i), ks - static_cast<std::size_t>(n), k, i == kc);
+          dmat(i, kc) = (i == kc ? -4.0 * core::kPi : 0.0) - LidInfluence(point(i), ks - static_cast<std::size_t>(n), wave, i == kc);
       }
     }
 #pragma omp critical
@@ -217,7 +287,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   }
   FrequencyResult out;
   out.omega_rad_s = omega;
-  out.wavenumber_per_m = k;
+  out.wavenumber_per_m = IncidentWavenumber(omega);
   out.assembly_s = Seconds(t_start);
   // LU with a condition estimate.
   const auto t_lu = std::chrono::steady_clock::now();
@@ -260,7 +330,8 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   const auto nl = static_cast<Eigen::Index>(lid_.size());
   if (result.potentials.rows() != n + nl || result.potentials.cols() != 6 + nh)
     throw core::InputError("bem: field points need a result solved with keep_potentials on the same mesh");
-  const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k = result.wavenumber_per_m;
+  const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k0 = result.wavenumber_per_m;
+  const double nu = omega * omega / g;
   Eigen::MatrixXcd vn;
   BoundaryData(omega, vn, nullptr, nullptr);
   const auto np = static_cast<Eigen::Index>(points.size());
@@ -270,21 +341,27 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   for (Eigen::Index pi = 0; pi < np; ++pi)
     if (!(points[static_cast<std::size_t>(pi)].z() <= 1e-9))
       throw core::InputError("bem: field point " + std::to_string(pi) + " lies above the free surface z = 0");
+  if (finite_depth())
+    for (Eigen::Index pi = 0; pi < np; ++pi)
+      if (points[static_cast<std::size_t>(pi)].z() < -options_.depth_m)
+        throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
+  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, points);
+  const WaveTerm wave{nu, table.get()};
 #pragma omp parallel for schedule(dynamic, 4)
   for (Eigen::Index pi = 0; pi < np; ++pi) {
     const Vec3& x = points[static_cast<std::size_t>(pi)];
     Eigen::RowVectorXcd acc = Eigen::RowVectorXcd::Zero(6 + nh);
     for (Eigen::Index kc = 0; kc < n; ++kc) {
       Complex dip, src;
-      Influence(x, static_cast<std::size_t>(kc), k, dip, src);
+      Influence(x, static_cast<std::size_t>(kc), wave, dip, src);
       acc += dip * result.potentials.row(kc) - src * vn.row(kc);
     }
-    for (Eigen::Index l = 0; l < nl; ++l) acc -= LidInfluence(x, static_cast<std::size_t>(l), k, false) * result.potentials.row(n + l);
+    for (Eigen::Index l = 0; l < nl; ++l) acc -= LidInfluence(x, static_cast<std::size_t>(l), wave, false) * result.potentials.row(n + l);
     total.row(pi) = acc / (4.0 * core::kPi);
     for (Eigen::Index h = 0; h < nh; ++h) {
       Complex phi;
       Eigen::Vector3cd grad;
-      Incident(omega, k, g, options_.headings_rad[static_cast<std::size_t>(h)], x, phi, grad);
+      Incident(omega, k0, g, options_.depth_m, options_.headings_rad[static_cast<std::size_t>(h)], x, phi, grad);
       out.incident(pi, h) = phi;
     }
   }

@@ -2,7 +2,12 @@
 //   infinite fluid      G = 1/r
 //   zero frequency      G = 1/r + 1/r'   (rigid free surface, dphi/dz = 0 on z = z_fs)
 //   infinite frequency  G = 1/r - 1/r'   (phi = 0 on z = z_fs)
-// with r' the distance to the image in the free surface. Potential formulation (Green's second
+// with r' the distance to the image in the free surface. In depth h the rigid bottom adds the
+// images at zeta + 2nh and -zeta + 2nh (z_fs = 0), n != 0:
+//   infinite frequency  G = sum over n of (-1)^n (1/r_n - 1/r'_n)        (converges)
+//   zero frequency      G = 1/r + 1/r' + sum over n != 0 of (1/r_n + 1/r'_n - 1/(|n| h)),
+// the last the flow between two rigid walls, whose far field -(2/h) ln R fixes no constant: the
+// subtraction 1/(|n| h) is our choice (it changes A33 and others of a body with net flux). Potential formulation (Green's second
 // identity), constant phi on flat panels, collocation at centroids (docs/theory/bem.md):
 //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik n_j,k,
 //   A_kj = -rho integral of phi_j n_k dS   (kg, kg m, kg m^2), DOF order surge..yaw about the
@@ -10,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "breach/core/mesh.h"
 
@@ -22,6 +28,9 @@ struct LimitOptions {
   core::Vec3 reference_point_m = core::Vec3::Zero();
   double free_surface_z_m = 0.0;
   double far_ratio = 4.0;  // panel integrals exact within this many panel diameters, monopole beyond
+  // Water depth below the free surface (infinity: deep water). Finite depth adds the images in the
+  // rigid bottom z = z_fs - h and their images in turn (docs/theory/bem.md, "frequency limits").
+  double depth_m = std::numeric_limits<double>::infinity();
 };
 
 // Throws InputError for an empty mesh or a panel above the free surface; NumericalError for a

@@ -1,4 +1,4 @@
-// First-order frequency-domain panel method in infinite depth (docs/theory/bem.md).
+// First-order frequency-domain panel method in infinite or finite depth (docs/theory/bem.md).
 //
 // Potential formulation, constant phi on flat panels, collocation at centroids, with
 //   G = 1/r + 1/r1 + W(R, V)   (green_deep.h; e^{+i omega t}, docs/conventions.md),
@@ -12,6 +12,7 @@
 //   X_k = i omega rho integral of (phi_I + phi_S) n_k dS     (Froude-Krylov: phi_I alone),
 //   Haskind X_k = i omega rho integral of (phi_I n_k - phi_k dphi_I/dn) dS,
 // per metre of incident-wave amplitude, with phi_I = (i g / omega) e^{K z} e^{-i K (x cos b + y sin b)}
+// (finite depth: cosh k0(z + h) / cosh k0 h in place of e^{K z}, k0 in place of K)
 // (wave travelling towards heading b, measured from +x towards +y; crest at the origin at t = 0).
 // DOF order surge..yaw, rotations about `reference_point_m`. The mesh is the wetted surface below
 // z = 0 with normals into the fluid.
@@ -21,8 +22,10 @@
 #include <complex>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
+#include "breach/bem/green_finite.h"
 #include "breach/bem/rankine.h"
 #include "breach/core/mesh.h"
 
@@ -38,12 +41,15 @@ struct BemOptions {
   core::Vec3 reference_point_m = core::Vec3::Zero();
   std::vector<double> headings_rad{0.0};
   double far_ratio = 4.0;          // Rankine panel integrals exact within this many diameters
+  // Water depth h (sea bed at z = -h); infinity for deep water. Finite depth uses
+  // G = 1/r + 1/r1 + 1/r2 + W (green_finite.h), the bottom image r2 integrated exactly.
+  double depth_m = std::numeric_limits<double>::infinity();
   bool keep_potentials = false;    // keep the panel potentials in the result (field points)
 };
 
 struct FrequencyResult {
   double omega_rad_s = 0.0;
-  double wavenumber_per_m = 0.0;
+  double wavenumber_per_m = 0.0;  // k0: omega^2/g in deep water, k tanh(kh) = omega^2/g in finite depth
   Matrix6d added_mass = Matrix6d::Zero();  // kg, kg m, kg m^2
   Matrix6d damping = Matrix6d::Zero();     // kg/s, kg m/s, kg m^2/s
   Matrix6Xcd froude_krylov, diffraction, haskind;  // 6 x headings, N/m and N m/m; X = FK + diffraction part
@@ -61,7 +67,7 @@ std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings);
 class BemSolver {
  public:
   // Throws InputError for an empty mesh, a panel above z = 0 or touching it with its centroid,
-  // a zero-area panel, or no heading. `lid` (may be empty): panels on the interior waterplane z = 0
+  // a zero-area panel, no heading, a depth <= 0 or a panel below the sea bed. `lid` (may be empty): panels on the interior waterplane z = 0
   // for irregular-frequency removal (extended integral equation, docs/theory/bem.md); never a real
   // free surface (a flooded compartment's or a moonpool's).
   BemSolver(const core::Mesh& wetted, BemOptions options, const core::Mesh& lid = core::Mesh{});
@@ -84,15 +90,27 @@ class BemSolver {
   const BemOptions& options() const { return options_; }
 
  private:
-  // Influence of panel k (with its image and the wave term) at x: dipole and source integrals.
-  void Influence(const core::Vec3& x, std::size_t k, double wavenumber, Complex& dipole, Complex& source) const;
+  // The wave term at one frequency: nu = omega^2/g and, in finite depth, its table.
+  struct WaveTerm {
+    double nu = 0.0;
+    const FiniteDepthGreen* finite = nullptr;
+    // W and its gradient with respect to the source point q (radial, vertical) for field point x.
+    void Evaluate(const core::Vec3& x, const core::Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta) const;
+  };
+  // The finite-depth table covering the body, the lid and `extra` points (empty in deep water).
+  std::unique_ptr<FiniteDepthGreen> MakeTable(double nu, const std::vector<core::Vec3>& extra) const;
+  bool finite_depth() const { return std::isfinite(options_.depth_m); }
+  // Influence of panel k (with its images and the wave term) at x: dipole and source integrals.
+  void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const;
   // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
   void BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
-  // Integral over lid panel l of dG/dzeta = K G (zeta = 0) at x.
-  Complex LidInfluence(const core::Vec3& x, std::size_t l, double wavenumber, bool self) const;
+  // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.
+  Complex LidInfluence(const core::Vec3& x, std::size_t l, const WaveTerm& wave, bool self) const;
+  // The incident wavenumber k0 at omega.
+  double IncidentWavenumber(double omega) const;
 
   BemOptions options_;
-  std::vector<FlatPanel> panels_, images_, lid_;
+  std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
 };
 

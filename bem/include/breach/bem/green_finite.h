@@ -1,0 +1,71 @@
+// The wave part of the finite-depth free-surface Green function (docs/theory/bem.md, "finite
+// depth"). Time convention e^{+i omega t} (docs/conventions.md); free surface z = 0, rigid bottom
+// z = -h; nu = omega^2 / g; k0 the real root of k tanh(k h) = nu.
+//
+//   G(x, xi) = 1/r + 1/r1 + 1/r2 + W(R, z, zeta),
+// r1 the distance to the image of xi in the free surface (zeta -> -zeta), r2 to its image in the
+// bottom (zeta -> -2h - zeta). From the Wehausen-Laitone integral, with v1 = z + zeta,
+// v2 = -(z + zeta) - 4h, v3 = z - zeta - 2h, v4 = zeta - z - 2h and f(k) = (k + nu) / D(k),
+// D(k) = (k - nu) - (k + nu) e^{-2kh}:
+//   W = PV integral of [f(k) - 1] e^{k v1} J0(kR) dk + sum over j = 2..4 of PV integral of f(k) e^{k vj} J0(kR) dk
+//       - i pi M0 cosh k0(z + h) cosh k0(zeta + h) J0(k0 R),   M0 = 2 (k0^2 - nu^2) / ((k0^2 - nu^2) h + nu).
+// The fast form used in assembly splits off the infinite-depth term of the same nu, which carries
+// the logarithmic singularity, and tabulates what is left, a smooth real function of (R, v1) plus
+// one of (R, z - zeta):
+//   Re W = 2 nu F(nu R, nu v1) + C1(R, v1) + C2(R, |z - zeta|),
+//   C1 = PV integral of E(k) e^{k v1} J0 dk + H(R, v2),   E = f - (k + nu)/(k - nu) = (k + nu)^2 e^{-2kh} / (D (k - nu)),
+//   C2 = H(R, v3) + H(R, v4),   H(R, v) = 1/sqrt(R^2 + v^2) + PV integral of [f - 1] e^{k v} J0 dk   (v <= -h),
+// all of whose integrands decay at least like e^{-kh}: the tables' nodes come from Gauss-Legendre
+// quadrature with the poles at nu and k0 subtracted, and bicubic Hermite interpolation (values
+// and derivatives at the nodes) gives W between them.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+namespace breach::bem {
+
+// k0 with k0 tanh(k0 h) = nu (Newton from the deep- or shallow-water value), nu > 0, h > 0.
+double FiniteDepthWavenumber(double nu_per_m, double depth_m);
+// The first n roots k_m of k tan(k h) = -nu, k_m in ((m - 1/2) pi / h, m pi / h).
+std::vector<double> EvanescentWavenumbers(double nu_per_m, double depth_m, int n);
+
+struct FiniteDepthWavePart {
+  std::complex<double> w;                     // W (1/m)
+  std::complex<double> dw_dr, dw_dzeta, dw_dz;  // derivatives with respect to R, the source depth zeta, the field depth z (1/m^2)
+};
+
+// Reference evaluations (slow; tests and checks):
+// John's eigenfunction series, for R > 0 (terms until they fall below 1e-15 of the sum).
+FiniteDepthWavePart FiniteDepthWaveJohn(double nu, double depth, double r, double z, double zeta);
+// Direct Gauss-Legendre quadrature of the Wehausen-Laitone integral (the pole at k0 subtracted),
+// for z + zeta < 0.
+FiniteDepthWavePart FiniteDepthWaveIntegral(double nu, double depth, double r, double z, double zeta);
+
+// The tabulated form for one frequency and depth, over R in [0, r_max], z and zeta in [z_min, 0].
+class FiniteDepthGreen {
+ public:
+  // Throws InputError for nu <= 0, depth <= 0, r_max < 0 or z_min outside [-depth, 0).
+  FiniteDepthGreen(double nu_per_m, double depth_m, double r_max_m, double z_min_m);
+
+  // Points outside the tabulated range throw InputError.
+  FiniteDepthWavePart Evaluate(double r, double z, double zeta) const;
+
+  double nu() const { return nu_; }
+  double k0() const { return k0_; }
+  double depth() const { return depth_; }
+  std::size_t table_nodes() const { return (c1_.values.size() + c2_.values.size()) / 4; }
+
+ private:
+  struct Table {
+    double x0 = 0.0, y0 = 0.0, dx = 1.0, dy = 1.0;
+    int nx = 0, ny = 0;
+    std::vector<double> values;  // per node: f, f_x, f_y, f_xy
+    void Lookup(double x, double y, double& f, double& fx, double& fy) const;
+  };
+  double nu_, k0_, depth_, z_min_ = 0.0;
+  double residue_scale_;  // 2 k0^2 / ((1 + e^{-2 k0 h})^2 ((k0^2 - nu^2) h + nu))
+  Table c1_, c2_;  // C1(R, v1) on v1 in [2 z_min, 0]; C2(R, u) on u = |z - zeta| in [0, -z_min]
+};
+
+}  // namespace breach::bem

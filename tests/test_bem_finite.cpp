@@ -1,0 +1,216 @@
+// Finite depth: the dispersion relation, the wave part of the Green function (tabulated form
+// against John's eigenfunction series and against direct quadrature of the Wehausen-Laitone
+// integral, the two references against each other, the limit of large depth), WAMIT test03
+// (cylinder R = T = 1 in 7.14 m) and the WAMIT hemisphere in 50 m over all its periods.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "breach/bem/green_deep.h"
+#include "breach/bem/green_finite.h"
+#include "breach/bem/solver.h"
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/meshtool/generate.h"
+#include "breach/meshtool/io.h"
+#include "wamit_out.h"
+
+using namespace breach;
+
+namespace {
+
+const std::string kData = BREACH_TEST_DATA_DIR;
+constexpr double kG = 9.80665;
+
+double Norm(const bem::FiniteDepthWavePart& p) { return std::sqrt(std::norm(p.dw_dr) + std::norm(p.dw_dzeta) + std::norm(p.dw_dz)); }
+double GradientError(const bem::FiniteDepthWavePart& a, const bem::FiniteDepthWavePart& b) {
+  return std::sqrt(std::norm(a.dw_dr - b.dw_dr) + std::norm(a.dw_dzeta - b.dw_dzeta) + std::norm(a.dw_dz - b.dw_dz)) / Norm(b);
+}
+
+core::Mesh TopPanels(const core::Mesh& m, bool keep_top) {
+  core::Mesh out;
+  out.vertices = m.vertices;
+  for (const auto& p : m.panels) {
+    bool top = true;
+    for (int k = 0; k < p.size(); ++k) top = top && std::abs(m.vertex(p, k).z()) < 1e-12;
+    if (top == keep_top) out.panels.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Finite-depth wavenumbers solve their dispersion relations", "[unit][bem]") {
+  for (double h : {1.0, 7.14, 50.0, 3000.0})
+    for (double nu : {1e-5, 1e-3, 0.01, 0.1, 1.0, 10.0, 100.0}) {
+      INFO("h = " << h << ", nu = " << nu);
+      const double k0 = bem::FiniteDepthWavenumber(nu, h);
+      CHECK(std::abs(k0 * std::tanh(k0 * h) - nu) < 1e-13 * nu);
+      const auto km = bem::EvanescentWavenumbers(nu, h, 40);
+      for (int m = 1; m <= 40; ++m) {
+        const double k = km[static_cast<std::size_t>(m - 1)];
+        CHECK(k * h > (m - 0.5) * core::kPi);
+        CHECK(k * h < m * core::kPi);
+        CHECK(std::abs(k * h * std::sin(k * h) + nu * h * std::cos(k * h)) < 1e-10 * (1.0 + nu * h + k * h));
+      }
+    }
+  CHECK_THROWS_AS(bem::FiniteDepthWavenumber(0.0, 10.0), core::InputError);
+  CHECK_THROWS_AS(bem::FiniteDepthWavenumber(1.0, -1.0), core::InputError);
+}
+
+TEST_CASE("Finite-depth Green function: John's series equals the direct integral", "[verification][bem]") {
+  // Two independent evaluations of the same function: the eigenfunction expansion and Gauss-
+  // Legendre quadrature of the Wehausen-Laitone integral (pole subtracted), at points where the
+  // latter converges (|z + zeta| > h / 7).
+  double worst = 0.0, worst_g = 0.0;
+  for (double h : {7.14, 50.0})
+    for (double nu : {0.01, 0.3, 2.0})
+      for (double rf : {0.02, 0.3, 1.0, 3.0})
+        for (double zf : {-0.1, -0.5, -0.98})
+          for (double zef : {-0.2, -0.7}) {
+            const double r = rf * h, z = zf * h, ze = zef * h;
+            const auto a = bem::FiniteDepthWaveJohn(nu, h, r, z, ze);
+            const auto b = bem::FiniteDepthWaveIntegral(nu, h, r, z, ze);
+            INFO("h " << h << " nu " << nu << " R " << r << " z " << z << " zeta " << ze);
+            const double e = std::abs(a.w - b.w) / std::abs(a.w), eg = GradientError(b, a);
+            CHECK(e < 1e-8);
+            CHECK(eg < 1e-8);
+            worst = std::max(worst, e);
+            worst_g = std::max(worst_g, eg);
+          }
+  WARN("John's series against the direct integral: worst " << worst << " (W), " << worst_g << " (gradient)");
+}
+
+TEST_CASE("Finite-depth Green function: the tabulated form against John's series over (R, z, zeta) and K", "[verification][bem]") {
+  // nu = omega^2/g from 0.01 to 100 1/m in 7.14 m and 50 m; R from h/100 to 2h, z and zeta from
+  // the free surface to the sea bed. Error relative to |W| and to |grad W| (W: the wave part,
+  // G minus its three Rankine terms, so the bound is also one on G).
+  double worst = 0.0, worst_g = 0.0;
+  int count = 0;
+  for (double h : {7.14, 50.0})
+    for (double nu : {0.01, 0.1, 1.0, 10.0, 100.0}) {
+      const bem::FiniteDepthGreen table(nu, h, 2.0 * h, -h);
+      for (double rf : {0.01, 0.07, 0.4, 1.1, 2.0})
+        for (double zf : {-0.001, -0.1, -0.5, -0.999})
+          for (double zef : {-0.02, -0.6, -0.95}) {
+            const double r = rf * h, z = zf * h, ze = zef * h;
+            const auto ref = bem::FiniteDepthWaveJohn(nu, h, r, z, ze);
+            const auto t = table.Evaluate(r, z, ze);
+            INFO("h " << h << " nu " << nu << " R " << r << " z " << z << " zeta " << ze);
+            const double e = std::abs(t.w - ref.w) / std::abs(ref.w), eg = GradientError(t, ref);
+            CHECK(e < 1e-6);
+            CHECK(eg < 1e-6);
+            worst = std::max(worst, e);
+            worst_g = std::max(worst_g, eg);
+            ++count;
+          }
+    }
+  WARN("tabulated finite-depth wave part over " << count << " points: worst " << worst << " (W), " << worst_g << " (gradient)");
+  CHECK(worst < 1e-7);  // observed 6e-9 and 6e-7
+}
+
+TEST_CASE("Finite depth tends to infinite depth as h grows", "[verification][bem]") {
+  // G = 1/r + 1/r1 + 1/r2 + W against 1/r + 1/r1 + W_deep at nu = 1: the difference falls like
+  // (nu h)^-3 (the bottom reflects the non-wave near field of the source, which decays like
+  // 1 / (nu^2 r^3)); the observed order is asserted.
+  std::vector<double> diff;
+  for (double h : {3.0, 6.0, 12.0, 24.0}) {
+    const bem::FiniteDepthGreen table(1.0, h, 5.0, -1.5);
+    double d = 0.0;
+    for (double r : {0.1, 1.0, 4.0})
+      for (double z : {-0.1, -1.0})
+        for (double ze : {-0.5, -1.5}) {
+          const auto f = table.Evaluate(r, z, ze);
+          const auto w = bem::InfiniteDepthWavePart(1.0, r, z + ze);
+          const double r2 = 1.0 / std::hypot(r, z + ze + 2.0 * h);
+          d = std::max(d, std::abs(f.w + r2 - w.w) / std::abs(w.w));
+        }
+    diff.push_back(d);
+  }
+  WARN("finite against infinite depth at nu h = 3, 6, 12, 24: " << diff[0] << ", " << diff[1] << ", " << diff[2] << ", " << diff[3]);
+  for (std::size_t i = 1; i < diff.size(); ++i) {
+    const double order = std::log2(diff[i - 1] / diff[i]);
+    INFO("order between nu h = " << 3 * (1 << (i - 1)) << " and " << 3 * (1 << i) << ": " << order);
+    CHECK(order > 2.5);
+  }
+  CHECK(diff[3] < 1e-4);
+}
+
+TEST_CASE("Finite-depth Green function: bad input", "[unit][bem]") {
+  CHECK_THROWS_WITH(bem::FiniteDepthGreen(1.0, 10.0, 5.0, -11.0), Catch::Contains("below the sea bed"));
+  CHECK_THROWS_AS(bem::FiniteDepthGreen(-1.0, 10.0, 5.0, -1.0), core::InputError);
+  const bem::FiniteDepthGreen t(1.0, 10.0, 5.0, -2.0);
+  CHECK_THROWS_WITH(t.Evaluate(6.0, -1.0, -1.0), Catch::Contains("outside its table"));
+  CHECK_THROWS_WITH(t.Evaluate(1.0, -1.5, -2.5), Catch::Contains("outside its table"));
+}
+
+TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[verification][bem]") {
+  // WAMIT's test03 output holds the motion RAOs (not the coefficients): they test A, B and X
+  // together, across the heave resonance (about 2.5 s). Body origin (and G) 0.515 m below the
+  // waterline; radii of gyration 0.742, 0.742, 1; restoring C33, C44, C55 from the file (rho = 1).
+  const auto ref = test::ReadWamitOut(kData + "/bem/wamit-test03.out");
+  REQUIRE(ref.size() == 4);
+  auto mesh = meshtool::ReadGdf(kData + "/bem/wamit-test03.gdf");
+  for (auto& v : mesh.vertices) v.z() -= 0.515;
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.depth_m = 7.14;
+  o.reference_point_m = {0, 0, -0.515};
+  const bem::BemSolver solver(mesh, o);
+  bem::Matrix6d mass = bem::Matrix6d::Zero(), c = bem::Matrix6d::Zero();
+  const double m = 3.13263;
+  mass.diagonal() << m, m, m, m * 0.742 * 0.742, m * 0.742 * 0.742, m;
+  c(2, 2) = kG * 3.1326;
+  c(3, 3) = c(4, 4) = kG * 0.82439;
+  for (const auto& w : ref) {
+    REQUIRE(w.has_rao);
+    const double omega = 2.0 * core::kPi / w.period_s;
+    const auto r = solver.Solve(omega);
+    INFO("T = " << w.period_s);
+    CHECK(r.wavenumber_per_m == Approx(w.wavenumber).epsilon(1e-5));
+    const auto rao = bem::MotionRao(omega, mass, r.added_mass, r.damping, c, r.excitation);
+    for (int i : {0, 2, 4}) {
+      INFO("RAO " << i + 1);
+      CHECK(std::abs(std::abs(rao(i, 0)) / w.rao_mod[static_cast<std::size_t>(i)] - 1.0) < 0.01);
+      CHECK(std::abs(core::RadToDeg(std::arg(rao(i, 0))) - w.rao_pha[static_cast<std::size_t>(i)]) < 1.5);  // WAMIT prints whole degrees
+    }
+  }
+}
+
+TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: all periods from 2.5 s to 60 s", "[verification][bem]") {
+  const auto ref = test::ReadWamitOut(kData + "/bem/wamit-hemisphere-R5-h50.out");
+  const auto closed = meshtool::GenerateHemisphere(5.0, 16, 64, true, 8);
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.depth_m = 50.0;
+  o.reference_point_m = {0, 0, -2};  // WAMIT's body origin (ZBODY = -2)
+  const bem::BemSolver solver(TopPanels(closed, false), o, TopPanels(closed, true));
+  // Every second period of WAMIT's 2.5-60 s (T = 2 s, K R = 5, is outside: B33 +6 %, see docs).
+  int n = 0;
+  for (const auto& w : ref) {
+    if (w.period_s < 2.4 || !w.has_a[2][2] || (n++ % 2) != 0) continue;
+    const double omega = 2.0 * core::kPi / w.period_s;
+    const auto r = solver.Solve(omega);
+    INFO("T = " << w.period_s);
+    CHECK(r.wavenumber_per_m == Approx(w.wavenumber).epsilon(1e-5));
+    CHECK(std::abs(r.added_mass(2, 2) / w.a[2][2] - 1.0) < 0.02);
+    CHECK(std::abs(r.added_mass(0, 0) / w.a[0][0] - 1.0) < 0.02);
+    CHECK(std::abs(r.damping(2, 2) / omega / w.b[2][2] - 1.0) < 0.021);  // T = 2.5 s: +2.0 %
+    CHECK(std::abs(r.damping(0, 0) / omega / w.b[0][0] - 1.0) < 0.02);
+    CHECK(std::abs(std::abs(r.excitation(0, 0)) / kG / w.diffraction_mod[0] - 1.0) < 0.02);
+    CHECK(std::abs(std::abs(r.excitation(2, 0)) / kG / w.diffraction_mod[2] - 1.0) < 0.02);
+  }
+}
+
+TEST_CASE("Finite-depth BEM: bad input", "[unit][bem]") {
+  const auto hull = meshtool::GenerateHemisphere(1.0, 4, 16, false);
+  bem::BemOptions o;
+  o.depth_m = 0.5;  // the hemisphere's draft is 1 m
+  CHECK_THROWS_WITH(bem::BemSolver(hull, o), Catch::Contains("shallower than the draft"));
+  o.depth_m = -3.0;
+  CHECK_THROWS_WITH(bem::BemSolver(hull, o), Catch::Contains("depth must be positive"));
+  o.depth_m = 5.0;
+  o.keep_potentials = true;
+  const bem::BemSolver s(hull, o);
+  const auto r = s.Solve(2.0);
+  CHECK_THROWS_WITH(s.Field(r, {core::Vec3(3, 0, -6)}), Catch::Contains("below the sea bed"));
+}
