@@ -1,14 +1,15 @@
-// Per-frequency cost of the panel method (infinite depth, no symmetry, no lid) on floating
+// Per-frequency cost of the panel method (infinite or finite depth, no symmetry, no lid) on floating
 // hemispheres of N = 1024 ... 7744 panels: Green-function assembly, LU, solves; the bare LAPACK LU
 // of a random complex matrix of the same N on the same run; influence evaluations per second; peak
 // memory against the two complex N x N matrices of a source-and-dipole method.
-//   bench_bem [max_n_lat]   (default 44: N = 7744)
+//   bench_bem [max_n_lat] [depth_m]   (default 44: N = 7744; infinite depth)
 #include <sys/resource.h>
 
 #include <chrono>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -31,16 +32,18 @@ double PeakMiB() {
 
 int main(int argc, char** argv) {
   const int max_lat = argc > 1 ? std::atoi(argv[1]) : 44;
+  const double depth = argc > 2 ? std::atof(argv[2]) : std::numeric_limits<double>::infinity();
   const double omega = 1.5;  // rad/s: K R = 1.15 on the R = 5 m hemisphere
-  std::printf("omega = %.2f rad/s, deep water, 1 heading; OPENBLAS_CORETYPE=%s\n", omega,
+  std::printf("omega = %.2f rad/s, depth %g m, 1 heading; OPENBLAS_CORETYPE=%s\n", omega, depth,
               std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : "(unset)");
   std::printf("%6s %10s %8s %8s %8s %10s %10s %12s %10s %10s\n", "N", "assembly", "LU", "solve", "total", "bare LU", "total/LU",
               "Mevals/s", "peak MiB", "2 NxN MiB");
-  for (int nl : {16, 24, 32, 44}) {
+  for (int nl : {16, 24, 32, 36, 44}) {
     if (nl > max_lat) break;
     const auto hull = meshtool::GenerateHemisphere(5.0, nl, 4 * nl, false);
     const auto n = static_cast<lapack_int>(hull.num_panels());
     bem::BemOptions o;
+    o.depth_m = depth;
     bem::BemSolver solver(hull, o);
     const auto r = solver.Solve(omega);
     // The bare LU: random complex matrix of the same size, factorised in place.

@@ -1,5 +1,6 @@
 // Generated meshes: closed, outward, and converging at second order to the exact area and volume.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "breach/core/units.h"
@@ -100,4 +101,24 @@ TEST_CASE("Hemisphere, Wigley and ro-ro meshes are valid and outward", "[unit][g
   CHECK(lo.z() == Approx(0.0).margin(1e-12));
   CHECK(hi.z() == Approx(p.top_m));
   CHECK(roro.tags.size() == roro.num_panels());
+}
+
+TEST_CASE("Refine splits every panel in four and keeps the surface and its watertightness", "[unit][generate]") {
+  // Box (flat quads) and a closed sphere (quads and pole triangles): area and volume of the box
+  // exactly, the sphere's from the same flat facets (its quads are planar), watertight after.
+  const auto box = meshtool::GenerateBox({-5, -2, -1}, {5, 2, 3}, 4, 2, 2);
+  const auto sphere = meshtool::GenerateSphere(2.0, core::Vec3(0, 0, -3), 6, 12);
+  for (const auto* m : {&box, &sphere}) {
+    const auto r = meshtool::Refine(*m, 2);
+    CHECK(r.num_panels() == 16 * m->num_panels());
+    REQUIRE(meshtool::CheckMesh(r).passed());
+    const auto a = core::Integrate(*m), b = core::Integrate(r);
+    CHECK(b.area == Approx(a.area).epsilon(1e-12));
+    CHECK(b.volume[2] == Approx(a.volume[2]).epsilon(1e-12));
+  }
+  auto tagged = box;
+  tagged.tags.assign(tagged.num_panels(), 7);
+  const auto rt = meshtool::Refine(tagged, 1);
+  REQUIRE(rt.tags.size() == rt.num_panels());
+  CHECK(std::all_of(rt.tags.begin(), rt.tags.end(), [](int t) { return t == 7; }));
 }

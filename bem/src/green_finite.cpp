@@ -333,6 +333,36 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth, double r_max, double
     const Quad q = idx < n1 ? C1Node(d, x, std::min(y, 0.0)) : C2Node(d, x, y);
     for (std::size_t c = 0; c < 4; ++c) t.values[static_cast<std::size_t>(local) * 4 + c] = q[c];
   }
+  c1_.Build();
+  c2_.Build();
+}
+
+void FiniteDepthGreen::Table::Build() {
+  // Cubic Hermite on [0, 1] in powers of s: value f0, f1 and scaled slopes d0, d1 give
+  // c = H [f0, f1, d0, d1], and the bicubic's coefficients are A = H F H^T with F the corner data
+  // (value, slope in y; slope in x, cross slope), all slopes scaled by the cell size.
+  static constexpr double kH[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
+  coef.assign(static_cast<std::size_t>(nx - 1) * static_cast<std::size_t>(ny - 1) * 16, 0.0);
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      double f[4][4];
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          const double* n = &values[(static_cast<std::size_t>(j + b) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i + a)) * 4];
+          f[a][b] = n[0];
+          f[a][2 + b] = n[2] * dy;
+          f[2 + a][b] = n[1] * dx;
+          f[2 + a][2 + b] = n[3] * dx * dy;
+        }
+      double* out = &coef[(static_cast<std::size_t>(j) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(i)) * 16];
+      for (int p = 0; p < 4; ++p)
+        for (int q = 0; q < 4; ++q) {
+          double sum = 0.0;
+          for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b) sum += kH[p][a] * f[a][b] * kH[q][b];
+          out[p * 4 + q] = sum;
+        }
+    }
 }
 
 void FiniteDepthGreen::Table::Lookup(double x, double y, double& f, double& fx, double& fy) const {
@@ -342,28 +372,29 @@ void FiniteDepthGreen::Table::Lookup(double x, double y, double& f, double& fx, 
   j = std::clamp(j, 0, ny - 2);
   s -= i;
   t -= j;
-  // Cubic Hermite basis (value and slope at 0 and 1) and its derivative.
-  const double s2 = s * s, t2 = t * t;
-  const double hs[4] = {(1 + 2 * s) * (1 - s) * (1 - s), s2 * (3 - 2 * s), s * (1 - s) * (1 - s) * dx, s2 * (s - 1) * dx};
-  const double ds[4] = {(6 * s2 - 6 * s) / dx, (6 * s - 6 * s2) / dx, 3 * s2 - 4 * s + 1, 3 * s2 - 2 * s};
-  const double ht[4] = {(1 + 2 * t) * (1 - t) * (1 - t), t2 * (3 - 2 * t), t * (1 - t) * (1 - t) * dy, t2 * (t - 1) * dy};
-  const double dt[4] = {(6 * t2 - 6 * t) / dy, (6 * t - 6 * t2) / dy, 3 * t2 - 4 * t + 1, 3 * t2 - 2 * t};
-  f = fx = fy = 0.0;
-  for (int b = 0; b < 2; ++b)
-    for (int a = 0; a < 2; ++a) {
-      const double* n = &values[(static_cast<std::size_t>(j + b) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i + a)) * 4];
-      // n: f, f_x, f_y, f_xy; basis index a (value) or 2 + a (slope) in each direction.
-      const double c[4] = {n[0], n[1], n[2], n[3]};
-      const double bx[2] = {hs[a], hs[2 + a]}, dbx[2] = {ds[a], ds[2 + a]};
-      const double by[2] = {ht[b], ht[2 + b]}, dby[2] = {dt[b], dt[2 + b]};
-      // c[0]: (value, value), c[1]: (slope x, value y), c[2]: (value x, slope y), c[3]: (slope, slope)
-      f += c[0] * bx[0] * by[0] + c[1] * bx[1] * by[0] + c[2] * bx[0] * by[1] + c[3] * bx[1] * by[1];
-      fx += c[0] * dbx[0] * by[0] + c[1] * dbx[1] * by[0] + c[2] * dbx[0] * by[1] + c[3] * dbx[1] * by[1];
-      fy += c[0] * bx[0] * dby[0] + c[1] * bx[1] * dby[0] + c[2] * bx[0] * dby[1] + c[3] * bx[1] * dby[1];
-    }
+  const double* a = &coef[(static_cast<std::size_t>(j) * static_cast<std::size_t>(nx - 1) + static_cast<std::size_t>(i)) * 16];
+  // Horner in t for each power of s, then in s.
+  double g[4], gt[4];
+  for (int p = 0; p < 4; ++p) {
+    const double* r = a + 4 * p;
+    g[p] = ((r[3] * t + r[2]) * t + r[1]) * t + r[0];
+    gt[p] = (3.0 * r[3] * t + 2.0 * r[2]) * t + r[1];
+  }
+  f = ((g[3] * s + g[2]) * s + g[1]) * s + g[0];
+  fx = ((3.0 * g[3] * s + 2.0 * g[2]) * s + g[1]) / dx;
+  fy = (((gt[3] * s + gt[2]) * s + gt[1]) * s + gt[0]) / dy;
+}
+
+FiniteDepthGreen::Profile FiniteDepthGreen::DepthProfile(double z) const {
+  const double e = std::exp(-2.0 * k0_ * (z + depth_));
+  return {std::exp(k0_ * z) * (1.0 + e), (1.0 - e) / (1.0 + e)};
 }
 
 FiniteDepthWavePart FiniteDepthGreen::Evaluate(double r, double z, double zeta) const {
+  return Evaluate(r, z, zeta, DepthProfile(z), DepthProfile(zeta));
+}
+
+FiniteDepthWavePart FiniteDepthGreen::Evaluate(double r, double z, double zeta, const Profile& pz, const Profile& pzeta) const {
   const double v1 = z + zeta, u = z - zeta, au = std::abs(u), su = u >= 0.0 ? 1.0 : -1.0;
   const double tol = 1e-9 * depth_;
   if (r > c1_.x0 + (c1_.nx - 1) * c1_.dx + tol || z < z_min_ - tol || zeta < z_min_ - tol || z > tol || zeta > tol || !(r >= 0.0))
@@ -378,17 +409,15 @@ FiniteDepthWavePart FiniteDepthGreen::Evaluate(double r, double z, double zeta) 
   const double re_r = two_nu * nu_ * f.df_da + c1r + c2r;
   const double re_v = two_nu * nu_ * f.df_dv + c1v;
   // Imaginary part: -pi M0 cosh k0(z + h) cosh k0(zeta + h) J0(k0 R).
-  const double h = depth_, k0 = k0_;
-  const double ez = std::exp(-2.0 * k0 * (z + h)), ezeta = std::exp(-2.0 * k0 * (zeta + h));
-  const double m = residue_scale_ * std::exp(k0 * v1) * (1.0 + ez) * (1.0 + ezeta);
-  const double tz = (1.0 - ez) / (1.0 + ez), tzeta = (1.0 - ezeta) / (1.0 + ezeta);
+  const double k0 = k0_;
+  const double m = residue_scale_ * pz.p * pzeta.p;
   double j0, j1;
   BesselJ01(k0 * r, j0, j1);
   FiniteDepthWavePart out;
   out.w = {re, -kPi * m * j0};
   out.dw_dr = {re_r, kPi * m * k0 * j1};
-  out.dw_dzeta = {re_v - su * c2u, -kPi * m * k0 * tzeta * j0};
-  out.dw_dz = {re_v + su * c2u, -kPi * m * k0 * tz * j0};
+  out.dw_dzeta = {re_v - su * c2u, -kPi * m * k0 * pzeta.t * j0};
+  out.dw_dz = {re_v + su * c2u, -kPi * m * k0 * pz.t * j0};
   return out;
 }
 

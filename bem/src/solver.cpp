@@ -112,7 +112,7 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
   }
 }
 
-void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta) const {
+void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const {
   const double dx = q.x() - x.x(), dy = q.y() - x.y();
   const double r = std::sqrt(dx * dx + dy * dy);
   if (finite) {
@@ -120,6 +120,7 @@ void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Com
     w = p.w;
     dw_dr = p.dw_dr;
     dw_dzeta = p.dw_dzeta;
+    dw_dz = p.dw_dz;
     return;
   }
   // Deep water: W = 2K F(KR, KV) - 2 pi i K e^{KV} J0(KR), V = z_x + z_q.
@@ -128,6 +129,18 @@ void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Com
   w = Complex(two_k * f.f, -two_pi_k * f.exp_v * f.j0);
   dw_dr = Complex(two_k * kk * f.df_da, two_pi_k * kk * f.exp_v * f.j1);
   dw_dzeta = Complex(two_k * kk * f.df_dv, -two_pi_k * kk * f.exp_v * f.j0);
+  dw_dz = dw_dzeta;
+}
+
+void BemSolver::WaveTerm::EvaluatePanels(const Vec3& x, std::size_t i, const Vec3& q, std::size_t k, Complex& w, Complex& dw_dr, Complex& dw_dzeta,
+                                          Complex& dw_dz) const {
+  if (!finite) return Evaluate(x, q, w, dw_dr, dw_dzeta, dw_dz);
+  const double dx = q.x() - x.x(), dy = q.y() - x.y();
+  const FiniteDepthWavePart p = finite->Evaluate(std::sqrt(dx * dx + dy * dy), x.z(), q.z(), profile[i], profile[k]);
+  w = p.w;
+  dw_dr = p.dw_dr;
+  dw_dzeta = p.dw_dzeta;
+  dw_dz = p.dw_dz;
 }
 
 std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(double nu, const std::vector<Vec3>& extra) const {
@@ -155,30 +168,36 @@ double BemSolver::IncidentWavenumber(double omega) const {
   return finite_depth() ? FiniteDepthWavenumber(nu, options_.depth_m) : nu;
 }
 
+void BemSolver::RankineInfluence(const Vec3& x, std::size_t k, double& dipole, double& source) const {
+  const SourceInfluence s = SourceIntegral(panels_[k], x, options_.far_ratio);
+  const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
+  dipole = s.omega + t.omega;
+  source = s.s + t.s;
+  if (!bottom_images_.empty()) {
+    const SourceInfluence b = SourceIntegral(bottom_images_[k], x, options_.far_ratio);
+    dipole += b.omega;
+    source += b.s;
+  }
+}
+
 void BemSolver::Influence(const Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const {
   const FlatPanel& p = panels_[k];
-  const SourceInfluence s = SourceIntegral(p, x, options_.far_ratio);
-  const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
+  double rd, rs;
+  RankineInfluence(x, k, rd, rs);
   // Wave term W at the centroid q of panel k (one point).
   // Tried: 3 x 3 Gauss points on panels within two diameters. It moved test02's values by up to
   // 2 % but made the small pitch and roll damping of test01 worse (-3.5 % against +0.8 %) and could
   // turn it negative: the gradient of W has a 1/rho part at the image of x, which sits just above
   // the waterline panels, and needs singularity subtraction rather than more points.
   const Vec3& q = p.centroid;
-  Complex w, dw_dr, dw_dv;
-  wave.Evaluate(x, q, w, dw_dr, dw_dv);
+  Complex w, dw_dr, dw_dv, dw_dz;
+  wave.Evaluate(x, q, w, dw_dr, dw_dv, dw_dz);
   const double dx = q.x() - x.x(), dy = q.y() - x.y();
   const double r = std::sqrt(dx * dx + dy * dy);
   // grad_q W . n = dW/dR (q_h - x_h) . n_h / R + dW/dzeta n_z
   const double radial = r > 0.0 ? (dx * p.normal.x() + dy * p.normal.y()) / r : 0.0;
-  const Complex dwn = p.area * (dw_dr * radial + dw_dv * p.normal.z());
-  dipole = s.omega + t.omega + dwn;
-  source = s.s + t.s + p.area * w;
-  if (!bottom_images_.empty()) {
-    const SourceInfluence b = SourceIntegral(bottom_images_[k], x, options_.far_ratio);
-    dipole += b.omega;
-    source += b.s;
-  }
+  dipole = rd + p.area * (dw_dr * radial + dw_dv * p.normal.z());
+  source = rs + p.area * w;
 }
 
 Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wave, bool self) const {
@@ -188,8 +207,8 @@ Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wa
   const double rankine = 2.0 * SourceIntegral(p, x, options_.far_ratio).s;
   const double depth = options_.depth_m;
   auto value = [&](const Vec3& q) {
-    Complex w, dr, dz;
-    wave.Evaluate(x, q, w, dr, dz);
+    Complex w, dr, dzeta, dz;
+    wave.Evaluate(x, q, w, dr, dzeta, dz);
     if (std::isfinite(depth)) w += 1.0 / std::hypot(std::hypot(q.x() - x.x(), q.y() - x.y()), x.z() + 2.0 * depth);
     return w;
   };
@@ -248,7 +267,9 @@ FrequencyResult BemSolver::Solve(double omega) const {
   const double g = options_.gravity_m_s2, nu = omega * omega / g, rho = options_.rho_kg_m3;
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
-  const WaveTerm wave{nu, table.get()};
+  WaveTerm wave{nu, table.get(), {}};
+  if (table)
+    for (const FlatPanel& p : panels_) wave.profile.push_back(table->DepthProfile(p.centroid.z()));
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   const Eigen::Index m = 6 + nh;
   Eigen::MatrixXcd vn, phi_inc, dphi_inc;
@@ -264,18 +285,56 @@ FrequencyResult BemSolver::Solve(double omega) const {
   };
   Eigen::MatrixXcd dmat(nt, nt);
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(nt, m);
+  // Body-body pairs: the wave term W(x_i, q_k) is symmetric and both points are centroids, so one
+  // evaluation serves (i, k) and (k, i) (its derivatives projected on either panel's normal). A
+  // thread owns column kc and row kc left of the diagonal; the source integrals of column kc go
+  // to the right-hand side as one contiguous rank-one update per column.
 #pragma omp parallel
   {
     Eigen::MatrixXcd local = Eigen::MatrixXcd::Zero(nt, m);
-#pragma omp for schedule(dynamic, 16)
+    Eigen::VectorXcd src_col(nt);
+    std::vector<Complex> src_row(static_cast<std::size_t>(n));
+#pragma omp for schedule(dynamic, 8)
     for (Eigen::Index kc = 0; kc < nt; ++kc) {
       const auto ks = static_cast<std::size_t>(kc);
       if (kc < n) {
-        for (Eigen::Index i = 0; i < nt; ++i) {
+        const FlatPanel& pk = panels_[ks];
+        for (Eigen::Index i = 0; i <= kc; ++i) {
+          const auto is = static_cast<std::size_t>(i);
+          const FlatPanel& pi = panels_[is];
+          Complex w, dw_dr, dw_dzeta, dw_dz;
+          wave.EvaluatePanels(pi.centroid, is, pk.centroid, ks, w, dw_dr, dw_dzeta, dw_dz);
+          const double dx = pk.centroid.x() - pi.centroid.x(), dy = pk.centroid.y() - pi.centroid.y();
+          const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
+          double rd, rs;
+          RankineInfluence(pi.centroid, ks, rd, rs);
+          // (i, k): source q = centroid k, normal n_k; radial direction from x_i to q_k.
+          const double radial_k = (dx * pk.normal.x() + dy * pk.normal.y()) * inv_r;
+          dmat(i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - (rd + pk.area * (dw_dr * radial_k + dw_dzeta * pk.normal.z()));
+          src_col[i] = rs + pk.area * w;
+          if (i != kc) {
+            // (k, i): source centroid i, field centroid k; its source depth is z_i (dw_dz above).
+            RankineInfluence(pk.centroid, is, rd, rs);
+            const double radial_i = -(dx * pi.normal.x() + dy * pi.normal.y()) * inv_r;
+            dmat(kc, i) = -(rd + pi.area * (dw_dr * radial_i + dw_dz * pi.normal.z()));
+            src_row[is] = rs + pi.area * w;
+          }
+        }
+        for (Eigen::Index i = n; i < nt; ++i) {
           Complex dip, src;
           Influence(point(i), ks, wave, dip, src);
-          dmat(i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - dip;
-          local.row(i) -= src * vn.row(kc);
+          dmat(i, kc) = -dip;
+          src_col[i] = src;
+        }
+        // Column kc of S (rows 0..kc and the lid rows) times vn(kc, :), and row kc of S
+        // (columns 0..kc-1) times vn(0..kc-1, :).
+        for (Eigen::Index j = 0; j < m; ++j) {
+          const Complex v = vn(kc, j);
+          local.col(j).head(kc + 1) -= src_col.head(kc + 1) * v;
+          local.col(j).tail(nl) -= src_col.tail(nl) * v;
+          Complex acc = 0.0;
+          for (Eigen::Index i = 0; i < kc; ++i) acc += src_row[static_cast<std::size_t>(i)] * vn(i, j);
+          local(kc, j) -= acc;
         }
       } else {
         for (Eigen::Index i = 0; i < nt; ++i)
@@ -346,7 +405,7 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
       if (points[static_cast<std::size_t>(pi)].z() < -options_.depth_m)
         throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
   const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, points);
-  const WaveTerm wave{nu, table.get()};
+  const WaveTerm wave{nu, table.get(), {}};
 #pragma omp parallel for schedule(dynamic, 4)
   for (Eigen::Index pi = 0; pi < np; ++pi) {
     const Vec3& x = points[static_cast<std::size_t>(pi)];

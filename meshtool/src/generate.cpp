@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "breach/core/error.h"
@@ -280,6 +282,51 @@ Mesh GenerateRoro(const RoroParticulars& p, double h) {
   }
   core::MergeVertices(sharp, 0.0);
   return sharp;
+}
+
+core::Mesh Refine(const core::Mesh& mesh, int levels) {
+  core::Mesh out = mesh;
+  for (int level = 0; level < levels; ++level) {
+    core::Mesh next;
+    next.vertices = out.vertices;
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> midpoint;
+    auto mid = [&](std::int32_t a, std::int32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      next.vertices.push_back(0.5 * (out.vertices[static_cast<std::size_t>(a)] + out.vertices[static_cast<std::size_t>(b)]));
+      const auto id = static_cast<std::int32_t>(next.vertices.size() - 1);
+      midpoint.emplace(key, id);
+      return id;
+    };
+    const bool tagged = out.tags.size() == out.panels.size();
+    for (std::size_t i = 0; i < out.panels.size(); ++i) {
+      const core::Panel& p = out.panels[i];
+      const auto& v = p.v;
+      const std::size_t before = next.panels.size();
+      if (p.is_triangle()) {
+        const auto ab = mid(v[0], v[1]), bc = mid(v[1], v[2]), ca = mid(v[2], v[0]);
+        next.panels.push_back(core::Panel::Triangle(v[0], ab, ca));
+        next.panels.push_back(core::Panel::Triangle(ab, v[1], bc));
+        next.panels.push_back(core::Panel::Triangle(ca, bc, v[2]));
+        next.panels.push_back(core::Panel::Triangle(ab, bc, ca));
+      } else {
+        const auto ab = mid(v[0], v[1]), bc = mid(v[1], v[2]), cd = mid(v[2], v[3]), da = mid(v[3], v[0]);
+        core::Vec3 c = core::Vec3::Zero();
+        for (int k = 0; k < 4; ++k) c += 0.25 * out.vertices[static_cast<std::size_t>(v[static_cast<std::size_t>(k)])];
+        next.vertices.push_back(c);
+        const auto cc = static_cast<std::int32_t>(next.vertices.size() - 1);
+        next.panels.push_back({{v[0], ab, cc, da}});
+        next.panels.push_back({{ab, v[1], bc, cc}});
+        next.panels.push_back({{cc, bc, v[2], cd}});
+        next.panels.push_back({{da, cc, cd, v[3]}});
+      }
+      if (tagged)
+        for (std::size_t k = before; k < next.panels.size(); ++k) next.tags.push_back(out.tags[i]);
+    }
+    out = std::move(next);
+  }
+  return out;
 }
 
 }  // namespace breach::meshtool

@@ -50,6 +50,13 @@ class FiniteDepthGreen {
 
   // Points outside the tabulated range throw InputError.
   FiniteDepthWavePart Evaluate(double r, double z, double zeta) const;
+  // The depth factors of one point, e^{k0 z} (1 + e^{-2 k0 (z + h)}) and tanh k0 (z + h), which the
+  // imaginary part needs; computed once per point, they save three exponentials per pair.
+  struct Profile {
+    double p = 0.0, t = 0.0;
+  };
+  Profile DepthProfile(double z) const;
+  FiniteDepthWavePart Evaluate(double r, double z, double zeta, const Profile& pz, const Profile& pzeta) const;
 
   double nu() const { return nu_; }
   double k0() const { return k0_; }
@@ -61,6 +68,8 @@ class FiniteDepthGreen {
     double x0 = 0.0, y0 = 0.0, dx = 1.0, dy = 1.0;
     int nx = 0, ny = 0;
     std::vector<double> values;  // per node: f, f_x, f_y, f_xy
+    std::vector<double> coef;    // per cell: the bicubic's 16 coefficients a_pq of s^p t^q (local 0..1)
+    void Build();                // coef from values
     void Lookup(double x, double y, double& f, double& fx, double& fy) const;
   };
   double nu_, k0_, depth_, z_min_ = 0.0;

@@ -94,14 +94,22 @@ class BemSolver {
   struct WaveTerm {
     double nu = 0.0;
     const FiniteDepthGreen* finite = nullptr;
-    // W and its gradient with respect to the source point q (radial, vertical) for field point x.
-    void Evaluate(const core::Vec3& x, const core::Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta) const;
+    std::vector<FiniteDepthGreen::Profile> profile;  // finite depth: per body panel centroid
+    // W and its derivatives with respect to R and the source point's depth zeta for field point x,
+    // and (dw_dz) with respect to the field point's depth: W is symmetric, so dw_dz is the source
+    // derivative of the pair with x and q exchanged.
+    void Evaluate(const core::Vec3& x, const core::Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const;
+    // The same between the centroids of body panels i and k.
+    void EvaluatePanels(const core::Vec3& x, std::size_t i, const core::Vec3& q, std::size_t k, Complex& w, Complex& dw_dr, Complex& dw_dzeta,
+                        Complex& dw_dz) const;
   };
   // The finite-depth table covering the body, the lid and `extra` points (empty in deep water).
   std::unique_ptr<FiniteDepthGreen> MakeTable(double nu, const std::vector<core::Vec3>& extra) const;
   bool finite_depth() const { return std::isfinite(options_.depth_m); }
   // Influence of panel k (with its images and the wave term) at x: dipole and source integrals.
   void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const;
+  // Rankine part only (the panel and its images), real.
+  void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source) const;
   // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
   void BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
   // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.

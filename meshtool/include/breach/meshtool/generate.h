@@ -50,6 +50,12 @@ struct RoroParticulars {
 // panel_size_m: target panel edge (stations and girth spacing follow it).
 core::Mesh GenerateRoro(const RoroParticulars& p, double panel_size_m);
 
+// Each panel split into four (quads at edge midpoints and the centroid, triangles at edge
+// midpoints), `levels` times; shared edges keep shared midpoints, panel tags carry over. The
+// surface is unchanged for flat panels (a warped quad's new centre point is its corner average):
+// for convergence studies on a given mesh.
+core::Mesh Refine(const core::Mesh& mesh, int levels = 1);
+
 // Panel tags used by GenerateRoro.
 inline constexpr int kTagShell = 1;         // bottom and sides up to the bulkhead deck
 inline constexpr int kTagSuperstructure = 2;  // sides above the bulkhead deck
