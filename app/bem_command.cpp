@@ -1,6 +1,7 @@
 // `breach bem CASE|MESH --omega LIST|RANGE --heading LIST [--lid auto|none] [--json] [-o result.json]`:
 // radiation and diffraction at each frequency, the zero- and infinite-frequency added mass, and
 // (for a case, which gives the mass) motion RAOs.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +31,74 @@ struct BemArgs {
   std::optional<double> depth;
   bool json = false, quiet = false;
 };
+
+using Segment = std::array<Vec3, 2>;
+
+// The part of the waterline on the side coordinate[axis] >= 0, closed along the plane: kept pieces
+// whose ends on the plane occur an odd number of times are where the loop crosses it; sorted along
+// the plane, consecutive pairs bound the inside (even-odd) and are joined by closing segments.
+std::vector<Segment> ClipToHalf(const std::vector<Segment>& segs, int axis, double tol) {
+  std::vector<Segment> out;
+  std::vector<Vec3> ends;
+  for (Segment s : segs) {
+    for (auto& p : s)
+      if (std::abs(p[axis]) <= tol) p[axis] = 0.0;
+    const double a = s[0][axis], b = s[1][axis];
+    if (a < 0.0 && b < 0.0) continue;
+    if (a < 0.0 || b < 0.0) {
+      const double t = a / (a - b);
+      Vec3 c = s[0] + t * (s[1] - s[0]);
+      c[axis] = 0.0;
+      if (a < 0.0) s[0] = c;
+      else s[1] = c;
+    }
+    if (a == 0.0 && b == 0.0) continue;  // along the plane: the closing segments replace it
+    out.push_back(s);
+    for (const auto& p : s)
+      if (p[axis] == 0.0) ends.push_back(p);
+  }
+  const int other = 1 - axis;
+  std::sort(ends.begin(), ends.end(), [&](const Vec3& p, const Vec3& q) { return p[other] < q[other]; });
+  std::vector<Vec3> crossing;
+  for (std::size_t i = 0; i < ends.size();) {
+    std::size_t j = i;
+    while (j < ends.size() && std::abs(ends[j][other] - ends[i][other]) <= tol) ++j;
+    if ((j - i) % 2 == 1) crossing.push_back(ends[i]);
+    i = j;
+  }
+  for (std::size_t i = 0; i + 1 < crossing.size(); i += 2) out.push_back({crossing[i], crossing[i + 1]});
+  return out;
+}
+
+// The lid: the waterplane inside the waterline, triangulated (hrm's constrained Delaunay) with a
+// coarse interior grid. On a body mirrored in y = 0 and/or x = 0 only the
+// fundamental part is triangulated and then mirrored, so that the lid keeps the symmetry the
+// solver exploits.
+core::Mesh AutoLid(const meshtool::WettedSurface& wet, bool mirror_x, bool mirror_y) {
+  double area = 0.0, extent = 0.0;
+  for (std::size_t i = 0; i < wet.mesh.num_panels(); ++i) area += wet.mesh.Geometry(i).area;
+  for (const auto& v : wet.mesh.vertices) extent = std::max(extent, v.norm());
+  double seg = 0.0;
+  for (const auto& sg : wet.waterline) seg += (sg[1] - sg[0]).norm();
+  seg /= static_cast<double>(std::max<std::size_t>(1, wet.waterline.size()));
+  // Twice the larger of the waterline spacing and the hull's mean panel size: the lid only has
+  // to suppress the interior modes, it carries no physical unknown.
+  const double spacing = 2.0 * std::max(seg, std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, wet.mesh.num_panels()))));
+  const double tol = 1e-7 * std::max(extent, 1.0);
+  std::vector<Segment> segs = wet.waterline;
+  if (mirror_y) segs = ClipToHalf(segs, 1, tol);
+  if (mirror_x) segs = ClipToHalf(segs, 0, tol);
+  core::Mesh lid = hrm::TriangulateWaterplane(segs, meshtool::FloatingPosition{}, Vec3::Zero(), spacing);
+  auto mirror = [](const core::Mesh& m, int axis) {
+    core::Mesh out = m;
+    for (auto& v : out.vertices) v[axis] = -v[axis];
+    for (auto& p : out.panels) std::reverse(p.v.begin(), p.v.begin() + p.size());
+    return out;
+  };
+  if (mirror_x) lid.Append(mirror(lid, 0));
+  if (mirror_y) lid.Append(mirror(lid, 1));
+  return lid;
+}
 
 // "a,b,c" or "start:stop:count" (count values, both ends included).
 std::vector<double> ParseList(const std::string& text, const std::string& option) {
@@ -138,10 +207,9 @@ int RunBem(const BemArgs& a) {
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   core::Mesh lid;
   if (a.lid == "auto") {
-    double size = 0.0;
-    for (const auto& s : wet.waterline) size += (s[1] - s[0]).norm();
-    size /= std::max<std::size_t>(1, wet.waterline.size());
-    lid = hrm::TriangulateWaterplane(wet.waterline, meshtool::FloatingPosition{}, Vec3::Zero(), 2.0 * size);
+    // The body's own symmetry (a solver on the wetted surface alone finds it).
+    const std::string planes = bem::BemSolver(wet.mesh, options).symmetry();
+    lid = AutoLid(wet, planes.find("x = 0") != std::string::npos, planes.find("y = 0") != std::string::npos);
   }
   const std::size_t n = wet.mesh.num_panels() + lid.num_panels();
   const double need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, headings.size())) / (1024.0 * 1024.0 * 1024.0);
@@ -161,6 +229,8 @@ int RunBem(const BemArgs& a) {
                      " GiB are available: coarsen the mesh");
 
   bem::BemSolver solver(wet.mesh, options, lid);
+  std::fprintf(stderr, "bem: symmetry planes: %s%s\n", solver.symmetry().c_str(),
+               solver.symmetry() == "none" ? " (the wetted surface or the lid is not mirrored panel by panel)" : "");
   nlohmann::json j;
   j["input"] = a.input;
   j["conventions"] = "SI; e^{+i omega t}; DOF surge, sway, heave, roll, pitch, yaw about reference_point_m (earth-aligned, waterplane z = 0); "
@@ -172,6 +242,7 @@ int RunBem(const BemArgs& a) {
   else j["depth_m"] = nullptr;  // infinite depth
   j["panels"] = wet.mesh.num_panels();
   j["lid_panels"] = lid.num_panels();
+  j["symmetry_planes"] = solver.symmetry();
   nlohmann::json hd = nlohmann::json::array();
   for (double h : headings) hd.push_back(core::RadToDeg(h));
   j["headings_deg"] = hd;

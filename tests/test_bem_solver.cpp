@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "breach/bem/green_deep.h"
 #include "breach/bem/solver.h"
@@ -303,4 +304,39 @@ TEST_CASE("Field points: radiated wave energy flux equals the near-field heave d
   INFO("B33 near " << r.damping(2, 2) << ", from the ring " << far);
   CHECK(Rel(far, r.damping(2, 2)) < 0.01);
   CHECK_THROWS_WITH(solver.Field(r, {Vec3(0, 0, 1.0)}), Catch::Contains("above the free surface"));
+}
+
+TEST_CASE("Symmetry planes: the split problems reproduce the full solve", "[verification][bem]") {
+  // The quarter-symmetric WAMIT meshes (with and without test02's lid) and a hemisphere in 10 m of
+  // water with the reference point off both planes, two headings: every coefficient equal to the
+  // full solve's to 1e-10 of its largest; a body without symmetry is solved in full.
+  auto compare = [](const core::Mesh& mesh, const core::Mesh& lid, bem::BemOptions o, double omega, const std::string& expect) {
+    o.headings_rad = {0.0, 0.7};
+    o.use_symmetry = true;
+    const bem::BemSolver a(mesh, o, lid);
+    o.use_symmetry = false;
+    const bem::BemSolver b(mesh, o, lid);
+    CHECK(a.symmetry() == expect);
+    CHECK(b.symmetry() == "none");
+    const auto ra = a.Solve(omega), rb = b.Solve(omega);
+    CHECK((ra.added_mass - rb.added_mass).cwiseAbs().maxCoeff() < 1e-10 * rb.added_mass.cwiseAbs().maxCoeff());
+    CHECK((ra.damping - rb.damping).cwiseAbs().maxCoeff() < 1e-10 * rb.damping.cwiseAbs().maxCoeff());
+    CHECK((ra.excitation - rb.excitation).cwiseAbs().maxCoeff() < 1e-10 * rb.excitation.cwiseAbs().maxCoeff());
+    CHECK((ra.haskind - rb.haskind).cwiseAbs().maxCoeff() < 1e-10 * rb.haskind.cwiseAbs().maxCoeff());
+  };
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  compare(meshtool::ReadGdf(kData + "/wamit-test01/test01.gdf"), core::Mesh{}, o, 2.0, "x = 0, y = 0");
+  meshtool::MeshFileInfo info;
+  const auto t2 = meshtool::ReadGdf(kData + "/bem/wamit-test02.gdf", &info);
+  compare(t2, info.lid, o, 3.0, "x = 0, y = 0");
+  o.reference_point_m = {0.3, -0.2, -2.0};
+  o.depth_m = 10.0;
+  compare(meshtool::GenerateHemisphere(5.0, 8, 32, false), core::Mesh{}, o, 1.2, "x = 0, y = 0");
+  // Mirrored in y only: a hemisphere shifted along x.
+  auto shifted = meshtool::GenerateHemisphere(5.0, 8, 32, false);
+  for (auto& v : shifted.vertices) v.x() += 3.0;
+  compare(shifted, core::Mesh{}, o, 1.2, "y = 0");
+  o.depth_m = std::numeric_limits<double>::infinity();
+  compare(meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat"), core::Mesh{}, o, 1.0, "none");
 }

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <string>
 
 #define lapack_complex_float std::complex<float>
@@ -110,6 +112,7 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
     }
   }
+  DetectSymmetry();
 }
 
 void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const {
@@ -259,21 +262,34 @@ void BemSolver::BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXc
   }
 }
 
-FrequencyResult BemSolver::Solve(double omega) const {
-  if (!(omega > 0.0) || !std::isfinite(omega))
-    throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
-                           " rad/s); the limits 0 and infinity are computed by AddedMassLimit");
+namespace {
+
+// LU of a (factorised in place) and solution of a x = b (b overwritten); rcond < 1e-10 is an error.
+double FactorAndSolve(Eigen::MatrixXcd& a, Eigen::MatrixXcd& b, double omega, double& factor_s, double& solve_s) {
+  const auto t_lu = std::chrono::steady_clock::now();
+  const auto ln = static_cast<lapack_int>(a.rows());
+  const double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', ln, ln, a.data(), ln);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(a.rows()));
+  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, ln, ln, a.data(), ln, ipiv.data());
+  double rcond = 0.0;
+  if (info == 0) LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', ln, a.data(), ln, anorm, &rcond);
+  factor_s += Seconds(t_lu);
+  if (info != 0 || !(rcond > 1e-10))
+    throw core::NumericalError("bem: the influence matrix at omega = " + std::to_string(omega) + " rad/s is singular or ill-conditioned (rcond " +
+                               std::to_string(rcond) + "); an irregular frequency (try the lid) or a bad mesh (breach mesh check)");
+  const auto t_solve = std::chrono::steady_clock::now();
+  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(b.cols()), a.data(), ln, ipiv.data(), b.data(), ln);
+  if (info != 0) throw core::NumericalError("bem: the LU solve failed at omega = " + std::to_string(omega) + " rad/s (info " + std::to_string(info) + ")");
+  solve_s += Seconds(t_solve);
+  return rcond;
+}
+
+}  // namespace
+
+void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& rhs, FrequencyResult& out) const {
   const auto t_start = std::chrono::steady_clock::now();
-  const double g = options_.gravity_m_s2, nu = omega * omega / g, rho = options_.rho_kg_m3;
   const auto n = static_cast<Eigen::Index>(panels_.size());
-  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
-  WaveTerm wave{nu, table.get(), {}};
-  if (table)
-    for (const FlatPanel& p : panels_) wave.profile.push_back(table->DepthProfile(p.centroid.z()));
-  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
-  const Eigen::Index m = 6 + nh;
-  Eigen::MatrixXcd vn, phi_inc, dphi_inc;
-  BoundaryData(omega, vn, &phi_inc, &dphi_inc);
+  const Eigen::Index m = vn.cols();
   // Assembly by columns (panel k's influence on every collocation point), the right-hand side
   // rhs = S vn accumulated per thread. With a lid, rows and columns n.. belong to its panels:
   //   body rows:  2 pi phi_i - sum D phi - sum_L K G phi' = -sum S vn
@@ -284,7 +300,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
     return i < n ? panels_[static_cast<std::size_t>(i)].centroid : lid_[static_cast<std::size_t>(i - n)].centroid;
   };
   Eigen::MatrixXcd dmat(nt, nt);
-  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(nt, m);
+  rhs = Eigen::MatrixXcd::Zero(nt, m);
   // Body-body pairs: the wave term W(x_i, q_k) is symmetric and both points are centroids, so one
   // evaluation serves (i, k) and (k, i) (its derivatives projected on either panel's normal). A
   // thread owns column kc and row kc left of the diagonal; the source integrals of column kc go
@@ -344,26 +360,198 @@ FrequencyResult BemSolver::Solve(double omega) const {
 #pragma omp critical
     rhs += local;
   }
+  out.assembly_s = Seconds(t_start);
+  out.rcond = FactorAndSolve(dmat, rhs, omega, out.factor_s, out.solve_s);
+}
+
+std::string BemSolver::symmetry() const {
+  if (sym_.mirror_x && sym_.mirror_y) return "x = 0, y = 0";
+  if (sym_.mirror_y) return "y = 0";
+  if (sym_.mirror_x) return "x = 0";
+  return "none";
+}
+
+namespace {
+
+// For each panel, the index of its mirror image in the plane (axis 0: x = 0, axis 1: y = 0), or
+// nothing if some panel has none or lies on the plane.
+std::optional<std::vector<std::size_t>> MirrorPartners(const std::vector<FlatPanel>& panels, int axis, double tol) {
+  std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
+  auto key = [&](const Vec3& c) {
+    return std::array<long long, 3>{std::llround(c.x() / (4.0 * tol)), std::llround(c.y() / (4.0 * tol)), std::llround(c.z() / (4.0 * tol))};
+  };
+  for (std::size_t i = 0; i < panels.size(); ++i) grid[key(panels[i].centroid)].push_back(i);
+  std::vector<std::size_t> partner(panels.size());
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const FlatPanel& p = panels[i];
+    if (std::abs(p.centroid[axis]) <= tol) return std::nullopt;
+    Vec3 c = p.centroid, nrm = p.normal;
+    c[axis] = -c[axis];
+    nrm[axis] = -nrm[axis];
+    const auto k = key(c);
+    bool found = false;
+    for (long long dx = -1; dx <= 1 && !found; ++dx)
+      for (long long dy = -1; dy <= 1 && !found; ++dy)
+        for (long long dz = -1; dz <= 1 && !found; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second) {
+            const FlatPanel& q = panels[j];
+            if ((q.centroid - c).norm() <= tol && std::abs(q.area - p.area) <= 1e-6 * p.area && (q.normal - nrm).norm() <= 1e-6) {
+              partner[i] = j;
+              found = true;
+              break;
+            }
+          }
+        }
+    if (!found) return std::nullopt;
+  }
+  return partner;
+}
+
+}  // namespace
+
+void BemSolver::DetectSymmetry() {
+  sym_ = Symmetry{};
+  if (!options_.use_symmetry) return;
+  double size = 0.0;
+  for (const FlatPanel& p : panels_) size = std::max(size, p.centroid.norm() + p.diameter);
+  const double tol = 1e-6 * size;
+  std::optional<std::vector<std::size_t>> by[2], bl[2];  // per axis: body, lid partners
+  bool ok[2];
+  for (int axis = 0; axis < 2; ++axis) {
+    by[axis] = MirrorPartners(panels_, axis, tol);
+    bl[axis] = MirrorPartners(lid_, axis, tol);
+    ok[axis] = by[axis].has_value() && bl[axis].has_value();
+  }
+  sym_.mirror_x = ok[0];
+  sym_.mirror_y = ok[1];
+  sym_.order = (ok[0] ? 2 : 1) * (ok[1] ? 2 : 1);
+  if (sym_.order == 1) return;
+  // Group elements: 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both. The fundamental part:
+  // y > 0 (if mirrored in y) and x > 0 (if mirrored in x).
+  auto fill = [&](const std::vector<FlatPanel>& panels, const std::optional<std::vector<std::size_t>>& px,
+                  const std::optional<std::vector<std::size_t>>& py, std::vector<std::array<std::size_t, 4>>& out) {
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      const Vec3& c = panels[i].centroid;
+      if ((ok[1] && c.y() < 0.0) || (ok[0] && c.x() < 0.0)) continue;
+      std::array<std::size_t, 4> img{i, i, i, i};
+      if (ok[1]) img[1] = (*py)[i];
+      if (ok[0]) img[2] = (*px)[i];
+      if (ok[0] && ok[1]) img[3] = (*px)[(*py)[i]];
+      out.push_back(img);
+    }
+  };
+  fill(panels_, by[0], by[1], sym_.body);
+  fill(lid_, bl[0], bl[1], sym_.lid);
+}
+
+void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const {
+  // Characters of the group (identity, mirror y, mirror x, both): one system per character c on
+  // the fundamental part F,
+  //   D^c_ik = sum_g chi_c(g) D_(i, g k),  S^c likewise,  vn^c_k = (1/|G|) sum_g chi_c(g) vn_(g k),
+  // and the potential phi_(g k) = sum_c chi_c(g) phi^c_k.
+  const auto t_start = std::chrono::steady_clock::now();
+  std::vector<int> elements{0};
+  if (sym_.mirror_y) elements.push_back(1);
+  if (sym_.mirror_x) elements.push_back(2);
+  if (sym_.mirror_x && sym_.mirror_y) elements.push_back(3);
+  const int order = sym_.order;
+  // chi[c][e]: for Z2 x Z2 with generators mirror y (bit 0) and mirror x (bit 1), chi_c(g) =
+  // (-1)^(popcount(c & g)); for one plane the element index 1 or 2 maps to the single generator.
+  auto chi = [&](int c, int g) {
+    if (order == 2) return (c == 1 && g != 0) ? -1.0 : 1.0;
+    return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
+  };
+  const auto nf = static_cast<Eigen::Index>(sym_.body.size());
+  const auto nfl = static_cast<Eigen::Index>(sym_.lid.size());
+  const Eigen::Index ntf = nf + nfl, m = vn.cols();
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  auto point = [&](Eigen::Index i) -> const Vec3& {
+    return i < nf ? panels_[sym_.body[static_cast<std::size_t>(i)][0]].centroid : lid_[sym_.lid[static_cast<std::size_t>(i - nf)][0]].centroid;
+  };
+  // Projected normal velocities per character.
+  std::vector<Eigen::MatrixXcd> vnc(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(nf, m));
+  for (int c = 0; c < order; ++c)
+    for (Eigen::Index k = 0; k < nf; ++k)
+      for (int e = 0; e < order; ++e)
+        vnc[static_cast<std::size_t>(c)].row(k) += chi(c, elements[static_cast<std::size_t>(e)]) / order *
+                                                   vn.row(static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(elements[static_cast<std::size_t>(e)])]));
+  std::vector<Eigen::MatrixXcd> dm(static_cast<std::size_t>(order), Eigen::MatrixXcd(ntf, ntf));
+  std::vector<Eigen::MatrixXcd> rhs(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
+#pragma omp parallel
+  {
+    std::vector<Eigen::MatrixXcd> local(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
+    std::vector<Eigen::VectorXcd> src(static_cast<std::size_t>(order), Eigen::VectorXcd(ntf));
+#pragma omp for schedule(dynamic, 8)
+    for (Eigen::Index kc = 0; kc < ntf; ++kc) {
+      const bool body = kc < nf;
+      for (int c = 0; c < order; ++c) {
+        dm[static_cast<std::size_t>(c)].col(kc).setZero();
+        src[static_cast<std::size_t>(c)].setZero();
+      }
+      for (int e = 0; e < order; ++e) {
+        const int g = elements[static_cast<std::size_t>(e)];
+        const std::size_t image = body ? sym_.body[static_cast<std::size_t>(kc)][static_cast<std::size_t>(g)]
+                                       : sym_.lid[static_cast<std::size_t>(kc - nf)][static_cast<std::size_t>(g)];
+        for (Eigen::Index i = 0; i < ntf; ++i) {
+          Complex dip, sr = 0.0;
+          if (body) Influence(point(i), image, wave, dip, sr);
+          else dip = LidInfluence(point(i), image, wave, i == kc && g == 0);
+          for (int c = 0; c < order; ++c) {
+            const double x = chi(c, g);
+            dm[static_cast<std::size_t>(c)](i, kc) -= x * dip;
+            if (body) src[static_cast<std::size_t>(c)][i] += x * sr;
+          }
+        }
+      }
+      for (int c = 0; c < order; ++c) {
+        dm[static_cast<std::size_t>(c)](kc, kc) += body ? 2.0 * core::kPi : -4.0 * core::kPi;
+        if (body)
+          for (Eigen::Index j = 0; j < m; ++j) local[static_cast<std::size_t>(c)].col(j) -= src[static_cast<std::size_t>(c)] * vnc[static_cast<std::size_t>(c)](kc, j);
+      }
+    }
+#pragma omp critical
+    for (int c = 0; c < order; ++c) rhs[static_cast<std::size_t>(c)] += local[static_cast<std::size_t>(c)];
+  }
+  out.assembly_s = Seconds(t_start);
+  out.rcond = 1.0;
+  for (int c = 0; c < order; ++c)
+    out.rcond = std::min(out.rcond, FactorAndSolve(dm[static_cast<std::size_t>(c)], rhs[static_cast<std::size_t>(c)], omega, out.factor_s, out.solve_s));
+  // Back to every panel (body rows, then the lid's, in the solver's order).
+  solution = Eigen::MatrixXcd::Zero(n + static_cast<Eigen::Index>(lid_.size()), m);
+  for (Eigen::Index k = 0; k < ntf; ++k)
+    for (int e = 0; e < order; ++e) {
+      const int g = elements[static_cast<std::size_t>(e)];
+      const auto row = k < nf ? static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(g)])
+                              : n + static_cast<Eigen::Index>(sym_.lid[static_cast<std::size_t>(k - nf)][static_cast<std::size_t>(g)]);
+      for (int c = 0; c < order; ++c) solution.row(row) += chi(c, g) * rhs[static_cast<std::size_t>(c)].row(k);
+    }
+}
+
+FrequencyResult BemSolver::Solve(double omega) const {
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
+                           " rad/s); the limits 0 and infinity are computed by AddedMassLimit");
+  const auto t_start = std::chrono::steady_clock::now();
+  const double g = options_.gravity_m_s2, nu = omega * omega / g, rho = options_.rho_kg_m3;
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
+  WaveTerm wave{nu, table.get(), {}};
+  if (table)
+    for (const FlatPanel& p : panels_) wave.profile.push_back(table->DepthProfile(p.centroid.z()));
+  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
+  Eigen::MatrixXcd vn, phi_inc, dphi_inc;
+  BoundaryData(omega, vn, &phi_inc, &dphi_inc);
   FrequencyResult out;
   out.omega_rad_s = omega;
   out.wavenumber_per_m = IncidentWavenumber(omega);
-  out.assembly_s = Seconds(t_start);
-  // LU with a condition estimate.
-  const auto t_lu = std::chrono::steady_clock::now();
-  const auto ln = static_cast<lapack_int>(nt);
-  const double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', ln, ln, dmat.data(), ln);
-  std::vector<lapack_int> ipiv(static_cast<std::size_t>(nt));
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, ln, ln, dmat.data(), ln, ipiv.data());
-  double rcond = 0.0;
-  if (info == 0) LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', ln, dmat.data(), ln, anorm, &rcond);
-  out.rcond = rcond;
-  out.factor_s = Seconds(t_lu);
-  if (info != 0 || !(rcond > 1e-10))
-    throw core::NumericalError("bem: the influence matrix at omega = " + std::to_string(omega) + " rad/s is singular or ill-conditioned (rcond " +
-                               std::to_string(rcond) + "); an irregular frequency (try the lid) or a bad mesh (breach mesh check)");
+  const double setup_s = Seconds(t_start);  // the finite-depth table and the boundary data
+  Eigen::MatrixXcd rhs;
+  if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
+  else SolveSystem(omega, wave, vn, rhs, out);
+  out.assembly_s += setup_s;
   const auto t_solve = std::chrono::steady_clock::now();
-  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(m), dmat.data(), ln, ipiv.data(), rhs.data(), ln);
-  if (info != 0) throw core::NumericalError("bem: the LU solve failed at omega = " + std::to_string(omega) + " rad/s (info " + std::to_string(info) + ")");
   const Eigen::MatrixXcd phi = rhs.topRows(n);
   // Integrals over the wetted surface.
   Eigen::VectorXd area(n);
@@ -378,7 +566,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   out.excitation = out.froude_krylov + out.diffraction;
   // Haskind: X_k = i omega rho sum (phi_I n_k - phi_k dphi_I/dn) A
   out.haskind = out.froude_krylov - iwr * phi.leftCols(6).transpose() * (dphi_inc.array().colwise() * area.array().cast<Complex>()).matrix();
-  out.solve_s = Seconds(t_solve);
+  out.solve_s += Seconds(t_solve);
   if (options_.keep_potentials) out.potentials = rhs;  // body rows, then the lid's auxiliary unknowns
   return out;
 }

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <string>
 #include <complex>
 #include <cstddef>
 #include <limits>
@@ -45,6 +47,10 @@ struct BemOptions {
   // G = 1/r + 1/r1 + 1/r2 + W (green_finite.h), the bottom image r2 integrated exactly.
   double depth_m = std::numeric_limits<double>::infinity();
   bool keep_potentials = false;    // keep the panel potentials in the result (field points)
+  // Exploit the planes of symmetry y = 0 and x = 0 when the wetted surface and the lid have them
+  // (every panel mirrored by another within 1e-6 of the body's size; no panel on a plane): the
+  // problem splits into 2 or 4 independent systems of N/2 or N/4 unknowns (docs/theory/bem.md).
+  bool use_symmetry = true;
 };
 
 struct FrequencyResult {
@@ -86,6 +92,8 @@ class BemSolver {
   FieldPotentials Field(const FrequencyResult& result, const std::vector<core::Vec3>& points) const;
 
   std::size_t num_panels() const { return panels_.size(); }
+  // The planes of symmetry in use: "none", "y = 0", "x = 0" or "x = 0, y = 0".
+  std::string symmetry() const;
   std::size_t num_lid_panels() const { return lid_.size(); }
   const BemOptions& options() const { return options_; }
 
@@ -117,8 +125,21 @@ class BemSolver {
   // The incident wavenumber k0 at omega.
   double IncidentWavenumber(double omega) const;
 
+  // Symmetry group {identity, mirror y, mirror x, both} (order 1, 2 or 4): for each panel of the
+  // fundamental part (body then lid, indices into panels_ / lid_), its images under each element.
+  struct Symmetry {
+    int order = 1;
+    bool mirror_y = false, mirror_x = false;
+    std::vector<std::array<std::size_t, 4>> body, lid;
+  };
+  void DetectSymmetry();
+  // The solution (body unknowns, then the lid's) for all right-hand sides, full or by symmetry.
+  void SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
+  void SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
+
   BemOptions options_;
   std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
+  Symmetry sym_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
 };
 
