@@ -55,6 +55,7 @@ add_subdirectory(meshtool)
 add_subdirectory(report)
 add_subdirectory(hrm)
 add_subdirectory(bem)
+add_subdirectory(database)
 add_subdirectory(app)
 
 if(BREACH_BUILD_TESTS)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "breach/bem/limits.h"
@@ -14,6 +15,7 @@
 #include "breach/core/error.h"
 #include "breach/core/progress.h"
 #include "breach/core/units.h"
+#include "breach/database/hdf5.h"
 #include "breach/hrm/lid.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
@@ -160,6 +162,9 @@ int RunBem(const BemArgs& a) {
                                    "; the zero- and infinite-frequency added mass are always reported");
   std::vector<double> headings;
   for (double d : ParseList(a.heading, "--heading")) headings.push_back(core::DegToRad(d));
+  const std::string out_ext = a.output.empty() ? "" : meshtool::Extension(a.output);
+  if (!a.output.empty() && out_ext != "json" && out_ext != "h5")
+    throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
 
   // The wetted surface in the earth-aligned frame with the waterplane at z = 0: a case at its
   // intact equilibrium, a mesh as it lies (its z = 0 is the waterplane).
@@ -250,14 +255,20 @@ int RunBem(const BemArgs& a) {
   lo.rho_kg_m3 = options.rho_kg_m3;
   lo.depth_m = options.depth_m;
   lo.reference_point_m = reference;
-  j["added_mass_zero_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo));
-  j["added_mass_infinite_frequency"] = Matrix(bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo));
+  const bem::Matrix6d a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
+  const bem::Matrix6d a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);
+  j["added_mass_zero_frequency"] = Matrix(a_zero);
+  j["added_mass_infinite_frequency"] = Matrix(a_inf);
   if (stiffness) j["hydrostatic_stiffness"] = Matrix(*stiffness);
   if (mass) j["mass_matrix"] = Matrix(*mass);
   nlohmann::json freqs = nlohmann::json::array();
   core::Progress progress("bem: frequency", omegas.size(), a.quiet);
+  std::vector<bem::FrequencyResult> results;
+  std::vector<bem::Matrix6Xcd> raos;
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     const auto r = solver.Solve(omegas[i]);
+    results.push_back(r);
+    if (mass && stiffness) raos.push_back(bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation));
     nlohmann::json f;
     f["omega_rad_s"] = r.omega_rad_s;
     f["wavenumber_per_m"] = r.wavenumber_per_m;
@@ -275,10 +286,79 @@ int RunBem(const BemArgs& a) {
   }
   progress.Finish();
   j["frequencies"] = freqs;
-  if (!a.output.empty()) {
-    if (meshtool::Extension(a.output) != "json")
-      throw InputError("-o: only JSON output (.json) is written so far; HDF5 comes with the database", {a.output, 0, 0, -1});
-    core::WriteFileAtomically(a.output, [&](std::ostream& os) { os << j.dump(1) << "\n"; });
+  if (out_ext == "json") core::WriteFileAtomically(a.output, [&](std::ostream& os) { os << j.dump(1) << "\n"; });
+  if (out_ext == "h5") {
+    // Arrays in C order: [frequency][row][column] and [frequency][dof][heading]; complex values
+    // as separate re and im datasets (docs/formats.md).
+    database::H5Writer h5(a.output);
+    const auto nw = static_cast<std::uint64_t>(results.size()), nh = static_cast<std::uint64_t>(headings.size());
+    std::vector<double> w, k;
+    for (const auto& r : results) {
+      w.push_back(r.omega_rad_s);
+      k.push_back(r.wavenumber_per_m);
+    }
+    h5.Dataset("omega_rad_s", {nw}, w, "rad/s");
+    h5.Dataset("wavenumber_per_m", {nw}, k, "1/m");
+    h5.Dataset("heading_rad", {nh}, headings, "rad");
+    auto mat = [](const bem::Matrix6d& m, std::vector<double>& out) {
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) out.push_back(m(r, c));
+    };
+    std::vector<double> am, bd;
+    for (const auto& r : results) {
+      mat(r.added_mass, am);
+      mat(r.damping, bd);
+    }
+    const char* mass_units = "kg, kg m, kg m^2 (by DOF pair)";
+    h5.Dataset("added_mass", {nw, 6, 6}, am, mass_units);
+    h5.Dataset("damping", {nw, 6, 6}, bd, "kg/s, kg m/s, kg m^2/s (by DOF pair)");
+    std::vector<double> a0, ai;
+    mat(a_zero, a0);
+    mat(a_inf, ai);
+    h5.Dataset("added_mass_zero_frequency", {6, 6}, a0, mass_units);
+    h5.Dataset("added_mass_infinite_frequency", {6, 6}, ai, mass_units);
+    auto complex_set = [&](const std::string& name, const std::function<const bem::Matrix6Xcd&(std::size_t)>& get, std::size_t count, const std::string& units) {
+      std::vector<double> re, im;
+      for (std::size_t f = 0; f < count; ++f) {
+        const auto& m = get(f);
+        for (int d = 0; d < 6; ++d)
+          for (Eigen::Index h = 0; h < m.cols(); ++h) {
+            re.push_back(m(d, h).real());
+            im.push_back(m(d, h).imag());
+          }
+      }
+      h5.Dataset(name + "/re", {static_cast<std::uint64_t>(count), 6, nh}, re, units);
+      h5.Dataset(name + "/im", {static_cast<std::uint64_t>(count), 6, nh}, im, units);
+    };
+    const std::string force_units = "N/m, N m/m (per metre of wave amplitude)";
+    complex_set("excitation", [&](std::size_t f) -> const bem::Matrix6Xcd& { return results[f].excitation; }, results.size(), force_units);
+    complex_set("froude_krylov", [&](std::size_t f) -> const bem::Matrix6Xcd& { return results[f].froude_krylov; }, results.size(), force_units);
+    complex_set("diffraction", [&](std::size_t f) -> const bem::Matrix6Xcd& { return results[f].diffraction; }, results.size(), force_units);
+    complex_set("haskind", [&](std::size_t f) -> const bem::Matrix6Xcd& { return results[f].haskind; }, results.size(), force_units);
+    if (!raos.empty()) complex_set("rao", [&](std::size_t f) -> const bem::Matrix6Xcd& { return raos[f]; }, raos.size(), "m/m, rad/m");
+    if (mass) {
+      std::vector<double> mm;
+      mat(*mass, mm);
+      h5.Dataset("mass_matrix", {6, 6}, mm, mass_units);
+    }
+    if (stiffness) {
+      std::vector<double> cc;
+      mat(*stiffness, cc);
+      h5.Dataset("hydrostatic_stiffness", {6, 6}, cc, "N/m, N, N m (by DOF pair)");
+    }
+    h5.Attribute("/", "conventions", j["conventions"].get<std::string>());
+    h5.Attribute("/", "input", a.input);
+    h5.Attribute("/", "program", std::string("breach bem ") + BREACH_VERSION);
+    h5.Attribute("/", "rho_kg_m3", options.rho_kg_m3);
+    h5.Attribute("/", "g_m_s2", options.gravity_m_s2);
+    h5.Attribute("/", "water_depth_m", options.depth_m);  // inf: deep water
+    h5.Attribute("/", "reference_point_x_m", reference.x());
+    h5.Attribute("/", "reference_point_y_m", reference.y());
+    h5.Attribute("/", "reference_point_z_m", reference.z());
+    h5.Attribute("/", "panels", static_cast<double>(wet.mesh.num_panels()));
+    h5.Attribute("/", "lid_panels", static_cast<double>(lid.num_panels()));
+    h5.Attribute("/", "symmetry_planes", solver.symmetry());
+    h5.Commit();
   }
   if (a.json) {
     PrintJson(j);

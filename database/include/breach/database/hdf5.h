@@ -1,0 +1,44 @@
+// HDF5 files of the database (plain interface; the HDF5 library stays inside hdf5.cpp).
+// Datasets are double arrays of any rank with a "units" attribute; groups come from the path
+// ("excitation/re"); attributes are strings or doubles. A file is written to a temporary name next
+// to its target and renamed on Commit, so that an error or a crash never leaves half a file.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace breach::database {
+
+class H5Writer {
+ public:
+  // Throws InputError naming the path if the temporary file cannot be created.
+  explicit H5Writer(std::string path);
+  ~H5Writer();  // without Commit: the temporary file is removed
+  H5Writer(const H5Writer&) = delete;
+  H5Writer& operator=(const H5Writer&) = delete;
+
+  // object: "/" or a dataset or group path written before.
+  void Attribute(const std::string& object, const std::string& name, const std::string& value);
+  void Attribute(const std::string& object, const std::string& name, double value);
+  // data in C order (last index fastest), size the product of shape.
+  void Dataset(const std::string& path, const std::vector<std::uint64_t>& shape, const std::vector<double>& data, const std::string& units);
+  void Commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct H5Array {
+  std::vector<std::uint64_t> shape;
+  std::vector<double> data;
+  std::string units;
+};
+// Throw InputError naming the file and the object if either is missing or of another type.
+H5Array ReadDataset(const std::string& file, const std::string& path);
+std::string ReadStringAttribute(const std::string& file, const std::string& object, const std::string& name);
+double ReadDoubleAttribute(const std::string& file, const std::string& object, const std::string& name);
+
+}  // namespace breach::database
