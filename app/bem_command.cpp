@@ -27,9 +27,10 @@ namespace {
 
 using core::InputError;
 using core::Vec3;
+using bem::Complex;
 
 struct BemArgs {
-  std::string input, omega, heading = "0", lid = "auto", output;
+  std::string input, omega, heading = "0", lid = "auto", output, field;
   std::optional<double> depth;
   bool json = false, quiet = false;
 };
@@ -162,6 +163,18 @@ int RunBem(const BemArgs& a) {
                                    "; the zero- and infinite-frequency added mass are always reported");
   std::vector<double> headings;
   for (double d : ParseList(a.heading, "--heading")) headings.push_back(core::DegToRad(d));
+  std::vector<Vec3> field;
+  if (!a.field.empty()) {
+    std::stringstream ss(a.field);
+    std::string item;
+    while (std::getline(ss, item, '/')) {
+      const auto xyz = ParseList(item, "--field");
+      if (xyz.size() != 3) throw InputError("--field: each point is x,y,z (three numbers), found '" + item + "'");
+      if (xyz[2] > 1e-9) throw InputError("--field: point '" + item + "' lies above the free surface z = 0");
+      field.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+    if (field.empty()) throw InputError("--field: no point given");
+  }
   const std::string out_ext = a.output.empty() ? "" : meshtool::Extension(a.output);
   if (!a.output.empty() && out_ext != "json" && out_ext != "h5")
     throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
@@ -233,7 +246,9 @@ int RunBem(const BemArgs& a) {
     throw InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " + std::to_string(avail_gb) +
                      " GiB are available: coarsen the mesh");
 
+  options.keep_potentials = !field.empty();
   bem::BemSolver solver(wet.mesh, options, lid);
+  solver.CheckFieldPoints(field);
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", solver.symmetry().c_str(),
                solver.symmetry() == "none" ? " (the wetted surface or the lid is not mirrored panel by panel)" : "");
   nlohmann::json j;
@@ -265,6 +280,12 @@ int RunBem(const BemArgs& a) {
   core::Progress progress("bem: frequency", omegas.size(), a.quiet);
   std::vector<bem::FrequencyResult> results;
   std::vector<bem::Matrix6Xcd> raos;
+  // Field points per frequency: pressure and elevation (points x headings), the body held fixed
+  // (incident + scattered) and, with a mass matrix, free in its RAO motions (plus radiation).
+  struct FieldResult {
+    Eigen::MatrixXcd p_fixed, p_free, eta_fixed, eta_free;
+  };
+  std::vector<FieldResult> fields;
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     const auto r = solver.Solve(omegas[i]);
     results.push_back(r);
@@ -279,6 +300,40 @@ int RunBem(const BemArgs& a) {
     f["diffraction"] = ComplexColumns(r.diffraction);
     f["haskind"] = ComplexColumns(r.haskind);
     if (mass && stiffness) f["rao"] = ComplexColumns(bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation));
+    if (!field.empty()) {
+      const auto fp = solver.Field(r, field);
+      const Complex iw(0.0, r.omega_rad_s);
+      FieldResult fr;
+      const Eigen::MatrixXcd fixed = fp.incident + fp.scattered;
+      fr.p_fixed = -iw * options.rho_kg_m3 * fixed;
+      fr.eta_fixed = -iw / options.gravity_m_s2 * fixed;
+      if (!raos.empty()) {
+        // Radiation potentials are per unit velocity: the motion xi radiates i omega xi phi_j.
+        const Eigen::MatrixXcd free = fixed + fp.radiation * (iw * raos.back());
+        fr.p_free = -iw * options.rho_kg_m3 * free;
+        fr.eta_free = -iw / options.gravity_m_s2 * free;
+      }
+      nlohmann::json pts = nlohmann::json::array();
+      auto row = [](const Eigen::MatrixXcd& m, Eigen::Index i) {
+        nlohmann::json out = nlohmann::json::array();
+        for (Eigen::Index h = 0; h < m.cols(); ++h) out.push_back({m(i, h).real(), m(i, h).imag()});
+        return out;
+      };
+      for (std::size_t i = 0; i < field.size(); ++i) {
+        const auto ii = static_cast<Eigen::Index>(i);
+        nlohmann::json q;
+        q["point_m"] = {field[i].x(), field[i].y(), field[i].z()};
+        q["pressure_fixed"] = row(fr.p_fixed, ii);
+        if (fr.p_free.size()) q["pressure_free"] = row(fr.p_free, ii);
+        if (std::abs(field[i].z()) < 1e-9) {
+          q["elevation_fixed"] = row(fr.eta_fixed, ii);
+          if (fr.eta_free.size()) q["elevation_free"] = row(fr.eta_free, ii);
+        }
+        pts.push_back(q);
+      }
+      f["field_points"] = pts;
+      fields.push_back(std::move(fr));
+    }
     f["rcond"] = r.rcond;
     f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};
     freqs.push_back(f);
@@ -346,6 +401,27 @@ int RunBem(const BemArgs& a) {
       mat(*stiffness, cc);
       h5.Dataset("hydrostatic_stiffness", {6, 6}, cc, "N/m, N, N m (by DOF pair)");
     }
+    if (!fields.empty()) {
+      std::vector<double> pts;
+      for (const auto& p : field) pts.insert(pts.end(), {p.x(), p.y(), p.z()});
+      h5.Dataset("field/point_m", {static_cast<std::uint64_t>(field.size()), 3}, pts, "m");
+      auto put = [&](const std::string& name, Eigen::MatrixXcd FieldResult::*member, const std::string& units) {
+        std::vector<double> re, im;
+        for (const auto& fr : fields)
+          for (Eigen::Index i = 0; i < (fr.*member).rows(); ++i)
+            for (Eigen::Index h = 0; h < (fr.*member).cols(); ++h) {
+              re.push_back((fr.*member)(i, h).real());
+              im.push_back((fr.*member)(i, h).imag());
+            }
+        if (re.empty()) return;
+        h5.Dataset("field/" + name + "/re", {nw, static_cast<std::uint64_t>(field.size()), nh}, re, units);
+        h5.Dataset("field/" + name + "/im", {nw, static_cast<std::uint64_t>(field.size()), nh}, im, units);
+      };
+      put("pressure_fixed", &FieldResult::p_fixed, "Pa/m");
+      put("pressure_free", &FieldResult::p_free, "Pa/m");
+      put("elevation_fixed", &FieldResult::eta_fixed, "m/m (meaningful on z = 0)");
+      put("elevation_free", &FieldResult::eta_free, "m/m (meaningful on z = 0)");
+    }
     h5.Attribute("/", "conventions", j["conventions"].get<std::string>());
     h5.Attribute("/", "input", a.input);
     h5.Attribute("/", "program", std::string("breach bem ") + BREACH_VERSION);
@@ -384,7 +460,9 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--heading", args->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
   c->add_option("--depth", args->depth, "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
   c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane) or none");
-  c->add_option("-o,--output", args->output, "Write the results to this file (.json)");
+  c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");
+  c->add_option("--field", args->field,
+                "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
   c->callback([args, run]() { *run = [args]() { return RunBem(*args); }; });

@@ -157,6 +157,16 @@ if(leftovers)
   message(FATAL_ERROR "bem left temporary files: ${leftovers}")
 endif()
 expect_status(2 ${BREACH} bem ${CYL} --omega 2 -o ${WORK}/cyl-bem.txt)
+# Field points: far upstream of the fixed cylinder the elevation is the incident wave's (1 m per m
+# within the scattered wave's few per cent); a point inside the body is refused before solving.
+expect_status(0 ${BREACH} bem ${CYL} --omega 2 --json --quiet --field=-50,0,0/0,0,-1)
+string(JSON re GET "${last_out}" frequencies 0 field_points 0 elevation_fixed 0 0)
+string(JSON im GET "${last_out}" frequencies 0 field_points 0 elevation_fixed 0 1)
+if(re GREATER 0.2 OR re LESS -0.2 OR im LESS 0.95 OR im GREATER 1.1)
+  message(FATAL_ERROR "bem field point elevation far upstream: ${re} + i ${im}")
+endif()
+expect_status(2 ${BREACH} bem ${CYL} --omega 2 --field "0,0,-0.2")
+expect_status(2 ${BREACH} bem ${CYL} --omega 2 --field "1,2")
 # Finite depth: the cylinder (draft 0.5 m) in 7 m of water; a depth shallower than the draft fails.
 expect_status(0 ${BREACH} bem ${CYL} --omega 3.1316 --depth 7 --json --quiet)
 string(JSON a33 GET "${last_out}" frequencies 0 added_mass 2 2)

@@ -571,6 +571,22 @@ FrequencyResult BemSolver::Solve(double omega) const {
   return out;
 }
 
+void BemSolver::CheckFieldPoints(const std::vector<Vec3>& points) const {
+  for (std::size_t pi = 0; pi < points.size(); ++pi) {
+    const Vec3& x = points[pi];
+    if (!(x.z() <= 1e-9)) throw core::InputError("bem: field point " + std::to_string(pi) + " lies above the free surface z = 0");
+    if (finite_depth() && x.z() < -options_.depth_m) throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
+    // Inside the body, the body and its free-surface image (a closed surface) subtend a solid
+    // angle of 4 pi; in the fluid 0 (2 pi on the surface itself).
+    double solid = 0.0;
+    for (std::size_t k = 0; k < panels_.size(); ++k)
+      solid += SourceIntegral(panels_[k], x, options_.far_ratio).omega + SourceIntegral(images_[k], x, options_.far_ratio).omega;
+    if (std::abs(solid) > core::kPi)
+      throw core::InputError("bem: field point " + std::to_string(pi) + " (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                             std::to_string(x.z()) + ") m lies inside the body or on its surface (solid angle " + std::to_string(solid / core::kPi) + " pi)");
+  }
+}
+
 BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const std::vector<Vec3>& points) const {
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
@@ -592,6 +608,7 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
     for (Eigen::Index pi = 0; pi < np; ++pi)
       if (points[static_cast<std::size_t>(pi)].z() < -options_.depth_m)
         throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
+  CheckFieldPoints(points);
   const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, points);
   const WaveTerm wave{nu, table.get(), {}};
 #pragma omp parallel for schedule(dynamic, 4)

@@ -83,13 +83,16 @@ class BemSolver {
   FrequencyResult Solve(double omega_rad_s) const;
 
   // The incident, radiated (unit velocity, columns 0..5) and scattered potentials at field points
-  // in the fluid (z <= 0, off the body), from a result computed with keep_potentials.
+  // in the fluid (z <= 0, off the body), from a result computed with keep_potentials. A point
+  // above z = 0, below the sea bed, or inside the body or on its surface is an InputError.
   struct FieldPotentials {
     Eigen::MatrixXcd incident;   // points x headings
     Eigen::MatrixXcd radiation;  // points x 6
     Eigen::MatrixXcd scattered;  // points x headings
   };
   FieldPotentials Field(const FrequencyResult& result, const std::vector<core::Vec3>& points) const;
+  // The checks Field makes on its points (call before a long sweep).
+  void CheckFieldPoints(const std::vector<core::Vec3>& points) const;
 
   std::size_t num_panels() const { return panels_.size(); }
   // The planes of symmetry in use: "none", "y = 0", "x = 0" or "x = 0, y = 0".
