@@ -1,7 +1,8 @@
-// Per-frequency cost of the panel method (infinite or finite depth, no symmetry, no lid) on floating
+// Per-frequency cost of the panel method (infinite or finite depth, no lid) on floating
 // hemispheres of N = 1024 ... 7744 panels: Green-function assembly, LU, solves; the bare LAPACK LU
 // of a random complex matrix of the same N on the same run; influence evaluations per second; peak
-// memory against the two complex N x N matrices of a source-and-dipole method.
+// memory against the two complex N x N matrices of a source-and-dipole method; then the same body
+// solved with its two planes of symmetry.
 //   bench_bem [max_n_lat] [depth_m]   (default 44: N = 7744; infinite depth)
 #include <sys/resource.h>
 
@@ -12,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <vector>
+#include <array>
 
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
@@ -38,14 +40,19 @@ int main(int argc, char** argv) {
               std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : "(unset)");
   std::printf("%6s %10s %8s %8s %8s %10s %10s %12s %10s %10s\n", "N", "assembly", "LU", "solve", "total", "bare LU", "total/LU",
               "Mevals/s", "peak MiB", "2 NxN MiB");
+  std::vector<std::array<double, 3>> symmetric;  // N, total with symmetry, total without
   for (int nl : {16, 24, 32, 36, 44}) {
     if (nl > max_lat) break;
     const auto hull = meshtool::GenerateHemisphere(5.0, nl, 4 * nl, false);
     const auto n = static_cast<lapack_int>(hull.num_panels());
     bem::BemOptions o;
     o.depth_m = depth;
+    o.use_symmetry = false;  // the figures are without symmetry
     bem::BemSolver solver(hull, o);
     const auto r = solver.Solve(omega);
+    o.use_symmetry = true;  // the same body with its two planes of symmetry
+    const auto rs = bem::BemSolver(hull, o).Solve(omega);
+    symmetric.push_back({static_cast<double>(hull.num_panels()), rs.assembly_s + rs.factor_s + rs.solve_s, r.assembly_s + r.factor_s + r.solve_s});
     // The bare LU: random complex matrix of the same size, factorised in place.
     std::vector<std::complex<double>> m(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
     std::mt19937_64 rng(7);
@@ -65,5 +72,7 @@ int main(int argc, char** argv) {
     std::printf("%6d %9.2fs %7.2fs %7.2fs %7.2fs %9.2fs %10.2f %12.1f %10.0f %10.0f\n", n, r.assembly_s, r.factor_s, r.solve_s, total, bare,
                 total / bare, pairs / r.assembly_s / 1e6, PeakMiB(), two_matrices);
   }
+  std::printf("\nwith the two planes of symmetry (4 systems of N/4):\n%6s %10s %10s %8s\n", "N", "total", "no symm.", "speed-up");
+  for (const auto& x : symmetric) std::printf("%6.0f %9.2fs %9.2fs %8.1f\n", x[0], x[1], x[2], x[2] / x[1]);
   return 0;
 }
