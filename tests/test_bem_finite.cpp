@@ -12,9 +12,11 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
+#include "test_util.h"
 #include "wamit_out.h"
 
 using namespace breach;
+using test::TopPanels;
 
 namespace {
 
@@ -24,17 +26,6 @@ constexpr double kG = 9.80665;
 double Norm(const bem::FiniteDepthWavePart& p) { return std::sqrt(std::norm(p.dw_dr) + std::norm(p.dw_dzeta) + std::norm(p.dw_dz)); }
 double GradientError(const bem::FiniteDepthWavePart& a, const bem::FiniteDepthWavePart& b) {
   return std::sqrt(std::norm(a.dw_dr - b.dw_dr) + std::norm(a.dw_dzeta - b.dw_dzeta) + std::norm(a.dw_dz - b.dw_dz)) / Norm(b);
-}
-
-core::Mesh TopPanels(const core::Mesh& m, bool keep_top) {
-  core::Mesh out;
-  out.vertices = m.vertices;
-  for (const auto& p : m.panels) {
-    bool top = true;
-    for (int k = 0; k < p.size(); ++k) top = top && std::abs(m.vertex(p, k).z()) < 1e-12;
-    if (top == keep_top) out.panels.push_back(p);
-  }
-  return out;
 }
 
 }  // namespace

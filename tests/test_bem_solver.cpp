@@ -13,27 +13,17 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
+#include "test_util.h"
 #include "wamit_out.h"
 
 using namespace breach;
+using test::TopPanels;
 using core::Vec3;
 
 namespace {
 
 const std::string kData = BREACH_TEST_DATA_DIR;
 constexpr double kG = 9.80665;
-
-// Panels of `m` lying in z = 0 (the lid of a closed generated body).
-core::Mesh TopPanels(const core::Mesh& m, bool keep_top) {
-  core::Mesh out;
-  out.vertices = m.vertices;
-  for (const auto& p : m.panels) {
-    bool top = true;
-    for (int k = 0; k < p.size(); ++k) top = top && std::abs(m.vertex(p, k).z()) < 1e-12;
-    if (top == keep_top) out.panels.push_back(p);
-  }
-  return out;
-}
 
 double Rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 

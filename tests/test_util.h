@@ -1,13 +1,28 @@
 // Helpers shared by the tests.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
 
+#include "breach/core/mesh.h"
+
 namespace breach::test {
+
+// The panels of `m` lying in z = 0 (keep_top: the lid of a closed generated body) or the others.
+inline core::Mesh TopPanels(const core::Mesh& m, bool keep_top) {
+  core::Mesh out;
+  out.vertices = m.vertices;
+  for (const auto& p : m.panels) {
+    bool top = true;
+    for (int k = 0; k < p.size(); ++k) top = top && std::abs(m.vertex(p, k).z()) < 1e-12;
+    if (top == keep_top) out.panels.push_back(p);
+  }
+  return out;
+}
 
 inline std::string DataDir() { return BREACH_TEST_DATA_DIR; }
 
