@@ -167,28 +167,34 @@ TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[ver
   }
 }
 
-TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: all periods from 2.5 s to 60 s", "[verification][bem]") {
+TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: all periods from 2 s to 60 s", "[verification][bem]") {
+  // 2304 panels + 1152 lid panels (WAMIT: 3943), solved by its two planes of symmetry. Periods
+  // below 2 s (K R = 9 to 80) need far finer meshes than either run has and are not compared.
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-hemisphere-R5-h50.out");
-  const auto closed = meshtool::GenerateHemisphere(5.0, 16, 64, true, 8);
+  const auto closed = meshtool::GenerateHemisphere(5.0, 24, 96, true, 12);
   bem::BemOptions o;
   o.rho_kg_m3 = 1.0;
   o.depth_m = 50.0;
   o.reference_point_m = {0, 0, -2};  // WAMIT's body origin (ZBODY = -2)
   const bem::BemSolver solver(TopPanels(closed, false), o, TopPanels(closed, true));
-  // Every second period of WAMIT's 2.5-60 s (T = 2 s, K R = 5, is outside: B33 +6 %, see docs).
+  REQUIRE(solver.symmetry() == "x = 0, y = 0");
+  // Every second period of WAMIT's 2-60 s.
   int n = 0;
   for (const auto& w : ref) {
-    if (w.period_s < 2.4 || !w.has_a[2][2] || (n++ % 2) != 0) continue;
+    if (w.period_s < 1.9 || !w.has_a[2][2] || (n++ % 2) != 0) continue;
     const double omega = 2.0 * core::kPi / w.period_s;
     const auto r = solver.Solve(omega);
     INFO("T = " << w.period_s);
     CHECK(r.wavenumber_per_m == Approx(w.wavenumber).epsilon(1e-5));
     CHECK(std::abs(r.added_mass(2, 2) / w.a[2][2] - 1.0) < 0.02);
     CHECK(std::abs(r.added_mass(0, 0) / w.a[0][0] - 1.0) < 0.02);
-    CHECK(std::abs(r.damping(2, 2) / omega / w.b[2][2] - 1.0) < 0.021);  // T = 2.5 s: +2.0 %
+    CHECK(std::abs(r.damping(2, 2) / omega / w.b[2][2] - 1.0) < 0.02);
     CHECK(std::abs(r.damping(0, 0) / omega / w.b[0][0] - 1.0) < 0.02);
     CHECK(std::abs(std::abs(r.excitation(0, 0)) / kG / w.diffraction_mod[0] - 1.0) < 0.02);
-    CHECK(std::abs(std::abs(r.excitation(2, 0)) / kG / w.diffraction_mod[2] - 1.0) < 0.02);
+    // |X3| at T = 2 s (K R = 5) is 2.6 % below WAMIT's and stays there with refinement (2.5 % at
+    // 4096 and 6400 panels) while our B33 and X3 then disagree by 2.5 % in the energy balance
+    // (WAMIT's by 0.8 %): open, held at 3 % there.
+    CHECK(std::abs(std::abs(r.excitation(2, 0)) / kG / w.diffraction_mod[2] - 1.0) < (w.period_s < 2.1 ? 0.03 : 0.02));
   }
 }
 

@@ -172,7 +172,8 @@ TEST_CASE("WAMIT hemisphere R = 5: radiation and excitation over periods", "[ver
   o.rho_kg_m3 = 1.0;
   o.reference_point_m = {0, 0, -2};  // WAMIT's body origin (ZBODY = -2)
   bem::BemSolver solver(hull, o, lid);
-  // T = 2 s (K R = 5) is not within 2 % yet: B33 -6 %, |X3| -3 % (docs/theory/bem.md).
+  // T = 2 s (K R = 5) needs a finer mesh than this one (B33 +6 % here, +0.9 % with 2304 panels:
+  // test_bem_finite.cpp).
   for (double t : {3.0, 4.0, 5.0, 6.0, 7.0}) {
     const auto& w = Period(ref, t);
     const double omega = 2.0 * core::kPi / t;
