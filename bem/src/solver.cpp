@@ -483,32 +483,100 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
   {
     std::vector<Eigen::MatrixXcd> local(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
     std::vector<Eigen::VectorXcd> src(static_cast<std::size_t>(order), Eigen::VectorXcd(ntf));
+    std::vector<std::vector<Complex>> src_row(static_cast<std::size_t>(order), std::vector<Complex>(static_cast<std::size_t>(nf)));
 #pragma omp for schedule(dynamic, 8)
     for (Eigen::Index kc = 0; kc < ntf; ++kc) {
       const bool body = kc < nf;
       for (int c = 0; c < order; ++c) {
-        dm[static_cast<std::size_t>(c)].col(kc).setZero();
+        if (!body) dm[static_cast<std::size_t>(c)].col(kc).setZero();
+        else dm[static_cast<std::size_t>(c)].col(kc).tail(nfl).setZero();
         src[static_cast<std::size_t>(c)].setZero();
       }
-      for (int e = 0; e < order; ++e) {
-        const int g = elements[static_cast<std::size_t>(e)];
-        const std::size_t image = body ? sym_.body[static_cast<std::size_t>(kc)][static_cast<std::size_t>(g)]
-                                       : sym_.lid[static_cast<std::size_t>(kc - nf)][static_cast<std::size_t>(g)];
-        for (Eigen::Index i = 0; i < ntf; ++i) {
-          Complex dip, sr = 0.0;
-          if (body) Influence(point(i), image, wave, dip, sr);
-          else dip = LidInfluence(point(i), image, wave, i == kc && g == 0);
+      if (body) {
+        // Body rows i <= kc: the wave term of (x_i, panel g kc) equals that of (x_kc, panel g i)
+        // (g an isometry of the horizontal plane, both points centroids), so one evaluation fills
+        // (i, kc) and (kc, i) of every character's matrix.
+        const auto ks = static_cast<std::size_t>(kc);
+        for (Eigen::Index i = 0; i <= kc; ++i) {
+          const auto is = static_cast<std::size_t>(i);
+          Complex d_ik[4], d_ki[4], s_ik[4], s_ki[4];
+          for (int e = 0; e < order; ++e) {
+            const int g = elements[static_cast<std::size_t>(e)];
+            const std::size_t pk = sym_.body[ks][static_cast<std::size_t>(g)], pi = sym_.body[is][static_cast<std::size_t>(g)];
+            const FlatPanel& qk = panels_[pk];
+            const FlatPanel& qi = panels_[pi];
+            const Vec3& xi = panels_[sym_.body[is][0]].centroid;
+            const Vec3& xk = panels_[sym_.body[ks][0]].centroid;
+            Complex w, dw_dr, dw_dzeta, dw_dz;
+            wave.EvaluatePanels(xi, sym_.body[is][0], qk.centroid, pk, w, dw_dr, dw_dzeta, dw_dz);
+            double rd, rs;
+            RankineInfluence(xi, pk, rd, rs);
+            const double dx = qk.centroid.x() - xi.x(), dy = qk.centroid.y() - xi.y();
+            const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
+            d_ik[e] = rd + qk.area * (dw_dr * ((dx * qk.normal.x() + dy * qk.normal.y()) * inv_r) + dw_dzeta * qk.normal.z());
+            s_ik[e] = rs + qk.area * w;
+            if (i != kc) {
+              RankineInfluence(xk, pi, rd, rs);
+              const double ex = qi.centroid.x() - xk.x(), ey = qi.centroid.y() - xk.y();
+              d_ki[e] = rd + qi.area * (dw_dr * ((ex * qi.normal.x() + ey * qi.normal.y()) * inv_r) + dw_dz * qi.normal.z());
+              s_ki[e] = rs + qi.area * w;
+            }
+          }
           for (int c = 0; c < order; ++c) {
-            const double x = chi(c, g);
-            dm[static_cast<std::size_t>(c)](i, kc) -= x * dip;
-            if (body) src[static_cast<std::size_t>(c)][i] += x * sr;
+            Complex dsum = 0.0, ssum = 0.0, dsum2 = 0.0, ssum2 = 0.0;
+            for (int e = 0; e < order; ++e) {
+              const double x = chi(c, elements[static_cast<std::size_t>(e)]);
+              dsum += x * d_ik[e];
+              ssum += x * s_ik[e];
+              if (i != kc) {
+                dsum2 += x * d_ki[e];
+                ssum2 += x * s_ki[e];
+              }
+            }
+            dm[static_cast<std::size_t>(c)](i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - dsum;
+            src[static_cast<std::size_t>(c)][i] = ssum;
+            if (i != kc) {
+              dm[static_cast<std::size_t>(c)](kc, i) = -dsum2;
+              src_row[static_cast<std::size_t>(c)][is] = ssum2;
+            }
           }
         }
-      }
-      for (int c = 0; c < order; ++c) {
-        dm[static_cast<std::size_t>(c)](kc, kc) += body ? 2.0 * core::kPi : -4.0 * core::kPi;
-        if (body)
-          for (Eigen::Index j = 0; j < m; ++j) local[static_cast<std::size_t>(c)].col(j) -= src[static_cast<std::size_t>(c)] * vnc[static_cast<std::size_t>(c)](kc, j);
+        for (int e = 0; e < order; ++e) {
+          const int g = elements[static_cast<std::size_t>(e)];
+          const std::size_t image = sym_.body[ks][static_cast<std::size_t>(g)];
+          for (Eigen::Index i = nf; i < ntf; ++i) {
+            Complex dip, sr;
+            Influence(point(i), image, wave, dip, sr);
+            for (int c = 0; c < order; ++c) {
+              const double x = chi(c, g);
+              dm[static_cast<std::size_t>(c)](i, kc) -= x * dip;
+              src[static_cast<std::size_t>(c)][i] += x * sr;
+            }
+          }
+        }
+        // Column kc of S^c (rows 0..kc and the lid rows) and row kc (columns 0..kc-1).
+        for (int c = 0; c < order; ++c) {
+          auto& loc = local[static_cast<std::size_t>(c)];
+          const auto& sc = src[static_cast<std::size_t>(c)];
+          const auto& v = vnc[static_cast<std::size_t>(c)];
+          for (Eigen::Index j = 0; j < m; ++j) {
+            loc.col(j).head(kc + 1) -= sc.head(kc + 1) * v(kc, j);
+            loc.col(j).tail(nfl) -= sc.tail(nfl) * v(kc, j);
+            Complex acc = 0.0;
+            for (Eigen::Index i = 0; i < kc; ++i) acc += src_row[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)] * v(i, j);
+            loc(kc, j) -= acc;
+          }
+        }
+      } else {
+        for (int e = 0; e < order; ++e) {
+          const int g = elements[static_cast<std::size_t>(e)];
+          const std::size_t image = sym_.lid[static_cast<std::size_t>(kc - nf)][static_cast<std::size_t>(g)];
+          for (Eigen::Index i = 0; i < ntf; ++i) {
+            const Complex dip = LidInfluence(point(i), image, wave, i == kc && g == 0);
+            for (int c = 0; c < order; ++c) dm[static_cast<std::size_t>(c)](i, kc) -= chi(c, g) * dip;
+          }
+        }
+        for (int c = 0; c < order; ++c) dm[static_cast<std::size_t>(c)](kc, kc) += -4.0 * core::kPi;
       }
     }
 #pragma omp critical
