@@ -4,6 +4,7 @@
 // positive damping, reciprocity); convergence; bad input.
 #include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -273,6 +274,13 @@ TEST_CASE("BEM bad input: clear errors", "[unit][bem]") {
       sunk.panels.push_back(p);
   REQUIRE(sunk.num_panels() > 0);
   CHECK_THROWS_WITH(bem::BemSolver(hull, o, sunk), Catch::Contains("not on the free surface"));
+  // Inward normals, and a hole below the waterline (two panels removed).
+  auto flipped = hull;
+  for (auto& p : flipped.panels) std::reverse(p.v.begin(), p.v.begin() + p.size());
+  CHECK_THROWS_WITH(bem::BemSolver(flipped, o), Catch::Contains("point into the body"));
+  auto holed = hull;
+  holed.panels.erase(holed.panels.begin() + 3, holed.panels.begin() + 5);
+  CHECK_THROWS_WITH(bem::BemSolver(holed, o), Catch::Contains("not closed below the waterline"));
 }
 
 TEST_CASE("Field points: radiated wave energy flux equals the near-field heave damping", "[verification][bem]") {

@@ -102,6 +102,26 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
     lid_.push_back(MakePanel(c, p.size()));
     if (!(lid_.back().area > 0.0)) throw core::InputError("bem: lid panel " + std::to_string(i) + " has zero area");
   }
+  // The wetted surface must enclose the displaced volume with the waterplane (which adds nothing to
+  // these integrals): the divergence theorem gives it three times, integral of x n_x, y n_y and
+  // z n_z over the panels (exact for flat panels). Inward normals make it negative; a hole below
+  // the waterline makes the three disagree (a gap of zero width, e.g. a T-junction, does not).
+  {
+    double v[3] = {0.0, 0.0, 0.0}, area = 0.0, extent = 0.0;
+    for (const FlatPanel& p : panels_) {
+      for (int k = 0; k < 3; ++k) v[k] += p.centroid[k] * p.normal[k] * p.area;
+      area += p.area;
+      extent = std::max(extent, p.centroid.norm() + p.diameter);
+    }
+    if (!(v[2] > 0.0))
+      throw core::InputError("bem: the wetted surface's normals point into the body (displaced volume " + std::to_string(v[2]) +
+                             " m^3); give normals out of the body into the water (breach mesh repair orients them)");
+    const double tol = 1e-6 * area * extent;
+    if (std::abs(v[0] - v[2]) > tol || std::abs(v[1] - v[2]) > tol)
+      throw core::InputError("bem: the wetted surface is not closed below the waterline (volume from x n_x, y n_y, z n_z: " + std::to_string(v[0]) +
+                             ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+                             " m^3): a hole or missing panels (breach mesh check lists the boundary edges)");
+  }
   generalized_normals_.resize(static_cast<Eigen::Index>(panels_.size()), 6);
   for (std::size_t i = 0; i < panels_.size(); ++i) {
     const FlatPanel& p = panels_[i];
