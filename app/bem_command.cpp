@@ -32,7 +32,7 @@ using bem::Complex;
 struct BemArgs {
   std::string input, omega, heading = "0", lid = "auto", output, field;
   std::optional<double> depth;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, no_symmetry = false;
 };
 
 using Segment = std::array<Vec3, 2>;
@@ -222,6 +222,7 @@ int RunBem(const BemArgs& a) {
   }
   options.headings_rad = headings;
   options.reference_point_m = reference;
+  options.use_symmetry = !a.no_symmetry;
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   core::Mesh lid;
   if (a.lid == "auto") {
@@ -465,6 +466,7 @@ void AddBemCommand(CLI::App& app, Runner* run) {
                 "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
+  c->add_flag("--no-symmetry", args->no_symmetry, "Solve the whole body even if it has planes of symmetry (a check)");
   c->callback([args, run]() { *run = [args]() { return RunBem(*args); }; });
 }
 

@@ -13,14 +13,23 @@ FlatPanel MakePanel(const Vec3* c, int n) {
   const Vec3 va = n == 3 ? Vec3(0.5 * (c[1] - c[0]).cross(c[2] - c[0])) : Vec3(0.5 * (c[2] - c[0]).cross(c[3] - c[1]));
   p.area = va.norm();
   p.normal = p.area > 0 ? Vec3(va / p.area) : Vec3::Zero();
-  Vec3 sum = Vec3::Zero();
-  double a = 0;
-  for (int k = 1; k + 1 < n; ++k) {
-    const double t = 0.5 * (c[k] - c[0]).cross(c[k + 1] - c[0]).norm();
-    sum += t * (c[0] + c[k] + c[k + 1]) / 3.0;
-    a += t;
-  }
-  p.centroid = a > 0 ? Vec3(sum / a) : c[0];
+  // Area centroid of the triangle fan from corner `first`; a quad averages both diagonal splits,
+  // so that the centroid of a warped quad does not depend on where its corner list starts (a
+  // mirrored panel, listed in reverse, then has exactly the mirrored centroid).
+  auto fan = [&](int first) {
+    Vec3 sum = Vec3::Zero();
+    double a = 0;
+    for (int k = 1; k + 1 < n; ++k) {
+      const Vec3& p0 = c[first];
+      const Vec3& p1 = c[(first + k) % n];
+      const Vec3& p2 = c[(first + k + 1) % n];
+      const double t = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+      sum += t * (p0 + p1 + p2) / 3.0;
+      a += t;
+    }
+    return a > 0 ? Vec3(sum / a) : c[first];
+  };
+  p.centroid = n == 4 ? Vec3(0.5 * (fan(0) + fan(1))) : fan(0);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) p.diameter = std::max(p.diameter, (c[i] - c[j]).norm());
   return p;
