@@ -202,12 +202,12 @@ TEST_CASE("Physics: Haskind = direct, far-field damping, positive damping, recip
     const double k = r.wavenumber_per_m;
     INFO("omega = " << omega);
     // Haskind against direct pressure integration, relative to each mode's largest force over the
-    // headings: 1 % for surge, sway and heave; 3 % for roll and pitch about the waterline centre,
-    // small differences of large moments on this 1024-panel mesh (WAMIT's differ by 1.1 %).
+    // headings: 1 % (observed 0.03 % for surge, sway, heave and 0.3 % for roll and pitch about the
+    // waterline centre on this 1024-panel mesh, 0.1 % on it refined once; WAMIT's pitch differ by 1.1 %).
     for (int h = 0; h < nb; ++h)
       for (int i = 0; i < 5; ++i) {
         const double scale = r.haskind.row(i).cwiseAbs().maxCoeff();
-        CHECK(std::abs(r.haskind(i, h) - r.excitation(i, h)) < (i < 3 ? 0.01 : 0.03) * scale);
+        CHECK(std::abs(r.haskind(i, h) - r.excitation(i, h)) < 0.01 * scale);
       }
     // Damping from the radiated energy (Newman 1962): B_jj = k omega / (4 pi rho g^2) integral over
     // headings of |X_j|^2 (deep water), the integral by the trapezoidal rule (spectrally accurate).
