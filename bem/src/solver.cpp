@@ -203,6 +203,38 @@ void BemSolver::RankineInfluence(const Vec3& x, std::size_t k, double& dipole, d
   }
 }
 
+void BemSolver::RankinePair(const Vec3& xa, std::size_t kb, const Vec3& xb, std::size_t ka, double& dip_ab, double& src_ab, double& dip_ba,
+                            double& src_ba) const {
+  dip_ab = src_ab = dip_ba = src_ba = 0.0;
+  const double fr2 = options_.far_ratio * options_.far_ratio;
+  auto one = [&](const FlatPanel& pb, const FlatPanel& pa) {
+    // (xa, pb) and (xb, pa): exact integrals within far_ratio diameters, else monopoles.
+    const Vec3 rab = xa - pb.centroid, rba = xb - pa.centroid;
+    const double d2 = rab.squaredNorm();
+    const bool far_ab = d2 > fr2 * pb.diameter * pb.diameter, far_ba = d2 > fr2 * pa.diameter * pa.diameter;
+    const double inv = (far_ab || far_ba) ? 1.0 / std::sqrt(d2) : 0.0, inv3 = inv * inv * inv;
+    if (far_ab) {
+      src_ab += pb.area * inv;
+      dip_ab += pb.area * rab.dot(pb.normal) * inv3;
+    } else {
+      const SourceInfluence t = SourceIntegral(pb, xa, options_.far_ratio);
+      src_ab += t.s;
+      dip_ab += t.omega;
+    }
+    if (far_ba) {
+      src_ba += pa.area * inv;
+      dip_ba += pa.area * rba.dot(pa.normal) * inv3;
+    } else {
+      const SourceInfluence t = SourceIntegral(pa, xb, options_.far_ratio);
+      src_ba += t.s;
+      dip_ba += t.omega;
+    }
+  };
+  one(panels_[kb], panels_[ka]);
+  one(images_[kb], images_[ka]);
+  if (!bottom_images_.empty()) one(bottom_images_[kb], bottom_images_[ka]);
+}
+
 void BemSolver::Influence(const Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const {
   const FlatPanel& p = panels_[k];
   double rd, rs;
@@ -323,60 +355,63 @@ void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::Mat
   rhs = Eigen::MatrixXcd::Zero(nt, m);
   // Body-body pairs: the wave term W(x_i, q_k) is symmetric and both points are centroids, so one
   // evaluation serves (i, k) and (k, i) (its derivatives projected on either panel's normal). A
-  // thread owns column kc and row kc left of the diagonal; the source integrals of column kc go
-  // to the right-hand side as one contiguous rank-one update per column.
+  // thread owns a block of kBlock columns and the same rows left of the diagonal; it runs over the
+  // rows i outside and the block's columns inside, so that both (i, k) and (k, i) are written in
+  // short contiguous runs of a column. The source integrals go to the right-hand side as
+  // contiguous rank-one updates per column.
+  constexpr Eigen::Index kBlock = 16;
+  const Eigen::Index nblocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel
   {
     Eigen::MatrixXcd local = Eigen::MatrixXcd::Zero(nt, m);
-    Eigen::VectorXcd src_col(nt);
-    std::vector<Complex> src_row(static_cast<std::size_t>(n));
-#pragma omp for schedule(dynamic, 8)
-    for (Eigen::Index kc = 0; kc < nt; ++kc) {
-      const auto ks = static_cast<std::size_t>(kc);
-      if (kc < n) {
-        const FlatPanel& pk = panels_[ks];
-        for (Eigen::Index i = 0; i <= kc; ++i) {
-          const auto is = static_cast<std::size_t>(i);
-          const FlatPanel& pi = panels_[is];
+    Eigen::MatrixXcd scol(nt, kBlock), srow(n, kBlock);  // S(i, k) for the block's columns; S(k, i) as srow(i, k - k0)
+#pragma omp for schedule(dynamic, 1) nowait
+    for (Eigen::Index b = 0; b < nblocks; ++b) {
+      const Eigen::Index k0 = b * kBlock, k1 = std::min(n, k0 + kBlock);
+      for (Eigen::Index i = 0; i < k1; ++i) {
+        const auto is = static_cast<std::size_t>(i);
+        const FlatPanel& pi = panels_[is];
+        for (Eigen::Index kc = std::max(i, k0); kc < k1; ++kc) {
+          const auto ks = static_cast<std::size_t>(kc);
+          const FlatPanel& pk = panels_[ks];
           Complex w, dw_dr, dw_dzeta, dw_dz;
           wave.EvaluatePanels(pi.centroid, is, pk.centroid, ks, w, dw_dr, dw_dzeta, dw_dz);
           const double dx = pk.centroid.x() - pi.centroid.x(), dy = pk.centroid.y() - pi.centroid.y();
           const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
-          double rd, rs;
-          RankineInfluence(pi.centroid, ks, rd, rs);
+          double rd, rs, rd2, rs2;
+          RankinePair(pi.centroid, ks, pk.centroid, is, rd, rs, rd2, rs2);
           // (i, k): source q = centroid k, normal n_k; radial direction from x_i to q_k.
           const double radial_k = (dx * pk.normal.x() + dy * pk.normal.y()) * inv_r;
           dmat(i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - (rd + pk.area * (dw_dr * radial_k + dw_dzeta * pk.normal.z()));
-          src_col[i] = rs + pk.area * w;
+          scol(i, kc - k0) = rs + pk.area * w;
           if (i != kc) {
             // (k, i): source centroid i, field centroid k; its source depth is z_i (dw_dz above).
-            RankineInfluence(pk.centroid, is, rd, rs);
             const double radial_i = -(dx * pi.normal.x() + dy * pi.normal.y()) * inv_r;
-            dmat(kc, i) = -(rd + pi.area * (dw_dr * radial_i + dw_dz * pi.normal.z()));
-            src_row[is] = rs + pi.area * w;
+            dmat(kc, i) = -(rd2 + pi.area * (dw_dr * radial_i + dw_dz * pi.normal.z()));
+            srow(i, kc - k0) = rs2 + pi.area * w;
           }
         }
+      }
+      for (Eigen::Index kc = k0; kc < k1; ++kc) {
+        const auto ks = static_cast<std::size_t>(kc);
         for (Eigen::Index i = n; i < nt; ++i) {
           Complex dip, src;
           Influence(point(i), ks, wave, dip, src);
           dmat(i, kc) = -dip;
-          src_col[i] = src;
+          scol(i, kc - k0) = src;
         }
         // Column kc of S (rows 0..kc and the lid rows) times vn(kc, :), and row kc of S
         // (columns 0..kc-1) times vn(0..kc-1, :).
-        for (Eigen::Index j = 0; j < m; ++j) {
-          const Complex v = vn(kc, j);
-          local.col(j).head(kc + 1) -= src_col.head(kc + 1) * v;
-          local.col(j).tail(nl) -= src_col.tail(nl) * v;
-          Complex acc = 0.0;
-          for (Eigen::Index i = 0; i < kc; ++i) acc += src_row[static_cast<std::size_t>(i)] * vn(i, j);
-          local(kc, j) -= acc;
-        }
-      } else {
-        for (Eigen::Index i = 0; i < nt; ++i)
-          dmat(i, kc) = (i == kc ? -4.0 * core::kPi : 0.0) - LidInfluence(point(i), ks - static_cast<std::size_t>(n), wave, i == kc);
+        const auto c = kc - k0;
+        local.topRows(kc + 1) -= scol.col(c).head(kc + 1) * vn.row(kc);
+        if (nl > 0) local.bottomRows(nl) -= scol.col(c).tail(nl) * vn.row(kc);
+        if (kc > 0) local.row(kc) -= srow.col(c).head(kc).transpose() * vn.topRows(kc);
       }
     }
+#pragma omp for schedule(dynamic, 8)
+    for (Eigen::Index kc = n; kc < nt; ++kc)
+      for (Eigen::Index i = 0; i < nt; ++i)
+        dmat(i, kc) = (i == kc ? -4.0 * core::kPi : 0.0) - LidInfluence(point(i), static_cast<std::size_t>(kc - n), wave, i == kc);
 #pragma omp critical
     rhs += local;
   }
@@ -529,14 +564,15 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
             const Vec3& xk = panels_[sym_.body[ks][0]].centroid;
             Complex w, dw_dr, dw_dzeta, dw_dz;
             wave.EvaluatePanels(xi, sym_.body[is][0], qk.centroid, pk, w, dw_dr, dw_dzeta, dw_dz);
-            double rd, rs;
-            RankineInfluence(xi, pk, rd, rs);
+            double rd, rs, rd2, rs2;
+            RankinePair(xi, pk, xk, pi, rd, rs, rd2, rs2);
             const double dx = qk.centroid.x() - xi.x(), dy = qk.centroid.y() - xi.y();
             const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
             d_ik[e] = rd + qk.area * (dw_dr * ((dx * qk.normal.x() + dy * qk.normal.y()) * inv_r) + dw_dzeta * qk.normal.z());
             s_ik[e] = rs + qk.area * w;
             if (i != kc) {
-              RankineInfluence(xk, pi, rd, rs);
+              rd = rd2;
+              rs = rs2;
               const double ex = qi.centroid.x() - xk.x(), ey = qi.centroid.y() - xk.y();
               d_ki[e] = rd + qi.area * (dw_dr * ((ex * qi.normal.x() + ey * qi.normal.y()) * inv_r) + dw_dz * qi.normal.z());
               s_ki[e] = rs + qi.area * w;

@@ -121,6 +121,10 @@ class BemSolver {
   void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source) const;
   // Rankine part only (the panel and its images), real.
   void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source) const;
+  // The same for two exchanged pairs, (xa, panel kb) and (xb, panel ka), whose distances to each
+  // image are equal (centroids, related by an isometry): the monopoles share their square roots.
+  void RankinePair(const core::Vec3& xa, std::size_t kb, const core::Vec3& xb, std::size_t ka, double& dip_ab, double& src_ab, double& dip_ba,
+                   double& src_ba) const;
   // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
   void BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
   // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.
