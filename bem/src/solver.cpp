@@ -403,9 +403,12 @@ void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::Mat
         // Column kc of S (rows 0..kc and the lid rows) times vn(kc, :), and row kc of S
         // (columns 0..kc-1) times vn(0..kc-1, :).
         const auto c = kc - k0;
-        local.topRows(kc + 1) -= scol.col(c).head(kc + 1) * vn.row(kc);
-        if (nl > 0) local.bottomRows(nl) -= scol.col(c).tail(nl) * vn.row(kc);
-        if (kc > 0) local.row(kc) -= srow.col(c).head(kc).transpose() * vn.topRows(kc);
+        for (Eigen::Index j = 0; j < m; ++j) {
+          const Complex v = vn(kc, j);
+          local.col(j).head(kc + 1) -= scol.col(c).head(kc + 1) * v;
+          if (nl > 0) local.col(j).tail(nl) -= scol.col(c).tail(nl) * v;
+          if (kc > 0) local(kc, j) -= srow.col(c).head(kc).cwiseProduct(vn.col(j).head(kc)).sum();
+        }
       }
     }
 #pragma omp for schedule(dynamic, 8)
