@@ -186,7 +186,7 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
   // Every second HydroStar frequency (0.1 ... 2.0 rad/s in steps of 0.0475).
   std::map<int, Curve> a, b;
   std::array<Curve, 6> xre, xim;
-  const double x0 = 10.0 / 3.0, y0 = 5.0 / 3.0;  // HydroStar's wave reference point
+  const double x0 = 10.0 / 3.0;  // HydroStar's wave reference point (10/3, 5/3); its y does not enter at heading 0
   for (std::size_t f = 0; f < ra[11].size(); f += 2) {
     const double w = ra[11][f][0];
     const auto r = solver.Solve(w);
@@ -198,7 +198,7 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
       b[ij].ours.push_back(r.damping(i, j));
       b[ij].ref.push_back(rb[ij][f][1] * std::cos(core::DegToRad(rb[ij][f][2])));
     }
-    // Our phases refer to the wave crest at the origin; HydroStar's to (x0, y0): the incident
+    // Our phases refer to the wave crest at the origin; HydroStar's to (x0, 5/3): the incident
     // elevation there is e^{-i k x0} for heading 0, so X_hs = X e^{+i k x0}. Time convention: the
     // comparison below finds HydroStar's e^{+i omega t} phases equal to ours (no conjugation).
     const double k = r.wavenumber_per_m;
@@ -213,7 +213,6 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
       xim[static_cast<std::size_t>(c)].ref.push_back(ref.imag());
     }
   }
-  (void)y0;  // heading 0: the reference point's y does not enter the phase
   // Not within the issue's 3 % (docs/theory/bem.md): heave is 4 % (A33) and 8 % (B33) below
   // HydroStar at every frequency (Aquaplus's A33 agrees with HydroStar's, 1.365e5 against 1.368e5
   // at omega = 0.1; ours 1.31e5, 1.29e5 with refinement), but HydroStar's B33 breaks the energy

@@ -277,12 +277,11 @@ FiniteDepthWavePart FiniteDepthWaveIntegral(double nu, double h, double r, doubl
   };
   double tz, tzeta;
   const double m = d.Residue(z, zeta, tz, tzeta);
-  // The literal form overflows beyond k h ~ 350: there the integrand is below 1e-150 of its scale
-  // for v1 <= -2h/175 ... keep kh moderate by requiring the decay to be fast enough.
+  // The literal form (cosh and sinh of k h) overflows near k h = 710: the quadrature stops at
+  // k = 46 / |z + zeta|, so |z + zeta| > h / 7 keeps k h below 340.
   const double decay = -v1;
   if (46.0 / decay * h > 340.0) throw core::InputError("bem: the direct finite-depth integral needs |z + zeta| > h / 7");
-  // Amplitude in the e^{kv} J0 kernel form with v = 0: use PvTransform with v = 0 and the decay
-  // carried by the amplitude.
+  // The amplitude carries the decay: PvTransform with v = 0 (kernel J0 alone).
   FiniteDepthWavePart out;
   const double res0 = m;  // residue of the value amplitude at k0 (the kernel J0(k0 R) applied by PvTransform)
   const Quad val = PvTransform([&](double k) { return amplitude(k, 0); }, {{d.k0, res0}}, r, 0.0, decay, AmplitudeScale(d));
