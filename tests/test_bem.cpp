@@ -85,10 +85,9 @@ TEST_CASE("Sphere in infinite fluid: added mass rho 2/3 pi R^3, second-order con
 TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency against WAMIT", "[regression][bem]") {
   // WAMIT v6.415, sphere.out: A / rho (L = 1) about the body origin 2 m below the waterline
   // centre (ZBODY = -2), in 50 m depth. Zero frequency (period infinite) and infinite frequency
-  // (period zero). A33 at zero frequency is not compared: in finite depth it grows without bound
-  // as omega -> 0 (WAMIT's own 225-234 for T = 40-60 s) and its value at omega = 0 depends on the
-  // additive constant of the two-wall Green function (docs/theory/bem.md); ours gives 217.5 (the
-  // deep-water value, Hulme's 0.83 rho V), WAMIT's 201.7.
+  // (period zero). A33 at zero frequency depends on the depth: it grows without bound as omega -> 0
+  // in finite depth (WAMIT's own 225-234 for T = 40-60 s); its value at omega = 0 is the limit
+  // without the divergent -(2/h) ln(k0 h) (bem/limits.h), compared in 50 m only.
   const double w0_11 = 130.9275, w0_15 = 261.8457, w0_55 = 523.6732;
   const double wi_11 = 71.70190, wi_33 = 130.9120, wi_15 = 143.3758, wi_55 = 286.6959;
   const auto hull = meshtool::GenerateHemisphere(5.0, 24, 96, false);
@@ -111,7 +110,7 @@ TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency 
     if (std::isfinite(depth)) {
       // In 50 m the bottom images bring A33(inf) to WAMIT's within 0.02 % (deep water: 0.08 %).
       CHECK(rel(ai(2, 2), wi_33) < 0.0003);
-      CHECK(rel(a0(2, 2), 217.44) < 0.005);  // the deep-water value: our constant leaves it there
+      CHECK(rel(a0(2, 2), 201.6527) < 0.02);  // observed 1.1 %
     }
   }
 }

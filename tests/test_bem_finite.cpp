@@ -211,3 +211,26 @@ TEST_CASE("Finite-depth BEM: bad input", "[unit][bem]") {
   const auto r = s.Solve(2.0);
   CHECK_THROWS_WITH(s.Field(r, {core::Vec3(3, 0, -6)}), Catch::Contains("below the sea bed"));
 }
+
+TEST_CASE("Finite depth: the zero-frequency Green function is the omega -> 0 limit without its log divergence", "[verification][bem]") {
+  // The image sum of the two-wall problem used by AddedMassLimit (kZero, finite depth),
+  //   1/r + 1/r' + sum over n != 0 of (1/r_n + 1/r'_n - 1/(|n| h)) - (2/h) ln 2,
+  // summed to n = 2e5 with the tail as an integral, against John's series at small nu plus
+  // (2/h) ln(k0 h): the difference falls like nu (1.8e-6, 2.5e-8, 3.2e-10 at nu = 1e-6, 1e-8, 1e-10).
+  const double h = 50.0, z = -10.0, ze = -20.0;
+  for (double r : {10.0, 60.0}) {
+    auto inv = [&](double a) { return 1.0 / std::hypot(r, a); };
+    double g = inv(z - ze) + inv(z + ze);
+    const int n_max = 200000;
+    for (int n = 1; n <= n_max; ++n)
+      for (int s : {1, -1}) g += inv(z - (ze + 2.0 * s * n * h)) + inv(z - (-ze + 2.0 * s * n * h)) - 1.0 / (n * h);
+    g += 2.0 / h * (std::log(4.0 * h / r) - (std::asinh(2.0 * h * n_max / r) - std::log(static_cast<double>(n_max))));
+    g -= 2.0 / h * std::log(2.0);
+    const double nu = 1e-10;
+    const auto w = bem::FiniteDepthWaveJohn(nu, h, r, z, ze);
+    const double k0 = bem::FiniteDepthWavenumber(nu, h);
+    const double limit = w.w.real() + inv(z - ze) + inv(z + ze) + inv(z + ze + 2.0 * h) + 2.0 / h * std::log(k0 * h);
+    INFO("R = " << r);
+    CHECK(std::abs(limit - g) < 1e-8);
+  }
+}

@@ -67,8 +67,14 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
     }
   }
   const double sign = limit == FrequencyLimit::kZero ? 1.0 : -1.0;
-  if (finite && limit == FrequencyLimit::kZero)
+  if (finite && limit == FrequencyLimit::kZero) {
     for (int nn = 1; nn <= kImages; ++nn) constant += 2.0 / (nn * o.depth_m);
+    // The constant of the zero-frequency limit: that of the finite-depth Green function as
+    // omega -> 0 with its divergent part -(2/h) ln(k0 h) removed. John's series then gives the far
+    // field -(2/h) (ln(R / 2h) + gamma); the image sum above has -(2/h) (ln(R / 4h) + gamma), so
+    // the difference is -(2/h) ln 2 (checked numerically to 1e-12, docs/theory/bem.md).
+    constant += 2.0 / o.depth_m * std::log(2.0);
+  }
   // Potential formulation (Green's second identity, x on the body, n into the fluid):
   //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik dphi/dn_k,
   // D_ik the solid angle of panel k (and its image) at x_i, S_ik the source integral.

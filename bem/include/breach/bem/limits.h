@@ -5,9 +5,11 @@
 // with r' the distance to the image in the free surface. In depth h the rigid bottom adds the
 // images at zeta + 2nh and -zeta + 2nh (z_fs = 0), n != 0:
 //   infinite frequency  G = sum over n of (-1)^n (1/r_n - 1/r'_n)        (converges)
-//   zero frequency      G = 1/r + 1/r' + sum over n != 0 of (1/r_n + 1/r'_n - 1/(|n| h)),
-// the last the flow between two rigid walls, whose far field -(2/h) ln R fixes no constant: the
-// subtraction 1/(|n| h) is our choice (it changes A33 and others of a body with net flux). Potential formulation (Green's second
+//   zero frequency      G = 1/r + 1/r' + sum over n != 0 of (1/r_n + 1/r'_n - 1/(|n| h)) - (2/h) ln 2,
+// the last the flow between two rigid walls, whose far field -(2/h) ln R fixes no constant by
+// itself (it changes A33 and others of a body with net flux): the one taken is the limit of the
+// finite-depth Green function as omega -> 0 without its divergent -(2/h) ln(k0 h), which is WAMIT's
+// (the hemisphere's A33 within 1.1 %). Potential formulation (Green's second
 // identity), constant phi on flat panels, collocation at centroids (docs/theory/bem.md):
 //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik n_j,k,
 //   A_kj = -rho integral of phi_j n_k dS   (kg, kg m, kg m^2), DOF order surge..yaw about the
