@@ -170,7 +170,6 @@ int RunBem(const BemArgs& a) {
     while (std::getline(ss, item, '/')) {
       const auto xyz = ParseList(item, "--field");
       if (xyz.size() != 3) throw InputError("--field: each point is x,y,z (three numbers), found '" + item + "'");
-      if (xyz[2] > 1e-9) throw InputError("--field: point '" + item + "' lies above the free surface z = 0");
       field.emplace_back(xyz[0], xyz[1], xyz[2]);
     }
     if (field.empty()) throw InputError("--field: no point given");

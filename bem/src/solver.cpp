@@ -207,28 +207,25 @@ void BemSolver::RankinePair(const Vec3& xa, std::size_t kb, const Vec3& xb, std:
                             double& src_ba) const {
   dip_ab = src_ab = dip_ba = src_ba = 0.0;
   const double fr2 = options_.far_ratio * options_.far_ratio;
+  // One direction: the monopole with the shared distance when far, else the exact integral.
+  auto add = [&](const FlatPanel& p, const Vec3& x, const Vec3& r, bool far, double inv, double& src, double& dip) {
+    if (far) {
+      src += p.area * inv;
+      dip += p.area * r.dot(p.normal) * inv * inv * inv;
+    } else {
+      const SourceInfluence t = SourceIntegral(p, x, options_.far_ratio);
+      src += t.s;
+      dip += t.omega;
+    }
+  };
   auto one = [&](const FlatPanel& pb, const FlatPanel& pa) {
     // (xa, pb) and (xb, pa): exact integrals within far_ratio diameters, else monopoles.
     const Vec3 rab = xa - pb.centroid, rba = xb - pa.centroid;
     const double d2 = rab.squaredNorm();
     const bool far_ab = d2 > fr2 * pb.diameter * pb.diameter, far_ba = d2 > fr2 * pa.diameter * pa.diameter;
-    const double inv = (far_ab || far_ba) ? 1.0 / std::sqrt(d2) : 0.0, inv3 = inv * inv * inv;
-    if (far_ab) {
-      src_ab += pb.area * inv;
-      dip_ab += pb.area * rab.dot(pb.normal) * inv3;
-    } else {
-      const SourceInfluence t = SourceIntegral(pb, xa, options_.far_ratio);
-      src_ab += t.s;
-      dip_ab += t.omega;
-    }
-    if (far_ba) {
-      src_ba += pa.area * inv;
-      dip_ba += pa.area * rba.dot(pa.normal) * inv3;
-    } else {
-      const SourceInfluence t = SourceIntegral(pa, xb, options_.far_ratio);
-      src_ba += t.s;
-      dip_ba += t.omega;
-    }
+    const double inv = (far_ab || far_ba) ? 1.0 / std::sqrt(d2) : 0.0;
+    add(pb, xa, rab, far_ab, inv, src_ab, dip_ab);
+    add(pa, xb, rba, far_ba, inv, src_ba, dip_ba);
   };
   one(panels_[kb], panels_[ka]);
   one(images_[kb], images_[ka]);
@@ -728,13 +725,6 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   FieldPotentials out;
   out.incident.resize(np, nh);
   Eigen::MatrixXcd total(np, 6 + nh);
-  for (Eigen::Index pi = 0; pi < np; ++pi)
-    if (!(points[static_cast<std::size_t>(pi)].z() <= 1e-9))
-      throw core::InputError("bem: field point " + std::to_string(pi) + " lies above the free surface z = 0");
-  if (finite_depth())
-    for (Eigen::Index pi = 0; pi < np; ++pi)
-      if (points[static_cast<std::size_t>(pi)].z() < -options_.depth_m)
-        throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
   CheckFieldPoints(points);
   const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, points);
   const WaveTerm wave{nu, table.get(), {}};
