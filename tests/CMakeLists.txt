@@ -15,6 +15,8 @@ add_executable(breach_tests
   test_bem_solver.cpp
   test_bem_finite.cpp
   test_bem_nemoh.cpp
+  test_bem_cylinder.cpp
+  analytic_cylinder.cpp
   test_database.cpp)
 target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_hrm breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags)
 target_compile_definitions(breach_tests PRIVATE

@@ -163,7 +163,9 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
   bem::BemOptions o;
   o.rho_kg_m3 = 1000.0;
   o.gravity_m_s2 = 9.81;
-  // The prism's first irregular frequency is near omega = 2.1: lid the waterplane as HydroStar does.
+  // The prism's first irregular frequency (interior Dirichlet mode (2, 1) of the right-angled
+  // triangle with 10 m legs: k = sqrt(5) pi / 10, omega^2 = g k coth(10 k)) is 2.62 rad/s, above
+  // HydroStar's range; the waterplane is lidded as HydroStar does.
   const auto wet = meshtool::ExtractWettedSurface(mesh, meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
   const auto lid = hrm::TriangulateWaterplane(wet.waterline, meshtool::FloatingPosition{}, core::Vec3::Zero(), 0.5);
   const bem::BemSolver solver(mesh, o, lid);
@@ -212,10 +214,12 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
   // at omega = 0.1; ours 1.31e5, 1.29e5 with refinement), but HydroStar's B33 breaks the energy
   // balance with its own X3 by 8.4 % where ours meets it, and Aquaplus's B33 exceeds the exact
   // long-wave limit by 7-8 % (both checked below); the heave couplings, small, follow (up to 22 %
-  // of their scale). Near the first irregular frequency (omega 1.8-2.0) the yaw moment's imaginary
-  // part differs by 4.6 % of its peak (a phase 3-5 degrees apart), B66 and the sway force's by
-  // 3.1 %. These are held at their present level so that they cannot get worse unnoticed;
-  // everything else at 3 % (observed at most 2.8 %).
+  // of their scale). At omega 1.8-2.0 (not the irregular frequency, which is at 2.62; the lid moves
+  // B66 there by 0.1 %) the yaw moment's imaginary part differs by 4.6 % of its peak (a phase 3-5
+  // degrees apart, the same on 280 to 17920 panels), B66 and the sway force's by 3.1 % (B66 at
+  // omega = 2: +7.8, +5.0, +3.2, +2.3 % on 280, 1120, 4480, 17920 panels: the slow convergence of
+  // the 45-degree vertical corners). These are held at their present level so that they cannot
+  // get worse unnoticed; everything else at 3 % (observed at most 2.8 %).
   const std::map<std::string, double> open = {{"A31", 0.19}, {"A32", 0.12}, {"A33", 0.055}, {"A43", 0.07}, {"A53", 0.04}, {"A63", 0.07},
                                               {"B31", 0.23}, {"B32", 0.18}, {"B33", 0.08}, {"B43", 0.185}, {"B53", 0.09}, {"B63", 0.225},
                                               {"B66", 0.035}, {"Im X2", 0.035}, {"Im X6", 0.05}};

@@ -102,6 +102,8 @@ TEST_CASE("WAMIT test01: truncated cylinder R = 1, T = 0.5, infinite depth", "[v
   bem::BemOptions o;
   o.rho_kg_m3 = 1.0;
   bem::BemSolver solver(mesh, o);
+  // On WAMIT's own mesh, so that both carry the same discretisation error (at K = 1 WAMIT's A33 is
+  // 1.8 % above the exact solution and B33 2.2 % below: test_bem_cylinder.cpp).
   // The first two periods; the third (K = 4.0) lies on an irregular frequency of this body (the
   // lid case, test02, checks it).
   for (double t : {8.971402, 2.006403}) {
