@@ -3,6 +3,7 @@
 // (for a case, which gives the mass) motion RAOs.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -270,8 +271,12 @@ int RunBem(const BemArgs& a) {
   lo.rho_kg_m3 = options.rho_kg_m3;
   lo.depth_m = options.depth_m;
   lo.reference_point_m = reference;
+  const auto t_limits = std::chrono::steady_clock::now();
   const bem::Matrix6d a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
   const bem::Matrix6d a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);
+  if (!a.quiet)
+    std::fprintf(stderr, "bem: added mass at zero and infinite frequency in %.1f s\n",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t_limits).count());
   j["added_mass_zero_frequency"] = Matrix(a_zero);
   j["added_mass_infinite_frequency"] = Matrix(a_inf);
   if (stiffness) j["hydrostatic_stiffness"] = Matrix(*stiffness);

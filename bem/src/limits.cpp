@@ -1,6 +1,8 @@
 #include "breach/bem/limits.h"
 
-#include <Eigen/LU>
+#include <lapacke.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <vector>
 
@@ -77,11 +79,24 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   }
   // Potential formulation (Green's second identity, x on the body, n into the fluid):
   //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik dphi/dn_k,
-  // D_ik the solid angle of panel k (and its image) at x_i, S_ik the source integral.
-  Eigen::MatrixXd dipole(n, n), source(n, n);
+  // D_ik the solid angle of panel k (and its image) at x_i, S_ik the source integral. The source
+  // matrix is only needed times the six normal velocities: those rows are summed as they are
+  // assembled, so one N x N matrix is stored.
+  Eigen::MatrixXd normals(n, 6);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& p = panels[static_cast<std::size_t>(i)];
+    const Vec3 r = p.centroid - o.reference_point_m;
+    const Vec3 rot = r.cross(p.normal);
+    for (int k = 0; k < 3; ++k) {
+      normals(i, k) = p.normal[k];
+      normals(i, 3 + k) = rot[k];
+    }
+  }
+  Eigen::MatrixXd dipole(n, n), rhs = Eigen::MatrixXd::Zero(n, 6);
 #pragma omp parallel for schedule(dynamic, 8)
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vec3& x = panels[static_cast<std::size_t>(i)].centroid;
+    Eigen::Matrix<double, 1, 6> row = Eigen::Matrix<double, 1, 6>::Zero();
     for (Eigen::Index k = 0; k < n; ++k) {
       SourceInfluence s = SourceIntegral(panels[static_cast<std::size_t>(k)], x, o.far_ratio);
       if (!images.empty()) {
@@ -106,24 +121,23 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
         s.s -= constant * panels[static_cast<std::size_t>(k)].area;
       }
       dipole(i, k) = -s.omega;
-      source(i, k) = -s.s;
+      row -= s.s * normals.row(k);
     }
     dipole(i, i) += 2.0 * core::kPi;
+    rhs.row(i) = row;
   }
-  Eigen::MatrixXd normals(n, 6);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const auto& p = panels[static_cast<std::size_t>(i)];
-    const Vec3 r = p.centroid - o.reference_point_m;
-    const Vec3 rot = r.cross(p.normal);
-    for (int k = 0; k < 3; ++k) {
-      normals(i, k) = p.normal[k];
-      normals(i, 3 + k) = rot[k];
-    }
-  }
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(dipole);
-  const double rcond = lu.rcond();
-  if (!(rcond > 1e-12)) throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
-  const Eigen::MatrixXd phi = lu.solve(source * normals);
+  // LU through LAPACK (OpenBLAS), with its condition estimate.
+  const auto ln = static_cast<lapack_int>(n);
+  const double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', ln, ln, dipole.data(), ln);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(n));
+  lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ln, ln, dipole.data(), ln, ipiv.data());
+  double rcond = 0.0;
+  if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', ln, dipole.data(), ln, anorm, &rcond);
+  if (info != 0 || !(rcond > 1e-12))
+    throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
+  info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', ln, 6, dipole.data(), ln, ipiv.data(), rhs.data(), ln);
+  if (info != 0) throw core::NumericalError("added mass: the LU solve failed (info " + std::to_string(info) + ")");
+  const Eigen::MatrixXd& phi = rhs;
   Eigen::VectorXd area(n);
   for (Eigen::Index i = 0; i < n; ++i) area[i] = panels[static_cast<std::size_t>(i)].area;
   // A_kj = -rho sum_i phi_j(x_i) n_k,i area_i
