@@ -241,8 +241,9 @@ int RunBem(const BemArgs& a) {
     while (mi >> key >> kb >> unit)
       if (key == "MemAvailable:") avail_gb = kb / (1024.0 * 1024.0);
   }
-  std::fprintf(stderr, "bem: %zu body panels + %zu lid panels, %zu frequencies, %zu headings; memory estimate %.2f GiB (available %.1f GiB)\n",
-               wet.mesh.num_panels(), lid.num_panels(), omegas.size(), headings.size(), need_gb, avail_gb);
+  std::fprintf(stderr, "bem: %zu body panels + %zu lid panels, %zu frequenc%s, %zu heading%s; memory estimate %.2f GiB (available %.1f GiB)\n",
+               wet.mesh.num_panels(), lid.num_panels(), omegas.size(), omegas.size() == 1 ? "y" : "ies", headings.size(),
+               headings.size() == 1 ? "" : "s", need_gb, avail_gb);
   if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
     throw InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " + std::to_string(avail_gb) +
                      " GiB are available: coarsen the mesh");

@@ -73,6 +73,9 @@ struct ConvertArgs {
 };
 
 int Count(double extent, double h) { return std::max(1, static_cast<int>(std::ceil(extent / h - 1e-9))); }
+// Segments around an axis: a multiple of 4, so that the body keeps the planes x = 0 and y = 0
+// (the panel method then solves four systems of a quarter of the size).
+int CountAround(double circumference, double h) { return 4 * ((Count(circumference, h) + 3) / 4); }
 
 core::Mesh Generate(const GenerateArgs& a) {
   auto need = [&](double v, const char* name) {
@@ -94,17 +97,17 @@ core::Mesh Generate(const GenerateArgs& a) {
   if (a.shape == "cylinder") {
     const double R = need(a.radius, "radius"), H = need(a.height, "height");
     const double T = a.draft > 0 ? a.draft : H;
-    return meshtool::GenerateCylinder(R, -T, H - T, Count(2 * core::kPi * R, h), Count(H, h), Count(R, h),
+    return meshtool::GenerateCylinder(R, -T, H - T, CountAround(2 * core::kPi * R, h), Count(H, h), Count(R, h),
                                       !a.closed && std::abs(H - T) < 1e-12);
   }
   if (a.shape == "sphere") {
     const double R = need(a.radius, "radius");
     const Vec3 c = a.centre.size() == 3 ? Vec3(a.centre[0], a.centre[1], a.centre[2]) : Vec3::Zero();
-    return meshtool::GenerateSphere(R, c, Count(core::kPi * R, h), Count(2 * core::kPi * R, h));
+    return meshtool::GenerateSphere(R, c, Count(core::kPi * R, h), CountAround(2 * core::kPi * R, h));
   }
   if (a.shape == "hemisphere") {
     const double R = need(a.radius, "radius");
-    return meshtool::GenerateHemisphere(R, Count(0.5 * core::kPi * R, h), Count(2 * core::kPi * R, h), a.closed, Count(R, h));
+    return meshtool::GenerateHemisphere(R, Count(0.5 * core::kPi * R, h), CountAround(2 * core::kPi * R, h), a.closed, Count(R, h));
   }
   if (a.shape == "wigley") {
     const double L = need(a.length, "length"), B = need(a.beam, "beam"), T = need(a.draft, "draft");
@@ -305,8 +308,8 @@ void AddMeshCommands(CLI::App& app, Runner* run) {
       j["output"] = conv->output;
       j["panels_in_file"] = info.panels_in_file;
       if (conv->json) PrintJson(j);
-      else std::printf("mesh convert: %s (%zu panels in file, %zu after symmetry) -> %s\n", conv->input.c_str(), info.panels_in_file,
-                       m.num_panels(), conv->output.c_str());
+      else std::printf("mesh convert: %s (%zu panels in file, %zu after symmetry%s) -> %s\n", conv->input.c_str(), info.panels_in_file,
+                       m.num_panels(), conv->refine > 0 ? " and refinement" : "", conv->output.c_str());
       return kExitOk;
     };
   });
