@@ -120,6 +120,8 @@ CylinderHeave TruncatedCylinderHeave(double a, double draft, double h, double om
   out.added_mass = rho * bottom.real();
   out.damping = -omega * rho * bottom.imag();
   out.damping_energy_flux = 4.0 * omega * rho * std::norm(beta0) / std::norm(h0);
+  out.wavenumber = k0;
+  out.group_velocity = 0.5 * omega / k0 * (1.0 + 2.0 * k0 * h / std::sinh(2.0 * k0 * h));
   return out;
 }
 

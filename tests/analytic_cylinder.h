@@ -23,6 +23,8 @@ struct CylinderHeave {
   double added_mass = 0.0;          // kg
   double damping = 0.0;             // kg/s, from the pressure on the bottom
   double damping_energy_flux = 0.0;  // kg/s, from the outgoing wave
+  double wavenumber = 0.0;           // k0 (1/m)
+  double group_velocity = 0.0;       // m/s
 };
 
 // modes: the number of eigenfunctions under the body (the exterior uses about modes h / b + 20).

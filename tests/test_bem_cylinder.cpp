@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include "analytic_cylinder.h"
@@ -23,8 +24,11 @@ constexpr double kG = 9.80665;
 
 // The eigenfunction solution with 100, 200 and 400 modes, extrapolated in the mode count at its
 // observed order (the differences shrink 3-4 fold per doubling: the bottom edge's singularity).
+// x3: the heave exciting force per metre of wave amplitude from the damping by the Haskind-Newman
+// relation of an axisymmetric body, B33 = k |X3|^2 / (4 rho g c_g) (rho = 1).
 struct Exact {
   double a = 0.0, b = 0.0, a_spread = 0.0, b_spread = 0.0;  // spread: |extrapolated - 400 modes|
+  double x3 = 0.0;
 };
 Exact ExactHeave(double radius, double draft, double depth, double omega) {
   std::vector<test::CylinderHeave> v;
@@ -38,6 +42,7 @@ Exact ExactHeave(double radius, double draft, double depth, double omega) {
   e.b = extrapolate(v[0].damping, v[1].damping, v[2].damping);
   e.a_spread = std::abs(e.a - v[2].added_mass);
   e.b_spread = std::abs(e.b - v[2].damping);
+  e.x3 = std::sqrt(4.0 * kG * v[2].group_velocity * e.b / v[2].wavenumber);
   return e;
 }
 
@@ -84,7 +89,7 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave converges to the ex
   for (double t : periods) exact.push_back(ExactHeave(1.0, 1.0, 7.14, 2.0 * core::kPi / t));
   // Panel sizes 0.2, 0.1, 0.05 m.
   const std::vector<std::array<int, 3>> meshes = {{32, 5, 5}, {64, 10, 10}, {128, 20, 20}};
-  std::vector<std::vector<double>> ea(meshes.size()), eb(meshes.size());
+  std::vector<std::vector<double>> ea(meshes.size()), eb(meshes.size()), ex(meshes.size());
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const bem::BemSolver solver(Cylinder(1.0, meshes[m][0], meshes[m][1], meshes[m][2]), o);
     REQUIRE(solver.symmetry() == "x = 0, y = 0");
@@ -93,9 +98,10 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave converges to the ex
       const auto r = solver.Solve(w);
       ea[m].push_back(r.added_mass(2, 2) / exact[p].a - 1.0);
       eb[m].push_back(r.damping(2, 2) / exact[p].b - 1.0);
+      ex[m].push_back(std::abs(r.excitation(2, 0)) / exact[p].x3 - 1.0);
       WARN("test03 body, " << solver.num_panels() << " panels, T = " << periods[p] << " s: A33 " << r.added_mass(2, 2) << " (exact " << exact[p].a
                            << ", " << 100.0 * ea[m].back() << " %), B33 " << r.damping(2, 2) << " (exact " << exact[p].b << ", " << 100.0 * eb[m].back()
-                           << " %)");
+                           << " %), |X3| " << 100.0 * ex[m].back() << " %");
     }
   }
   for (std::size_t p = 0; p < periods.size(); ++p) {
@@ -110,6 +116,25 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave converges to the ex
     CHECK(std::log2(eb[1][p] / eb[2][p]) > 1.1);
     CHECK(ea[2][p] < 0.008);
     CHECK(eb[2][p] > -0.015);
+    // The heave force (direct: Froude-Krylov + diffraction) against the exact one.
+    CHECK(std::log2(ex[1][p] / ex[2][p]) > 1.0);
+    CHECK(std::abs(ex[2][p]) < 0.01);
+  }
+}
+
+TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: WAMIT test03's heave RAO against the exact one", "[verification][bem]") {
+  // The free cylinder of test03 (mass rho pi R^2 T, C33 = rho g pi R^2; rho = 1): heave RAO
+  // X3 / (C33 - omega^2 (m + A33) + i omega B33) from the exact coefficients, against WAMIT's.
+  const auto ref = test::ReadWamitOut(kData + "/bem/wamit-test03.out");
+  REQUIRE(ref.size() == 4);
+  const double m = 3.13263, c33 = kG * 3.1326;
+  for (const auto& w : ref) {
+    const double omega = 2.0 * core::kPi / w.period_s;
+    const Exact e = ExactHeave(1.0, 1.0, 7.14, omega);
+    const double rao = e.x3 / std::abs(std::complex<double>(c33 - omega * omega * (m + e.a), omega * e.b));
+    const double d = w.rao_mod[2] / rao - 1.0;
+    WARN("test03 T = " << w.period_s << " s: exact heave RAO " << rao << ", WAMIT's " << w.rao_mod[2] << " (" << 100.0 * d << " %)");
+    CHECK(std::abs(d) < 0.015);  // observed 0.02-1.1 %
   }
 }
 
