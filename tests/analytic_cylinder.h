@@ -1,11 +1,11 @@
-// Heave radiation of a truncated vertical circular cylinder in water of finite depth, by matched
+// Heave and surge radiation of a truncated vertical circular cylinder in water of finite depth, by matched
 // eigenfunction expansions (the method of Yeung, R. W. (1981), "Added mass and damping of a
 // vertical cylinder in finite-depth waters", Applied Ocean Research 3(3), 119-133). An exact
 // solution for a body with sharp edges, independent of any panel method: the reference the panel
 // method's convergence is measured against (tests/test_bem_cylinder.cpp).
 //
 // Radius a, draft T, depth h, clearance b = h - T; s = z + h. Time factor e^{+i omega t} (outgoing
-// waves H0^(2)). Unit heave velocity: dphi/dz = 1 on the bottom (s = b, r < a).
+// waves H^(2)). Heave, unit velocity: dphi/dz = 1 on the bottom (s = b, r < a).
 //   Under the body (r < a, 0 < s < b): phi = (s^2 - r^2 / 2) / (2 b)
 //                                         + sum_n alpha_n I0(lambda_n r) / I0(lambda_n a) cos(lambda_n s),
 //   lambda_n = n pi / b.
@@ -19,15 +19,20 @@
 
 namespace breach::test {
 
-struct CylinderHeave {
+struct CylinderMode {
   double added_mass = 0.0;          // kg
-  double damping = 0.0;             // kg/s, from the pressure on the bottom
+  double damping = 0.0;             // kg/s, from the pressure on the body
   double damping_energy_flux = 0.0;  // kg/s, from the outgoing wave
   double wavenumber = 0.0;           // k0 (1/m)
   double group_velocity = 0.0;       // m/s
 };
 
 // modes: the number of eigenfunctions under the body (the exterior uses about modes h / b + 20).
-CylinderHeave TruncatedCylinderHeave(double radius, double draft, double depth, double omega, double gravity, double rho, int modes);
+CylinderMode TruncatedCylinderHeave(double radius, double draft, double depth, double omega, double gravity, double rho, int modes);
+
+// Surge, phi = f(r, z) cos(theta) with df/dr = 1 on the wall: the interior functions
+// I1(lambda_n r) / I1(lambda_n a) (r / a for n = 0), the exterior H1^(2)(k0 r) and K1(k_m r);
+// energy flux 2 omega rho |beta_0|^2 / |H1^(2)(k0 a)|^2.
+CylinderMode TruncatedCylinderSurge(double radius, double draft, double depth, double omega, double gravity, double rho, int modes);
 
 }  // namespace breach::test

@@ -23,28 +23,35 @@ const std::string kData = BREACH_TEST_DATA_DIR;
 constexpr double kG = 9.80665;
 
 // The eigenfunction solution with 100, 200 and 400 modes, extrapolated in the mode count at its
-// observed order (the differences shrink 3-4 fold per doubling: the bottom edge's singularity).
-// x3: the heave exciting force per metre of wave amplitude from the damping by the Haskind-Newman
-// relation of an axisymmetric body, B33 = k |X3|^2 / (4 rho g c_g) (rho = 1).
+// observed order where the differences shrink geometrically (3-4 fold per doubling in heave: the
+// bottom edge's singularity); otherwise the 400-mode value, the spread then being its last change.
+// x: the exciting force per metre of wave amplitude from the damping by the Haskind-Newman
+// relation of an axisymmetric body, B = k / (8 pi rho g c_g) integral |X(beta)|^2 d beta (rho = 1):
+// heave B33 = k |X3|^2 / (4 g c_g), surge (|X1| cos beta) B11 = k |X1|^2 / (8 g c_g).
 struct Exact {
   double a = 0.0, b = 0.0, a_spread = 0.0, b_spread = 0.0;  // spread: |extrapolated - 400 modes|
-  double x3 = 0.0;
+  double x = 0.0;
 };
-Exact ExactHeave(double radius, double draft, double depth, double omega) {
-  std::vector<test::CylinderHeave> v;
-  for (int n : {100, 200, 400}) v.push_back(test::TruncatedCylinderHeave(radius, draft, depth, omega, kG, 1.0, n));
-  auto extrapolate = [](double x1, double x2, double x4) {
+enum class Mode { kHeave, kSurge };
+Exact ExactSolution(Mode mode, double radius, double draft, double depth, double omega) {
+  std::vector<test::CylinderMode> v;
+  for (int n : {100, 200, 400})
+    v.push_back(mode == Mode::kHeave ? test::TruncatedCylinderHeave(radius, draft, depth, omega, kG, 1.0, n)
+                                     : test::TruncatedCylinderSurge(radius, draft, depth, omega, kG, 1.0, n));
+  auto extrapolate = [](double x1, double x2, double x4, double& spread) {
     const double r = (x1 - x2) / (x2 - x4);  // > 1 when converging
-    return x4 - (x2 - x4) / (r - 1.0);
+    const double e = r > 1.5 ? x4 - (x2 - x4) / (r - 1.0) : x4;
+    spread = r > 1.5 ? std::abs(e - x4) : std::abs(x2 - x4);
+    return e;
   };
   Exact e;
-  e.a = extrapolate(v[0].added_mass, v[1].added_mass, v[2].added_mass);
-  e.b = extrapolate(v[0].damping, v[1].damping, v[2].damping);
-  e.a_spread = std::abs(e.a - v[2].added_mass);
-  e.b_spread = std::abs(e.b - v[2].damping);
-  e.x3 = std::sqrt(4.0 * kG * v[2].group_velocity * e.b / v[2].wavenumber);
+  e.a = extrapolate(v[0].added_mass, v[1].added_mass, v[2].added_mass, e.a_spread);
+  e.b = extrapolate(v[0].damping, v[1].damping, v[2].damping, e.b_spread);
+  e.x = std::sqrt((mode == Mode::kHeave ? 4.0 : 8.0) * kG * v[2].group_velocity * e.b / v[2].wavenumber);
   return e;
 }
+Exact ExactHeave(double radius, double draft, double depth, double omega) { return ExactSolution(Mode::kHeave, radius, draft, depth, omega); }
+Exact ExactSurge(double radius, double draft, double depth, double omega) { return ExactSolution(Mode::kSurge, radius, draft, depth, omega); }
 
 // The wetted surface of a cylinder of radius 1 and draft T: n_theta around (a multiple of 4: both
 // planes of symmetry), n_z rows on the side, n_r rings on the bottom.
@@ -54,22 +61,29 @@ core::Mesh Cylinder(double draft, int n_theta, int n_z, int n_r) {
 
 }  // namespace
 
-TEST_CASE("Truncated cylinder, exact heave: energy flux = bottom pressure, mode convergence", "[verification][bem]") {
+TEST_CASE("Truncated cylinder, exact heave, surge: energy flux = pressure, mode convergence", "[verification][bem]") {
   // Two outputs of the matching computed from different unknowns: the damping from the pressure on
-  // the bottom (interior coefficients) and from the outgoing wave's energy flux (the propagating
-  // exterior coefficient). They agree to round-off when the matching is right.
+  // the body (heave: the bottom, from the interior coefficients; surge: the wall) and from the
+  // outgoing wave's energy flux (the propagating exterior coefficient). They agree to round-off
+  // when the matching is right.
   for (double depth : {7.14, 3.0, 20.0})
     for (double omega : {0.8, 2.2, 3.8}) {
       INFO("depth " << depth << " omega " << omega);
       const auto r = test::TruncatedCylinderHeave(1.0, 1.0, depth, omega, kG, 1.0, 100);
       CHECK(r.damping > 0.0);
       CHECK(std::abs(r.damping_energy_flux / r.damping - 1.0) < 1e-9);
+      const auto s = test::TruncatedCylinderSurge(1.0, 1.0, depth, omega, kG, 1.0, 100);
+      CHECK(s.damping > 0.0);
+      CHECK(std::abs(s.damping_energy_flux / s.damping - 1.0) < 1e-9);
       // Extrapolated in the mode count to 2e-4 where the gap under the body is a few radii, 2e-3 at
       // 20 radii (the panel-method comparisons below are at the 1e-2 level).
       const Exact e = ExactHeave(1.0, 1.0, depth, omega);
       const double tol = depth > 10.0 ? 2e-3 : 2e-4;
       CHECK(e.a_spread < tol * e.a);
       CHECK(e.b_spread < tol * e.b);
+      const Exact f = ExactSurge(1.0, 1.0, depth, omega);
+      CHECK(f.a_spread < tol * f.a);
+      CHECK(f.b_spread < tol * f.b);
     }
   // Deep water is reached at k h = 20 (test01's body at K = 1: h = 20 and 30 agree).
   const double w = std::sqrt(kG);
@@ -79,46 +93,59 @@ TEST_CASE("Truncated cylinder, exact heave: energy flux = bottom pressure, mode 
   CHECK_THROWS(test::TruncatedCylinderHeave(1.0, 2.0, 1.5, 1.0, kG, 1.0, 10));
 }
 
-TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave converges to the exact solution", "[verification][bem]") {
+TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave, surge converge to the exact", "[verification][bem]") {
   bem::BemOptions o;
   o.rho_kg_m3 = 1.0;
   o.depth_m = 7.14;
   // test03's periods; its first irregular frequency (T = 1.29 s) lies below them: no lid.
   const std::vector<double> periods = {2.837491, 2.398118, 2.006409, 1.638226};
-  std::vector<Exact> exact;
-  for (double t : periods) exact.push_back(ExactHeave(1.0, 1.0, 7.14, 2.0 * core::kPi / t));
-  // Panel sizes 0.2, 0.1, 0.05 m.
+  std::vector<Exact> heave, surge;
+  for (double t : periods) {
+    heave.push_back(ExactHeave(1.0, 1.0, 7.14, 2.0 * core::kPi / t));
+    surge.push_back(ExactSurge(1.0, 1.0, 7.14, 2.0 * core::kPi / t));
+  }
+  // Panel sizes 0.2, 0.1, 0.05 m. Errors [mesh][period] of A, B and |X| (direct: Froude-Krylov +
+  // diffraction, heading 0) for heave (dof 2) and surge (dof 0).
   const std::vector<std::array<int, 3>> meshes = {{32, 5, 5}, {64, 10, 10}, {128, 20, 20}};
-  std::vector<std::vector<double>> ea(meshes.size()), eb(meshes.size()), ex(meshes.size());
+  using Errors = std::vector<std::vector<double>>;
+  Errors ea3(meshes.size()), eb3(meshes.size()), ex3(meshes.size()), ea1(meshes.size()), eb1(meshes.size()), ex1(meshes.size());
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const bem::BemSolver solver(Cylinder(1.0, meshes[m][0], meshes[m][1], meshes[m][2]), o);
     REQUIRE(solver.symmetry() == "x = 0, y = 0");
     for (std::size_t p = 0; p < periods.size(); ++p) {
-      const double w = 2.0 * core::kPi / periods[p];
-      const auto r = solver.Solve(w);
-      ea[m].push_back(r.added_mass(2, 2) / exact[p].a - 1.0);
-      eb[m].push_back(r.damping(2, 2) / exact[p].b - 1.0);
-      ex[m].push_back(std::abs(r.excitation(2, 0)) / exact[p].x3 - 1.0);
-      WARN("test03 body, " << solver.num_panels() << " panels, T = " << periods[p] << " s: A33 " << r.added_mass(2, 2) << " (exact " << exact[p].a
-                           << ", " << 100.0 * ea[m].back() << " %), B33 " << r.damping(2, 2) << " (exact " << exact[p].b << ", " << 100.0 * eb[m].back()
-                           << " %), |X3| " << 100.0 * ex[m].back() << " %");
+      const auto r = solver.Solve(2.0 * core::kPi / periods[p]);
+      ea3[m].push_back(r.added_mass(2, 2) / heave[p].a - 1.0);
+      eb3[m].push_back(r.damping(2, 2) / heave[p].b - 1.0);
+      ex3[m].push_back(std::abs(r.excitation(2, 0)) / heave[p].x - 1.0);
+      ea1[m].push_back(r.added_mass(0, 0) / surge[p].a - 1.0);
+      eb1[m].push_back(r.damping(0, 0) / surge[p].b - 1.0);
+      ex1[m].push_back(std::abs(r.excitation(0, 0)) / surge[p].x - 1.0);
+      WARN("test03 body, " << solver.num_panels() << " panels, T = " << periods[p] << " s, from exact: A33 " << 100.0 * ea3[m].back() << " %, B33 "
+                           << 100.0 * eb3[m].back() << " %, |X3| " << 100.0 * ex3[m].back() << " %; A11 " << 100.0 * ea1[m].back() << " %, B11 "
+                           << 100.0 * eb1[m].back() << " %, |X1| " << 100.0 * ex1[m].back() << " %");
     }
   }
   for (std::size_t p = 0; p < periods.size(); ++p) {
     INFO("T = " << periods[p] << " s");
-    // The sharp bottom edge: added mass converges from above at order about 1, damping from below
-    // at about 1.3 (errors halve or better per halving of the panel size).
+    // The sharp bottom edge: heave added mass converges from above at order about 1, damping from
+    // below at about 1.3 (errors halve or better per halving of the panel size).
     for (std::size_t m = 0; m < meshes.size(); ++m) {
-      CHECK(ea[m][p] > 0.0);
-      CHECK(eb[m][p] < 0.0);
+      CHECK(ea3[m][p] > 0.0);
+      CHECK(eb3[m][p] < 0.0);
     }
-    CHECK(std::log2(ea[1][p] / ea[2][p]) > 0.9);
-    CHECK(std::log2(eb[1][p] / eb[2][p]) > 1.1);
-    CHECK(ea[2][p] < 0.008);
-    CHECK(eb[2][p] > -0.015);
-    // The heave force (direct: Froude-Krylov + diffraction) against the exact one.
-    CHECK(std::log2(ex[1][p] / ex[2][p]) > 1.0);
-    CHECK(std::abs(ex[2][p]) < 0.01);
+    CHECK(std::log2(ea3[1][p] / ea3[2][p]) > 0.9);
+    CHECK(std::log2(eb3[1][p] / eb3[2][p]) > 1.1);
+    CHECK(std::log2(ex3[1][p] / ex3[2][p]) > 1.0);
+    CHECK(ea3[2][p] < 0.008);
+    CHECK(eb3[2][p] > -0.015);
+    CHECK(std::abs(ex3[2][p]) < 0.01);
+    // Surge: A11 and B11 from above at order 1.0-1.2 (1.4 %, 0.6 %, 0.3 %); the surge force is within
+    // 0.3 % on every mesh.
+    CHECK(std::log2(ea1[1][p] / ea1[2][p]) > 0.9);
+    CHECK(std::log2(eb1[1][p] / eb1[2][p]) > 0.8);
+    CHECK(std::abs(ea1[2][p]) < 0.005);
+    CHECK(std::abs(eb1[2][p]) < 0.005);
+    for (std::size_t m = 0; m < meshes.size(); ++m) CHECK(std::abs(ex1[m][p]) < 0.004);
   }
 }
 
@@ -131,38 +158,48 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: WAMIT test03's heave RAO agai
   for (const auto& w : ref) {
     const double omega = 2.0 * core::kPi / w.period_s;
     const Exact e = ExactHeave(1.0, 1.0, 7.14, omega);
-    const double rao = e.x3 / std::abs(std::complex<double>(c33 - omega * omega * (m + e.a), omega * e.b));
+    const double rao = e.x / std::abs(std::complex<double>(c33 - omega * omega * (m + e.a), omega * e.b));
     const double d = w.rao_mod[2] / rao - 1.0;
     WARN("test03 T = " << w.period_s << " s: exact heave RAO " << rao << ", WAMIT's " << w.rao_mod[2] << " (" << 100.0 * d << " %)");
     CHECK(std::abs(d) < 0.015);  // observed 0.02-1.1 %
   }
 }
 
-TEST_CASE("Truncated cylinder R = 1, T = 0.5, deep, K R = 1: exact heave, BEM and WAMIT", "[verification][bem]") {
+TEST_CASE("Truncated cylinder R = 1, T = 0.5, deep, K R = 1: exact heave, surge, BEM and WAMIT", "[verification][bem]") {
   const double w = std::sqrt(kG);  // K R = 1
-  const Exact e = ExactHeave(1.0, 0.5, 20.0, w);
+  const Exact e3 = ExactHeave(1.0, 0.5, 20.0, w), e1 = ExactSurge(1.0, 0.5, 20.0, w);
   bem::BemOptions o;
   o.rho_kg_m3 = 1.0;
-  std::vector<double> ea, eb;
+  std::vector<double> ea3, eb3, ea1, eb1;
   for (int n : {1, 2, 4}) {
     const bem::BemSolver solver(Cylinder(0.5, 32 * n, 3 * n, 5 * n), o);
     const auto r = solver.Solve(w);
-    ea.push_back(r.added_mass(2, 2) / e.a - 1.0);
-    eb.push_back(r.damping(2, 2) / e.b - 1.0);
-    WARN("test01 body, " << solver.num_panels() << " panels: A33 " << 100.0 * ea.back() << " %, B33 " << 100.0 * eb.back() << " % from exact");
+    ea3.push_back(r.added_mass(2, 2) / e3.a - 1.0);
+    eb3.push_back(r.damping(2, 2) / e3.b - 1.0);
+    ea1.push_back(r.added_mass(0, 0) / e1.a - 1.0);
+    eb1.push_back(r.damping(0, 0) / e1.b - 1.0);
+    WARN("test01 body, " << solver.num_panels() << " panels, from exact: A33 " << 100.0 * ea3.back() << " %, B33 " << 100.0 * eb3.back() << " %, A11 "
+                         << 100.0 * ea1.back() << " %, B11 " << 100.0 * eb1.back() << " %");
   }
-  CHECK(std::log2(ea[1] / ea[2]) > 0.8);
-  CHECK(std::log2(eb[1] / eb[2]) > 1.1);
-  CHECK(std::abs(ea[2]) < 0.008);
-  CHECK(std::abs(eb[2]) < 0.01);
+  CHECK(std::log2(ea3[1] / ea3[2]) > 0.8);
+  CHECK(std::log2(eb3[1] / eb3[2]) > 1.1);
+  CHECK(std::abs(ea3[2]) < 0.008);
+  CHECK(std::abs(eb3[2]) < 0.01);
+  CHECK(std::log2(ea1[1] / ea1[2]) > 0.8);
+  CHECK(std::abs(ea1[2]) < 0.008);
+  CHECK(std::abs(eb1[2]) < 0.01);
   // WAMIT's own run (1024 panels, tests/data/bem/wamit-test01.out, A / rho and B / (rho omega)) carries
-  // the same mesh error as our mesh of similar size: A33 1.8 % high and B33 2.2 % low. Our test01
-  // comparison (test_bem_solver.cpp) is therefore on WAMIT's mesh.
+  // the error of our mesh of similar size: A33 1.8 % high, B33 2.2 % low, A11 1.1 % and B11 1.5 % high.
+  // Our test01 comparison (test_bem_solver.cpp) is therefore on WAMIT's mesh.
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-test01.out");
   const auto it = std::find_if(ref.begin(), ref.end(), [](const test::WamitPeriod& p) { return std::abs(p.period_s - 2.006403) < 1e-4; });
   REQUIRE(it != ref.end());
-  const double wa = it->a[2][2] / e.a - 1.0, wb = it->b[2][2] * w / e.b - 1.0;
-  WARN("WAMIT test01 at K = 1: A33 " << 100.0 * wa << " %, B33 " << 100.0 * wb << " % from the exact solution");
-  CHECK(wa > 0.01);
-  CHECK(wb < -0.01);
+  const double wa3 = it->a[2][2] / e3.a - 1.0, wb3 = it->b[2][2] * w / e3.b - 1.0;
+  const double wa1 = it->a[0][0] / e1.a - 1.0, wb1 = it->b[0][0] * w / e1.b - 1.0;
+  WARN("WAMIT test01 at K = 1, from the exact solution: A33 " << 100.0 * wa3 << " %, B33 " << 100.0 * wb3 << " %, A11 " << 100.0 * wa1 << " %, B11 "
+                                                              << 100.0 * wb1 << " %");
+  CHECK(wa3 > 0.01);
+  CHECK(wb3 < -0.01);
+  CHECK(wa1 > 0.005);
+  CHECK(wb1 > 0.005);
 }
