@@ -272,6 +272,7 @@ int RunBem(const BemArgs& a) {
   lo.rho_kg_m3 = options.rho_kg_m3;
   lo.depth_m = options.depth_m;
   lo.reference_point_m = reference;
+  lo.use_symmetry = !a.no_symmetry;
   const auto t_limits = std::chrono::steady_clock::now();
   const bem::Matrix6d a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
   const bem::Matrix6d a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "breach/bem/green_deep.h"
 #include "breach/bem/limits.h"
@@ -113,6 +114,30 @@ TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency 
       CHECK(rel(a0(2, 2), 201.6527) < 0.02);  // observed 1.1 %
     }
   }
+}
+
+TEST_CASE("Frequency limits by planes of symmetry equal the full solve", "[verification][bem]") {
+  // Two planes (hemisphere, reference point off both), one plane (the hemisphere shifted along x:
+  // y = 0 only), in deep and finite depth, the three limits: every coefficient equal to the full
+  // solve's to 1e-10 of the largest.
+  const auto centred = meshtool::GenerateHemisphere(5.0, 8, 32, false);
+  core::Mesh shifted = centred;
+  for (auto& v : shifted.vertices) v.x() += 3.0;
+  for (const core::Mesh* hull : {&centred, static_cast<const core::Mesh*>(&shifted)})
+    for (double depth : {30.0, std::numeric_limits<double>::infinity()})
+      for (auto limit : {bem::FrequencyLimit::kZero, bem::FrequencyLimit::kInfinite, bem::FrequencyLimit::kInfiniteFluid}) {
+        INFO("shifted " << (hull == &shifted) << " depth " << depth << " limit " << static_cast<int>(limit));
+        bem::LimitOptions o;
+        o.rho_kg_m3 = 1.0;
+        o.reference_point_m = {0.7, -0.4, -2.0};
+        o.depth_m = depth;
+        std::string planes;
+        const auto split = bem::AddedMassLimit(*hull, limit, o, &planes);
+        CHECK(planes == (hull == &centred ? "x = 0, y = 0" : "y = 0"));
+        o.use_symmetry = false;
+        const auto full = bem::AddedMassLimit(*hull, limit, o);
+        CHECK((split - full).cwiseAbs().maxCoeff() < 1e-10 * full.cwiseAbs().maxCoeff());
+      }
 }
 
 namespace {

@@ -3,9 +3,13 @@
 #include <lapacke.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
+#include "mirror.h"
 #include "breach/bem/rankine.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
@@ -14,7 +18,7 @@ namespace breach::bem {
 
 using core::Vec3;
 
-Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const LimitOptions& o) {
+Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const LimitOptions& o, std::string* symmetry) {
   const auto n = static_cast<Eigen::Index>(mesh.num_panels());
   if (n == 0) throw core::InputError("added mass: the mesh has no panels");
   std::vector<FlatPanel> panels, images;
@@ -79,9 +83,9 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   }
   // Potential formulation (Green's second identity, x on the body, n into the fluid):
   //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik dphi/dn_k,
-  // D_ik the solid angle of panel k (and its image) at x_i, S_ik the source integral. The source
+  // D_ik the solid angle of panel k (and its images) at x_i, S_ik the source integral. The source
   // matrix is only needed times the six normal velocities: those rows are summed as they are
-  // assembled, so one N x N matrix is stored.
+  // assembled, so the dipole matrices alone are stored.
   Eigen::MatrixXd normals(n, 6);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& p = panels[static_cast<std::size_t>(i)];
@@ -92,21 +96,67 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
       normals(i, 3 + k) = rot[k];
     }
   }
-  Eigen::MatrixXd dipole(n, n), rhs = Eigen::MatrixXd::Zero(n, 6);
+  // Planes of symmetry x = 0, y = 0 (the images in the free surface and the bottom keep them): the
+  // group elements g (0 identity, 1 mirror y, 2 mirror x, 3 both) map panel k to image(g, k); with
+  // the characters chi_c(g) of the group, one system per character on the fundamental part F
+  // (y > 0, x > 0 as mirrored), D^c_ik = sum_g chi_c(g) D_(i, g k), r^c_i = (1/|G|) sum_g chi_c(g)
+  // r_(g i), and phi_(g k) = sum_c chi_c(g) phi^c_k (as the finite-frequency solver does). The
+  // rows r_(g i) come from row i by S_(g i, k) = S_(i, g k).
+  std::optional<std::vector<std::size_t>> partner[2];
+  if (o.use_symmetry) {
+    double size = 0.0;
+    for (const FlatPanel& p : panels) size = std::max(size, p.centroid.norm() + p.diameter);
+    for (int axis = 0; axis < 2; ++axis) partner[axis] = detail::MirrorPartners(panels, axis, 1e-6 * size);
+  }
+  const bool mx = partner[0].has_value(), my = partner[1].has_value();
+  std::vector<int> elements{0};
+  if (my) elements.push_back(1);
+  if (mx) elements.push_back(2);
+  if (mx && my) elements.push_back(3);
+  const int order = static_cast<int>(elements.size());
+  if (symmetry) *symmetry = mx && my ? "x = 0, y = 0" : my ? "y = 0" : mx ? "x = 0" : "none";
+  auto image = [&](int g, std::size_t k) {
+    if (g == 1) return (*partner[1])[k];
+    if (g == 2) return (*partner[0])[k];
+    if (g == 3) return (*partner[0])[(*partner[1])[k]];
+    return k;
+  };
+  auto chi = [&](int c, int g) {
+    if (order == 2) return (c == 1 && g != 0) ? -1.0 : 1.0;
+    return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
+  };
+  std::vector<std::size_t> fundamental;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const Vec3& c = panels[k].centroid;
+    if ((my && c.y() < 0.0) || (mx && c.x() < 0.0)) continue;
+    fundamental.push_back(k);
+  }
+  const auto nf = static_cast<Eigen::Index>(fundamental.size());
+  if (nf * order != n) throw core::NumericalError("added mass: the planes of symmetry do not split the mesh evenly");
+  // owner[k] = (index in F, element g) with k = image(g, F[index]).
+  std::vector<std::pair<Eigen::Index, int>> owner(panels.size(), {-1, 0});
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int g : elements) owner[image(g, fundamental[static_cast<std::size_t>(f)])] = {f, g};
+  for (const auto& w : owner)
+    if (w.first < 0) throw core::NumericalError("added mass: inconsistent planes of symmetry");
+  std::vector<Eigen::MatrixXd> dipole(static_cast<std::size_t>(order), Eigen::MatrixXd::Zero(nf, nf));
+  std::vector<Eigen::MatrixXd> rhs(static_cast<std::size_t>(order), Eigen::MatrixXd::Zero(nf, 6));
 #pragma omp parallel for schedule(dynamic, 8)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& x = panels[static_cast<std::size_t>(i)].centroid;
-    Eigen::Matrix<double, 1, 6> row = Eigen::Matrix<double, 1, 6>::Zero();
+  for (Eigen::Index fi = 0; fi < nf; ++fi) {
+    const std::size_t i = fundamental[static_cast<std::size_t>(fi)];
+    const Vec3& x = panels[i].centroid;
+    Eigen::Matrix<double, 4, 6> rows = Eigen::Matrix<double, 4, 6>::Zero();  // r_(g i) per element
     for (Eigen::Index k = 0; k < n; ++k) {
-      SourceInfluence s = SourceIntegral(panels[static_cast<std::size_t>(k)], x, o.far_ratio);
+      const auto ku = static_cast<std::size_t>(k);
+      SourceInfluence s = SourceIntegral(panels[ku], x, o.far_ratio);
       if (!images.empty()) {
-        const SourceInfluence t = SourceIntegral(images[static_cast<std::size_t>(k)], x, o.far_ratio);
+        const SourceInfluence t = SourceIntegral(images[ku], x, o.far_ratio);
         s.s += sign * t.s;
         s.omega += sign * t.omega;
       }
       if (finite) {
-        for (const Image& im : bottom[static_cast<std::size_t>(k)]) {
-          if (std::abs(im.p.centroid.z() - panels[static_cast<std::size_t>(k)].centroid.z()) < 3.0 * o.depth_m) {
+        for (const Image& im : bottom[ku]) {
+          if (std::abs(im.p.centroid.z() - panels[ku].centroid.z()) < 3.0 * o.depth_m) {
             const SourceInfluence t = SourceIntegral(im.p, x, o.far_ratio);
             s.s += im.sign * t.s;
             s.omega += im.sign * t.omega;
@@ -118,26 +168,39 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
             s.omega += im.sign * im.p.area * d.dot(im.p.normal) * inv * inv * inv;
           }
         }
-        s.s -= constant * panels[static_cast<std::size_t>(k)].area;
+        s.s -= constant * panels[ku].area;
       }
-      dipole(i, k) = -s.omega;
-      row -= s.s * normals.row(k);
+      const auto [kf, gk] = owner[ku];
+      for (int c = 0; c < order; ++c) dipole[static_cast<std::size_t>(c)](fi, kf) -= chi(c, gk) * s.omega;
+      for (int e = 0; e < order; ++e) {
+        const int g = elements[static_cast<std::size_t>(e)];
+        rows.row(e) -= s.s * normals.row(static_cast<Eigen::Index>(image(g, ku)));
+      }
     }
-    dipole(i, i) += 2.0 * core::kPi;
-    rhs.row(i) = row;
+    for (int c = 0; c < order; ++c) {
+      dipole[static_cast<std::size_t>(c)](fi, fi) += 2.0 * core::kPi;
+      for (int e = 0; e < order; ++e)
+        rhs[static_cast<std::size_t>(c)].row(fi) += chi(c, elements[static_cast<std::size_t>(e)]) / order * rows.row(e);
+    }
   }
-  // LU through LAPACK (OpenBLAS), with its condition estimate.
-  const auto ln = static_cast<lapack_int>(n);
-  const double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', ln, ln, dipole.data(), ln);
-  std::vector<lapack_int> ipiv(static_cast<std::size_t>(n));
-  lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ln, ln, dipole.data(), ln, ipiv.data());
-  double rcond = 0.0;
-  if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', ln, dipole.data(), ln, anorm, &rcond);
-  if (info != 0 || !(rcond > 1e-12))
-    throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
-  info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', ln, 6, dipole.data(), ln, ipiv.data(), rhs.data(), ln);
-  if (info != 0) throw core::NumericalError("added mass: the LU solve failed (info " + std::to_string(info) + ")");
-  const Eigen::MatrixXd& phi = rhs;
+  // LU through LAPACK (OpenBLAS), with its condition estimate, per character.
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(n, 6);
+  const auto ln = static_cast<lapack_int>(nf);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(nf));
+  for (int c = 0; c < order; ++c) {
+    Eigen::MatrixXd& d = dipole[static_cast<std::size_t>(c)];
+    Eigen::MatrixXd& r = rhs[static_cast<std::size_t>(c)];
+    const double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', ln, ln, d.data(), ln);
+    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ln, ln, d.data(), ln, ipiv.data());
+    double rcond = 0.0;
+    if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', ln, d.data(), ln, anorm, &rcond);
+    if (info != 0 || !(rcond > 1e-12))
+      throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
+    info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', ln, 6, d.data(), ln, ipiv.data(), r.data(), ln);
+    if (info != 0) throw core::NumericalError("added mass: the LU solve failed (info " + std::to_string(info) + ")");
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (int g : elements) phi.row(static_cast<Eigen::Index>(image(g, fundamental[static_cast<std::size_t>(f)]))) += chi(c, g) * r.row(f);
+  }
   Eigen::VectorXd area(n);
   for (Eigen::Index i = 0; i < n; ++i) area[i] = panels[static_cast<std::size_t>(i)].area;
   // A_kj = -rho sum_i phi_j(x_i) n_k,i area_i

@@ -12,6 +12,7 @@
 
 #include <Eigen/LU>
 
+#include "mirror.h"
 #include "breach/bem/green_deep.h"
 #include "breach/bem/quadrature.h"
 #include "breach/core/error.h"
@@ -434,45 +435,6 @@ std::string BemSolver::symmetry() const {
   return "none";
 }
 
-namespace {
-
-// For each panel, the index of its mirror image in the plane (axis 0: x = 0, axis 1: y = 0), or
-// nothing if some panel has none or lies on the plane.
-std::optional<std::vector<std::size_t>> MirrorPartners(const std::vector<FlatPanel>& panels, int axis, double tol) {
-  std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
-  auto key = [&](const Vec3& c) {
-    return std::array<long long, 3>{std::llround(c.x() / (4.0 * tol)), std::llround(c.y() / (4.0 * tol)), std::llround(c.z() / (4.0 * tol))};
-  };
-  for (std::size_t i = 0; i < panels.size(); ++i) grid[key(panels[i].centroid)].push_back(i);
-  std::vector<std::size_t> partner(panels.size());
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const FlatPanel& p = panels[i];
-    if (std::abs(p.centroid[axis]) <= tol) return std::nullopt;
-    Vec3 c = p.centroid, nrm = p.normal;
-    c[axis] = -c[axis];
-    nrm[axis] = -nrm[axis];
-    const auto k = key(c);
-    bool found = false;
-    for (long long dx = -1; dx <= 1 && !found; ++dx)
-      for (long long dy = -1; dy <= 1 && !found; ++dy)
-        for (long long dz = -1; dz <= 1 && !found; ++dz) {
-          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (std::size_t j : it->second) {
-            const FlatPanel& q = panels[j];
-            if ((q.centroid - c).norm() <= tol && std::abs(q.area - p.area) <= 1e-6 * p.area && (q.normal - nrm).norm() <= 1e-6) {
-              partner[i] = j;
-              found = true;
-              break;
-            }
-          }
-        }
-    if (!found) return std::nullopt;
-  }
-  return partner;
-}
-
-}  // namespace
 
 void BemSolver::DetectSymmetry() {
   sym_ = Symmetry{};
@@ -483,8 +445,8 @@ void BemSolver::DetectSymmetry() {
   std::optional<std::vector<std::size_t>> by[2], bl[2];  // per axis: body, lid partners
   bool ok[2];
   for (int axis = 0; axis < 2; ++axis) {
-    by[axis] = MirrorPartners(panels_, axis, tol);
-    bl[axis] = MirrorPartners(lid_, axis, tol);
+    by[axis] = detail::MirrorPartners(panels_, axis, tol);
+    bl[axis] = detail::MirrorPartners(lid_, axis, tol);
     ok[axis] = by[axis].has_value() && bl[axis].has_value();
   }
   sym_.mirror_x = ok[0];

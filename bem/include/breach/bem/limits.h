@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 
 #include "breach/core/mesh.h"
 
@@ -33,10 +34,14 @@ struct LimitOptions {
   // Water depth below the free surface (infinity: deep water). Finite depth adds the images in the
   // rigid bottom z = z_fs - h and their images in turn (docs/theory/bem.md, "frequency limits").
   double depth_m = std::numeric_limits<double>::infinity();
+  // Exploit the planes of symmetry x = 0 and y = 0 when the mesh has them (panel by panel): one
+  // system per symmetry class, each of a half or a quarter of the panels.
+  bool use_symmetry = true;
 };
 
 // Throws InputError for an empty mesh or a panel above the free surface; NumericalError for a
-// singular system.
-Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& wetted, FrequencyLimit limit, const LimitOptions& options);
+// singular system. symmetry (optional): the planes used, "x = 0, y = 0", "y = 0", "x = 0" or "none".
+Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& wetted, FrequencyLimit limit, const LimitOptions& options,
+                                           std::string* symmetry = nullptr);
 
 }  // namespace breach::bem
