@@ -1,11 +1,13 @@
-// The heaving truncated cylinder, a body with sharp edges, against its exact solution by matched
-// eigenfunction expansions (analytic_cylinder.cpp, independent of bem/): the panel method converges
+// The heaving and surging truncated cylinder, a body with sharp edges, against its exact solution
+// by matched eigenfunction expansions (analytic_cylinder.cpp, independent of bem/): the panel method converges
 // to it at the observed order asserted here, in finite depth (WAMIT test03's body) and in deep
 // water (test01's body). The same comparison measures the reference codes' own mesh error.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
+#include <string>
 #include <vector>
 
 #include "analytic_cylinder.h"
