@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -84,7 +85,8 @@ struct Curve {
   }
   double WorstOfPeak() const {
     double w = 0.0;
-    for (std::size_t i = 0; i < ours.size(); ++i) w = std::max(w, std::abs(ours[i] - ref[i]));
+    for (std::size_t i = 0; i < ours.size(); ++i)
+      if (!std::isnan(ours[i])) w = std::max(w, std::abs(ours[i] - ref[i]));
     return w / std::max(Peak(), 1e-300);
   }
 };
@@ -153,7 +155,13 @@ TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitat
   WARN("NEMOH cylinder against Aquaplus: worst difference " << worst << " of a curve's peak");
 }
 
-TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation with phases", "[verification][bem]") {
+namespace {
+
+// The NEMOH non-symmetrical prism against HydroStar, in three parts so that each stays short under
+// the sanitizers: part 0 and 1 solve alternate ones of the compared frequencies (the peaks that
+// scale the differences come from all of HydroStar's compared values in both), part 2 the
+// long-wave heave checks.
+void CheckNonSymmetrical(int part) {
   const std::string dir = kData + "/bem/hydrostar-nonsymmetrical/";
   // NEMOH's 280-panel mesh of this sharp-edged body is too coarse for 3 %: against HydroStar our
   // A66 is 6.5 % high on it, 2.0 % on the mesh refined once (1120 panels, same surface) and 0.3 %
@@ -183,9 +191,18 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
   std::map<int, Curve> a, b;
   std::array<Curve, 6> xre, xim;
   const double x0 = 10.0 / 3.0;  // HydroStar's wave reference point (10/3, 5/3); its y does not enter at heading 0
-  for (std::size_t f = 0; f < ra[11].size(); f += 4) {
+  for (std::size_t f = 0; f < ra[11].size() && part < 2; f += 4) {
     const double w = ra[11][f][0];
-    const auto r = solver.Solve(w);
+    const bool solve = static_cast<int>((f / 4) % 2) == part;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    bem::FrequencyResult r;
+    if (solve) r = solver.Solve(w);
+    else {
+      r.added_mass.setConstant(nan);
+      r.damping.setConstant(nan);
+      r.excitation = bem::Matrix6Xcd::Constant(6, 1, std::complex<double>(nan, nan));
+      r.wavenumber_per_m = w * w / o.gravity_m_s2;
+    }
     for (const auto& [ij, rows] : ra) {
       const int i = ij / 10 - 1, j = ij % 10 - 1;
       // HydroStar writes each coefficient as amplitude and phase 0 or 180 deg.
@@ -227,7 +244,8 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
   auto check = [&](const std::string& what, const Curve& c, double scale) {
     const double e = [&] {
       double m = 0.0;
-      for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
+      for (std::size_t i = 0; i < c.ours.size(); ++i)
+        if (!std::isnan(c.ours[i])) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
       return m / scale;
     }();
     INFO(what << " worst " << e << " of the peak " << scale);
@@ -236,20 +254,25 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
     worst = std::max(worst, e);
     if (it == open.end()) worst_closed = std::max(worst_closed, e);
   };
-  for (const auto& [ij, c] : a) {
-    // Couplings far below the diagonal terms are compared against the geometric mean of the
-    // diagonal peaks (their own peak is round-off-sized for some, e.g. A31).
-    const double scale = std::max(c.Peak(), 0.05 * std::sqrt(a[ij / 10 * 11].Peak() * a[ij % 10 * 11].Peak()));
-    check("A" + std::to_string(ij), c, scale);
-  }
-  for (const auto& [ij, c] : b) {
-    const double scale = std::max(c.Peak(), 0.05 * std::sqrt(b[ij / 10 * 11].Peak() * b[ij % 10 * 11].Peak()));
-    check("B" + std::to_string(ij), c, scale);
-  }
-  for (int c = 0; c < 6; ++c) {
-    const double scale = std::max(xre[static_cast<std::size_t>(c)].Peak(), xim[static_cast<std::size_t>(c)].Peak());
-    check("Re X" + std::to_string(c + 1), xre[static_cast<std::size_t>(c)], scale);
-    check("Im X" + std::to_string(c + 1), xim[static_cast<std::size_t>(c)], scale);
+  if (part < 2) {
+    for (const auto& [ij, c] : a) {
+      // Couplings far below the diagonal terms are compared against the geometric mean of the
+      // diagonal peaks (their own peak is round-off-sized for some, e.g. A31).
+      const double scale = std::max(c.Peak(), 0.05 * std::sqrt(a[ij / 10 * 11].Peak() * a[ij % 10 * 11].Peak()));
+      check("A" + std::to_string(ij), c, scale);
+    }
+    for (const auto& [ij, c] : b) {
+      const double scale = std::max(c.Peak(), 0.05 * std::sqrt(b[ij / 10 * 11].Peak() * b[ij % 10 * 11].Peak()));
+      check("B" + std::to_string(ij), c, scale);
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double scale = std::max(xre[static_cast<std::size_t>(c)].Peak(), xim[static_cast<std::size_t>(c)].Peak());
+      check("Re X" + std::to_string(c + 1), xre[static_cast<std::size_t>(c)], scale);
+      check("Im X" + std::to_string(c + 1), xim[static_cast<std::size_t>(c)], scale);
+    }
+    WARN("NEMOH non-symmetrical body against HydroStar, part " << part << ": worst difference " << worst << " of a curve's peak; "
+                                                                  << worst_closed << " outside the open heave/yaw/sway list");
+    return;
   }
   // Heave damping against HydroStar's own heave excitation: at omega = 0.1 (k L = 0.01) X3 does not
   // depend on the heading, and the radiated energy gives B33 = k omega |X3|^2 / (2 rho g^2) (deep
@@ -282,6 +305,10 @@ TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation
       CHECK(row[2] / limit - 1.0 > 0.05);  // the reference's excess, recorded (docs/theory/bem.md)
     }
   }
-  WARN("NEMOH non-symmetrical body against HydroStar: worst difference " << worst << " of a curve's peak; " << worst_closed
-                                                                                 << " outside the open heave/yaw/sway list");
 }
+
+}  // namespace
+
+TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 1", "[verification][bem]") { CheckNonSymmetrical(0); }
+TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 2", "[verification][bem]") { CheckNonSymmetrical(1); }
+TEST_CASE("NEMOH non-symmetrical body: long-wave heave damping against the references' own", "[verification][bem]") { CheckNonSymmetrical(2); }
