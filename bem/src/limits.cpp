@@ -109,22 +109,16 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
     for (int axis = 0; axis < 2; ++axis) partner[axis] = detail::MirrorPartners(panels, axis, 1e-6 * size);
   }
   const bool mx = partner[0].has_value(), my = partner[1].has_value();
-  std::vector<int> elements{0};
-  if (my) elements.push_back(1);
-  if (mx) elements.push_back(2);
-  if (mx && my) elements.push_back(3);
+  const std::vector<int> elements = detail::GroupElements(mx, my);
   const int order = static_cast<int>(elements.size());
-  if (symmetry) *symmetry = mx && my ? "x = 0, y = 0" : my ? "y = 0" : mx ? "x = 0" : "none";
+  if (symmetry) *symmetry = detail::SymmetryName(mx, my);
   auto image = [&](int g, std::size_t k) {
     if (g == 1) return (*partner[1])[k];
     if (g == 2) return (*partner[0])[k];
     if (g == 3) return (*partner[0])[(*partner[1])[k]];
     return k;
   };
-  auto chi = [&](int c, int g) {
-    if (order == 2) return (c == 1 && g != 0) ? -1.0 : 1.0;
-    return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
-  };
+  auto chi = [&](int c, int g) { return detail::Character(order, c, g); };
   std::vector<std::size_t> fundamental;
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const Vec3& c = panels[k].centroid;

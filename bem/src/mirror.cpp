@@ -44,4 +44,19 @@ std::optional<std::vector<std::size_t>> MirrorPartners(const std::vector<FlatPan
 }
 
 
+std::vector<int> GroupElements(bool mirror_x, bool mirror_y) {
+  std::vector<int> e{0};
+  if (mirror_y) e.push_back(1);
+  if (mirror_x) e.push_back(2);
+  if (mirror_x && mirror_y) e.push_back(3);
+  return e;
+}
+
+const char* SymmetryName(bool mirror_x, bool mirror_y) {
+  if (mirror_x && mirror_y) return "x = 0, y = 0";
+  if (mirror_y) return "y = 0";
+  if (mirror_x) return "x = 0";
+  return "none";
+}
+
 }  // namespace breach::bem::detail

@@ -13,4 +13,17 @@ namespace breach::bem::detail {
 // nothing if some panel has none or lies on the plane. tol: distance between centroids.
 std::optional<std::vector<std::size_t>> MirrorPartners(const std::vector<FlatPanel>& panels, int axis, double tol);
 
+// The group of the planes used: elements 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both.
+std::vector<int> GroupElements(bool mirror_x, bool mirror_y);
+
+// Character chi_c(g) of the group of `order` elements: for Z2 x Z2 (generators mirror y, bit 0, and
+// mirror x, bit 1) (-1)^popcount(c & g); for one plane the element 1 or 2 is the single generator.
+inline double Character(int order, int c, int g) {
+  if (order == 2) return (c == 1 && g != 0) ? -1.0 : 1.0;
+  return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
+}
+
+// "x = 0, y = 0", "y = 0", "x = 0" or "none".
+const char* SymmetryName(bool mirror_x, bool mirror_y);
+
 }  // namespace breach::bem::detail

@@ -428,12 +428,7 @@ void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::Mat
   out.rcond = FactorAndSolve(dmat, rhs, omega, out.factor_s, out.solve_s);
 }
 
-std::string BemSolver::symmetry() const {
-  if (sym_.mirror_x && sym_.mirror_y) return "x = 0, y = 0";
-  if (sym_.mirror_y) return "y = 0";
-  if (sym_.mirror_x) return "x = 0";
-  return "none";
-}
+std::string BemSolver::symmetry() const { return detail::SymmetryName(sym_.mirror_x, sym_.mirror_y); }
 
 
 void BemSolver::DetectSymmetry() {
@@ -477,17 +472,9 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
   //   D^c_ik = sum_g chi_c(g) D_(i, g k),  S^c likewise,  vn^c_k = (1/|G|) sum_g chi_c(g) vn_(g k),
   // and the potential phi_(g k) = sum_c chi_c(g) phi^c_k.
   const auto t_start = std::chrono::steady_clock::now();
-  std::vector<int> elements{0};
-  if (sym_.mirror_y) elements.push_back(1);
-  if (sym_.mirror_x) elements.push_back(2);
-  if (sym_.mirror_x && sym_.mirror_y) elements.push_back(3);
+  const std::vector<int> elements = detail::GroupElements(sym_.mirror_x, sym_.mirror_y);
   const int order = sym_.order;
-  // chi[c][e]: for Z2 x Z2 with generators mirror y (bit 0) and mirror x (bit 1), chi_c(g) =
-  // (-1)^(popcount(c & g)); for one plane the element index 1 or 2 maps to the single generator.
-  auto chi = [&](int c, int g) {
-    if (order == 2) return (c == 1 && g != 0) ? -1.0 : 1.0;
-    return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
-  };
+  auto chi = [&](int c, int g) { return detail::Character(order, c, g); };
   const auto nf = static_cast<Eigen::Index>(sym_.body.size());
   const auto nfl = static_cast<Eigen::Index>(sym_.lid.size());
   const Eigen::Index ntf = nf + nfl, m = vn.cols();
