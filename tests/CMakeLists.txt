@@ -1,4 +1,5 @@
 find_package(Catch2 2 REQUIRED)
+find_package(OpenMP REQUIRED)
 include(Catch)
 
 add_executable(breach_tests
@@ -17,8 +18,10 @@ add_executable(breach_tests
   test_bem_nemoh.cpp
   test_bem_cylinder.cpp
   analytic_cylinder.cpp
+  source_method.cpp
   test_database.cpp)
-target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_hrm breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags)
+target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_hrm breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags
+  OpenMP::OpenMP_CXX PkgConfig::LAPACKE)
 target_compile_definitions(breach_tests PRIVATE
   BREACH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

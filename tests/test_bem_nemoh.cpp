@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "breach/bem/solver.h"
@@ -21,6 +22,7 @@
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
+#include "source_method.h"
 #include "test_util.h"
 
 using namespace breach;
@@ -312,3 +314,169 @@ void CheckNonSymmetrical(int part) {
 TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 1", "[verification][bem]") { CheckNonSymmetrical(0); }
 TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 2", "[verification][bem]") { CheckNonSymmetrical(1); }
 TEST_CASE("NEMOH non-symmetrical body: long-wave heave damping against the references' own", "[verification][bem]") { CheckNonSymmetrical(2); }
+
+// What the references computed. HydroStar's and Aquaplus's prism coefficients are those of a
+// constant-panel source method on NEMOH's 280-panel mesh: tests/source_method.h (a second panel
+// method, source formulation, written apart from bem/'s potential formulation) reproduces them.
+namespace {
+
+struct HydroStarPrism {
+  std::map<int, std::vector<std::array<double, 3>>> a, b;
+  std::array<std::vector<std::array<double, 3>>, 6> x;
+};
+
+HydroStarPrism ReadHydroStarPrism() {
+  const std::string dir = kData + "/bem/hydrostar-nonsymmetrical/";
+  HydroStarPrism h;
+  for (int i = 1; i <= 6; ++i)
+    for (int j = 1; j <= i; ++j) {
+      h.a[10 * i + j] = ReadHydroStar(dir + "AddedMass_" + std::to_string(10 * i + j) + ".dat");
+      h.b[10 * i + j] = ReadHydroStar(dir + "Damping_" + std::to_string(10 * i + j) + ".dat");
+    }
+  const char* names[] = {"fxf1st.rao", "fyf1st.rao", "fzf1st.rao", "mxf1st.rao", "myf1st.rao", "mzf1st.rao"};
+  for (int k = 0; k < 6; ++k) h.x[static_cast<std::size_t>(k)] = ReadHydroStar(dir + names[k]);
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroStar", "[verification][bem]") {
+  // Every tenth HydroStar frequency (0.1, 0.575, 1.05, 1.525, 2.0 rad/s), the full 6x6 A and B and
+  // the six forces (real and imaginary parts), each against its curve's peak over these
+  // frequencies as in the comparison above. Tolerance 1 %: the two source codes differ only in
+  // quadrature details (HydroStar's wave term on a panel, ours at its centroid); observed 0.4 %.
+  const auto ref = ReadHydroStarPrism();
+  const auto mesh = meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat");
+  const auto wet = meshtool::ExtractWettedSurface(mesh, meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
+  REQUIRE(wet.mesh.num_panels() == 280);
+  bem::BemOptions o;  // our potential formulation on the same mesh, for the record
+  o.rho_kg_m3 = 1000.0;
+  o.gravity_m_s2 = 9.81;
+  const bem::BemSolver potential(wet.mesh, o);
+  std::map<std::string, Curve> source_curves, potential_curves;
+  const double x0 = 10.0 / 3.0;  // HydroStar's wave reference point (see CheckNonSymmetrical)
+  for (std::size_t f = 0; f < ref.a.at(11).size(); f += 10) {
+    const double w = ref.a.at(11)[f][0];
+    const auto s = test::SolveSourceMethod(wet.mesh, w, 1000.0, 9.81, {0.0}, core::Vec3::Zero());
+    const auto p = potential.Solve(w);
+    for (const auto& [ij, rows] : ref.a) {
+      const int i = ij / 10 - 1, j = ij % 10 - 1;
+      for (auto [name, value, pvalue, rrows] : {std::tuple{"A", s.added_mass(i, j), p.added_mass(i, j), &rows},
+                                                 std::tuple{"B", s.damping(i, j), p.damping(i, j), &ref.b.at(ij)}}) {
+        const double rv = (*rrows)[f][1] * std::cos(core::DegToRad((*rrows)[f][2]));
+        source_curves[name + std::to_string(ij)].ours.push_back(value);
+        source_curves[name + std::to_string(ij)].ref.push_back(rv);
+        potential_curves[name + std::to_string(ij)].ours.push_back(pvalue);
+        potential_curves[name + std::to_string(ij)].ref.push_back(rv);
+      }
+    }
+    const std::complex<double> shift = std::exp(std::complex<double>(0.0, w * w / 9.81 * x0));
+    for (int c = 0; c < 6; ++c) {
+      const auto& row = ref.x[static_cast<std::size_t>(c)][f];
+      REQUIRE(std::abs(row[0] - w) < 1e-6);
+      const std::complex<double> rv = std::polar(row[1], core::DegToRad(row[2]));
+      const std::complex<double> sv = s.excitation(c, 0) * shift, pv = p.excitation(c, 0) * shift;
+      for (auto [part, a, b, r] : {std::tuple{"Re X", sv.real(), pv.real(), rv.real()}, std::tuple{"Im X", sv.imag(), pv.imag(), rv.imag()}}) {
+        source_curves[part + std::to_string(c + 1)].ours.push_back(a);
+        source_curves[part + std::to_string(c + 1)].ref.push_back(r);
+        potential_curves[part + std::to_string(c + 1)].ours.push_back(b);
+        potential_curves[part + std::to_string(c + 1)].ref.push_back(r);
+      }
+    }
+  }
+  auto scale = [&](const std::map<std::string, Curve>& curves, const std::string& name) {
+    if (name[0] == 'A' || name[0] == 'B') {
+      const int ij = std::stoi(name.substr(1));
+      const auto diag = [&](int d) { return curves.at(name.substr(0, 1) + std::to_string(11 * d)).Peak(); };
+      return std::max(curves.at(name).Peak(), 0.05 * std::sqrt(diag(ij / 10) * diag(ij % 10)));
+    }
+    const std::string c = name.substr(4);
+    return std::max(curves.at("Re X" + c).Peak(), curves.at("Im X" + c).Peak());
+  };
+  auto worst = [&](const std::map<std::string, Curve>& curves, const std::string& name) {
+    const Curve& c = curves.at(name);
+    double m = 0.0;
+    for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
+    return m / scale(curves, name);
+  };
+  double worst_source = 0.0, worst_potential = 0.0;
+  std::string where_potential;
+  for (const auto& [name, c] : source_curves) {
+    const double e = worst(source_curves, name), ep = worst(potential_curves, name);
+    INFO(name << ": source method " << e << ", potential formulation " << ep << " of the peak");
+    CHECK(e < 0.01);
+    worst_source = std::max(worst_source, e);
+    if (ep > worst_potential) {
+      worst_potential = ep;
+      where_potential = name;
+    }
+  }
+  WARN("NEMOH prism on NEMOH's 280 panels against HydroStar: source method within " << worst_source << " of each curve's peak; our potential formulation on the same mesh "
+                                                                                     << worst_potential << " (" << where_potential << ")");
+}
+
+TEST_CASE("NEMOH prism: the source method's long-wave heave error is its flux error", "[verification][bem]") {
+  // At omega = 0.1 (k T = 0.01) heave radiates as a point source: exact sources sum to
+  // Awp / (4 pi) (the flux of n_z through the body leaves through the far field), and the damping
+  // is linear in that sum. A collocated source distribution does not conserve the flux on a
+  // coarse mesh of a sharp-edged body: on NEMOH's 280 panels the sum is 8.3 % high, and so are the
+  // source method's B33 against the energy balance with its own X3 and HydroStar's B33 (8.4 %).
+  // Both fall at first order with refinement; our potential formulation meets the balance on every
+  // mesh (its far field is the exact n_z flux whatever the mesh).
+  const double w = 0.1, k = w * w / 9.81, awp = 50.0;
+  std::vector<double> flux_error, balance_error;
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.gravity_m_s2 = 9.81;
+  for (int levels : {0, 1}) {
+    const auto mesh = meshtool::Refine(meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat"), levels);
+    const auto s = test::SolveSourceMethod(mesh, w, 1000.0, 9.81, {0.0}, core::Vec3::Zero());
+    flux_error.push_back(4.0 * core::kPi * s.heave_source_sum.real() / awp - 1.0);
+    balance_error.push_back(s.damping(2, 2) / (k * w * std::norm(s.excitation(2, 0)) / (2.0 * 1000.0 * 9.81 * 9.81)) - 1.0);
+    const auto p = bem::BemSolver(mesh, o).Solve(w);
+    const double potential_balance = p.damping(2, 2) / (k * w * std::norm(p.excitation(2, 0)) / (2.0 * 1000.0 * 9.81 * 9.81)) - 1.0;
+    INFO(mesh.num_panels() << " panels: source sum error " << flux_error.back() << ", source B33 balance " << balance_error.back()
+                           << ", potential B33 balance " << potential_balance);
+    CHECK(std::abs(potential_balance) < 0.002);
+    CHECK(std::abs(balance_error.back() - flux_error.back()) < 0.005);  // the damping error is the flux error
+  }
+  INFO("source sum error " << flux_error[0] << ", " << flux_error[1] << "; B33 balance " << balance_error[0] << ", " << balance_error[1]);
+  CHECK(flux_error[0] > 0.07);  // 8.3 % on NEMOH's mesh, where HydroStar's B33 is 8.4 % above its own balance
+  CHECK(std::log2(flux_error[0] / flux_error[1]) > 0.8);  // first order
+}
+
+TEST_CASE("NEMOH prism: source and potential formulations converge to the same coefficients", "[verification][bem]") {
+  // 280, 1120, 4480 panels (NEMOH's mesh refined, same surface) at omega = 1.05: A33, B33, A66, B66
+  // of both formulations, each extrapolated from its three meshes (Richardson with the observed
+  // ratio of successive differences). The two limits agree within 1 % (observed 0.2-0.4 %),
+  // while on NEMOH's mesh the two differ by 4 % (A33) to 6 % (A66): the references' heave and yaw
+  // differences from our refined-mesh values are their mesh and formulation, not a physics term.
+  const double w = 1.05;
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.gravity_m_s2 = 9.81;
+  std::array<std::vector<double>, 4> src, pot;  // A33, B33, A66, B66
+  for (int levels : {0, 1, 2}) {
+    const auto mesh = meshtool::Refine(meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat"), levels);
+    const auto s = test::SolveSourceMethod(mesh, w, 1000.0, 9.81, {}, core::Vec3::Zero());
+    const auto p = bem::BemSolver(mesh, o).Solve(w);
+    for (auto [q, i] : {std::pair{0, 2}, {2, 5}}) {
+      src[static_cast<std::size_t>(q)].push_back(s.added_mass(i, i));
+      src[static_cast<std::size_t>(q) + 1].push_back(s.damping(i, i));
+      pot[static_cast<std::size_t>(q)].push_back(p.added_mass(i, i));
+      pot[static_cast<std::size_t>(q) + 1].push_back(p.damping(i, i));
+    }
+  }
+  auto extrapolate = [](const std::vector<double>& v) {
+    const double d1 = v[1] - v[0], d2 = v[2] - v[1], ratio = d1 / d2;
+    REQUIRE(ratio > 1.3);  // converging, monotone
+    return v[2] + d2 / (ratio - 1.0);
+  };
+  const char* names[] = {"A33", "B33", "A66", "B66"};
+  for (std::size_t q = 0; q < 4; ++q) {
+    const double ls = extrapolate(src[q]), lp = extrapolate(pot[q]);
+    INFO(names[q] << ": source " << src[q][0] << " " << src[q][1] << " " << src[q][2] << " -> " << ls << "; potential " << pot[q][0] << " "
+                  << pot[q][1] << " " << pot[q][2] << " -> " << lp);
+    CHECK(std::abs(ls / lp - 1.0) < 0.01);
+  }
+}
