@@ -229,16 +229,15 @@ void CheckNonSymmetrical(int part) {
     }
   }
   // Not within the issue's 3 % (docs/theory/bem.md): heave is 5 % (A33) and 7 % (B33) below
-  // HydroStar at every frequency (Aquaplus's A33 agrees with HydroStar's, 1.365e5 against 1.368e5
-  // at omega = 0.1; ours 1.31e5, 1.29e5 with refinement), but HydroStar's B33 breaks the energy
-  // balance with its own X3 by 8.4 % where ours meets it, and Aquaplus's B33 exceeds the exact
-  // long-wave limit by 7-8 % (both checked below); the heave couplings, small, follow (up to 22 %
-  // of their scale). At omega 1.8-2.0 (not the irregular frequency, which is at 2.62; the lid moves
-  // B66 there by 0.1 %) the yaw moment's imaginary part differs by 4.6 % of its peak (a phase 3-5
-  // degrees apart, the same on 280 to 17920 panels), B66 and the sway force's by 3.1 % (B66 at
-  // omega = 2: +7.8, +5.0, +3.2, +2.3 % on 280, 1120, 4480, 17920 panels: the slow convergence of
-  // the 45-degree vertical corners). These are held at their present level so that they cannot
-  // get worse unnoticed; everything else at 3 % (observed at most 2.8 %).
+  // HydroStar at every frequency, the heave couplings up to 22 % of their scale; at omega 1.8-2.0
+  // (not the irregular frequency, which is at 2.62; the lid moves B66 there by 0.1 %) Im X6 4.6 %,
+  // B66 and Im X2 3.1 % of their peaks. HydroStar's numbers are those of a constant-panel source
+  // method on NEMOH's 280-panel mesh: a second panel method of that kind (tests/source_method.h)
+  // reproduces all of them within 0.5 % of peak on that mesh, and refined it converges to the
+  // values of ours (the tests below). So these differences are the reference's discretisation
+  // (8 % in its long-wave heave damping, which breaks the energy balance with its own X3 by
+  // 8.4 %; ours meets it), not ours. They are held at their present level so that they cannot get
+  // worse unnoticed; everything else at 3 % (observed at most 2.8 %).
   const std::map<std::string, double> open = {{"A31", 0.19}, {"A32", 0.12}, {"A33", 0.055}, {"A43", 0.07}, {"A53", 0.04}, {"A63", 0.07},
                                               {"B31", 0.23}, {"B32", 0.18}, {"B33", 0.08}, {"B43", 0.185}, {"B53", 0.09}, {"B63", 0.225},
                                               {"B66", 0.035}, {"Im X2", 0.035}, {"Im X6", 0.05}};
@@ -479,4 +478,34 @@ TEST_CASE("NEMOH prism: source and potential formulations converge to the same c
                   << pot[q][1] << " " << pot[q][2] << " -> " << lp);
     CHECK(std::abs(ls / lp - 1.0) < 0.01);
   }
+}
+
+TEST_CASE("NEMOH prism: the yaw moment's phase at omega = 2 is HydroStar's mesh", "[verification][bem]") {
+  // HydroStar's yaw moment at omega = 2 is 3-5 degrees in phase from ours on every mesh (126.1
+  // against 120.4-121.6 degrees, 280 to 4480 panels). The source method gives HydroStar's phase on
+  // NEMOH's 280 panels (126.2) and moves to ours with refinement (122.9, 122.0): the gap between
+  // the two formulations halves with each refinement, 4.5, 2.5, 1.2 degrees.
+  const double w = 2.0;
+  const auto ref = ReadHydroStarPrism();
+  const auto& last = ref.x[5].back();
+  REQUIRE(std::abs(last[0] - w) < 1e-9);
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.gravity_m_s2 = 9.81;
+  const std::complex<double> shift = std::exp(std::complex<double>(0.0, w * w / 9.81 * 10.0 / 3.0));
+  std::vector<double> gap;
+  for (int levels : {0, 1, 2}) {
+    const auto mesh = meshtool::Refine(meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat"), levels);
+    const auto s = test::SolveSourceMethod(mesh, w, 1000.0, 9.81, {0.0}, core::Vec3::Zero());
+    const auto p = bem::BemSolver(mesh, o).Solve(w);
+    const double phase_s = core::RadToDeg(std::arg(s.excitation(5, 0) * shift)), phase_p = core::RadToDeg(std::arg(p.excitation(5, 0) * shift));
+    INFO(mesh.num_panels() << " panels: X6 phase, source method " << phase_s << ", potential " << phase_p << ", HydroStar " << last[2] << " deg");
+    if (levels == 0) CHECK(std::abs(phase_s - last[2]) < 0.5);
+    CHECK(std::abs(phase_p - last[2]) > 3.0);
+    gap.push_back(std::abs(phase_s - phase_p));
+  }
+  INFO("source - potential phase gap " << gap[0] << ", " << gap[1] << ", " << gap[2] << " deg");
+  CHECK(gap[0] / gap[1] > 1.5);
+  CHECK(gap[1] / gap[2] > 1.5);
+  CHECK(gap[2] < 1.5);
 }
