@@ -20,6 +20,7 @@
 #include "breach/hrm/lid.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
+#include "bem_checkpoint.h"
 #include "commands.h"
 #include "stability.h"
 
@@ -32,8 +33,8 @@ using bem::Complex;
 
 struct BemArgs {
   std::string input, omega, heading = "0", lid = "auto", output, field;
-  std::optional<double> depth;
-  bool json = false, quiet = false, no_symmetry = false;
+  std::optional<double> depth, time_limit_s;
+  bool json = false, quiet = false, no_symmetry = false, restart = false;
 };
 
 using Segment = std::array<Vec3, 2>;
@@ -156,6 +157,25 @@ nlohmann::json ComplexColumns(const bem::Matrix6Xcd& m) {
   return j;
 }
 
+// FNV-1a over the panels' vertex coordinates (bytes) and indices: the geometry a checkpoint's
+// numbers belong to.
+std::string GeometryHash(const core::Mesh& body, const core::Mesh& lid) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto add = [&](const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ b[i]) * 1099511628211ULL;
+  };
+  for (const core::Mesh* m : {&body, &lid}) {
+    const std::size_t n = m->num_panels();
+    add(&n, sizeof n);
+    for (const auto& v : m->vertices) add(v.data(), 3 * sizeof(double));
+    for (const auto& p : m->panels) add(p.v.data(), sizeof(p.v));
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 int RunBem(const BemArgs& a) {
   if (a.lid != "auto" && a.lid != "none") throw InputError("--lid: expected 'auto' or 'none', found '" + a.lid + "'");
   const std::vector<double> omegas = ParseList(a.omega, "--omega");
@@ -178,6 +198,11 @@ int RunBem(const BemArgs& a) {
   const std::string out_ext = a.output.empty() ? "" : meshtool::Extension(a.output);
   if (!a.output.empty() && out_ext != "json" && out_ext != "h5")
     throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
+  if (a.time_limit_s && a.output.empty())
+    throw InputError("--time-limit: needs -o (the finished frequencies are kept in the checkpoint next to the result file)");
+  if (a.time_limit_s && !(*a.time_limit_s >= 0.0))
+    throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(*a.time_limit_s));
+  const auto t_run = std::chrono::steady_clock::now();
 
   // The wetted surface in the earth-aligned frame with the waterplane at z = 0: a case at its
   // intact equilibrium, a mesh as it lies (its z = 0 is the waterplane).
@@ -253,6 +278,31 @@ int RunBem(const BemArgs& a) {
   solver.CheckFieldPoints(field);
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", solver.symmetry().c_str(),
                solver.symmetry() == "none" ? " (the wetted surface or the lid is not mirrored panel by panel)" : "");
+  // Everything that decides the numbers except the frequency list: a checkpoint of another run is
+  // refused (docs/formats.md).
+  std::optional<BemCheckpoint> checkpoint;
+  if (!a.output.empty()) {
+    nlohmann::json key;
+    key["program"] = std::string("breach ") + BREACH_VERSION;
+    key["geometry"] = GeometryHash(wet.mesh, lid);
+    key["panels"] = wet.mesh.num_panels();
+    key["lid_panels"] = lid.num_panels();
+    key["rho_kg_m3"] = options.rho_kg_m3;
+    key["g_m_s2"] = options.gravity_m_s2;
+    key["depth_m"] = water_depth ? nlohmann::json(*water_depth) : nlohmann::json();
+    key["reference_point_m"] = {reference.x(), reference.y(), reference.z()};
+    key["headings_rad"] = headings;
+    nlohmann::json fp = nlohmann::json::array();
+    for (const auto& p : field) fp.push_back({p.x(), p.y(), p.z()});
+    key["field_points_m"] = fp;
+    key["symmetry_planes"] = solver.symmetry();
+    key["mass_matrix"] = mass ? nlohmann::json(std::vector<double>(mass->data(), mass->data() + 36)) : nlohmann::json();
+    key["hydrostatic_stiffness"] = stiffness ? nlohmann::json(std::vector<double>(stiffness->data(), stiffness->data() + 36)) : nlohmann::json();
+    checkpoint.emplace(a.output + ".checkpoint", key, a.restart);
+    if (checkpoint->loaded_frequencies() > 0 || checkpoint->has_limits())
+      std::fprintf(stderr, "bem: resuming from %s (%zu frequenc%s finished%s)\n", checkpoint->path().c_str(), checkpoint->loaded_frequencies(),
+                   checkpoint->loaded_frequencies() == 1 ? "y" : "ies", checkpoint->has_limits() ? ", frequency limits" : "");
+  }
   nlohmann::json j;
   j["input"] = a.input;
   j["conventions"] = "SI; e^{+i omega t}; DOF surge, sway, heave, roll, pitch, yaw about reference_point_m (earth-aligned, waterplane z = 0); "
@@ -273,30 +323,64 @@ int RunBem(const BemArgs& a) {
   lo.depth_m = options.depth_m;
   lo.reference_point_m = reference;
   lo.use_symmetry = !a.no_symmetry;
-  const auto t_limits = std::chrono::steady_clock::now();
-  const bem::Matrix6d a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
-  const bem::Matrix6d a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);
-  if (!a.quiet)
-    std::fprintf(stderr, "bem: added mass at zero and infinite frequency in %.1f s\n",
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t_limits).count());
+  bem::Matrix6d a_zero, a_inf;
+  if (checkpoint && checkpoint->has_limits()) {
+    a_zero = checkpoint->zero_frequency();
+    a_inf = checkpoint->infinite_frequency();
+  } else {
+    const auto t_limits = std::chrono::steady_clock::now();
+    a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
+    a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);
+    if (!a.quiet)
+      std::fprintf(stderr, "bem: added mass at zero and infinite frequency in %.1f s\n",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t_limits).count());
+    if (checkpoint) checkpoint->SetLimits(a_zero, a_inf);
+  }
   j["added_mass_zero_frequency"] = Matrix(a_zero);
   j["added_mass_infinite_frequency"] = Matrix(a_inf);
   if (stiffness) j["hydrostatic_stiffness"] = Matrix(*stiffness);
   if (mass) j["mass_matrix"] = Matrix(*mass);
   nlohmann::json freqs = nlohmann::json::array();
-  core::Progress progress("bem: frequency", omegas.size(), a.quiet);
+  std::size_t to_solve = 0;
+  for (double w : omegas) to_solve += (checkpoint && checkpoint->Find(w)) ? 0 : 1;
+  core::Progress progress("bem: frequency", to_solve, a.quiet);
+  std::size_t solved = 0;
   std::vector<bem::FrequencyResult> results;
   std::vector<bem::Matrix6Xcd> raos;
-  // Field points per frequency: pressure and elevation (points x headings), the body held fixed
-  // (incident + scattered) and, with a mass matrix, free in its RAO motions (plus radiation).
-  struct FieldResult {
-    Eigen::MatrixXcd p_fixed, p_free, eta_fixed, eta_free;
-  };
-  std::vector<FieldResult> fields;
+  std::vector<BemFieldResult> fields;
   for (std::size_t i = 0; i < omegas.size(); ++i) {
-    const auto r = solver.Solve(omegas[i]);
+    const BemFrequencyRecord* stored = checkpoint ? checkpoint->Find(omegas[i]) : nullptr;
+    BemFrequencyRecord rec;
+    if (stored) {
+      rec = *stored;
+    } else {
+      rec.result = solver.Solve(omegas[i]);
+      const auto& r = rec.result;
+      if (mass && stiffness) rec.rao = bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation);
+      if (!field.empty()) {
+        // Field points: pressure and elevation (points x headings), the body held fixed (incident +
+        // scattered) and, with a mass matrix, free in its RAO motions (plus radiation).
+        const auto fp = solver.Field(r, field);
+        const Complex iw(0.0, r.omega_rad_s);
+        BemFieldResult fr;
+        const Eigen::MatrixXcd fixed = fp.incident + fp.scattered;
+        fr.p_fixed = -iw * options.rho_kg_m3 * fixed;
+        fr.eta_fixed = -iw / options.gravity_m_s2 * fixed;
+        if (rec.rao) {
+          // Radiation potentials are per unit velocity: the motion xi radiates i omega xi phi_j.
+          const Eigen::MatrixXcd free = fixed + fp.radiation * (iw * *rec.rao);
+          fr.p_free = -iw * options.rho_kg_m3 * free;
+          fr.eta_free = -iw / options.gravity_m_s2 * free;
+        }
+        rec.field = std::move(fr);
+      }
+      rec.result.potentials.resize(0, 0);
+      if (checkpoint) checkpoint->Add(rec);
+      progress.Update(++solved);
+    }
+    const auto& r = rec.result;
     results.push_back(r);
-    if (mass && stiffness) raos.push_back(bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation));
+    if (rec.rao) raos.push_back(*rec.rao);
     nlohmann::json f;
     f["omega_rad_s"] = r.omega_rad_s;
     f["wavenumber_per_m"] = r.wavenumber_per_m;
@@ -306,45 +390,41 @@ int RunBem(const BemArgs& a) {
     f["froude_krylov"] = ComplexColumns(r.froude_krylov);
     f["diffraction"] = ComplexColumns(r.diffraction);
     f["haskind"] = ComplexColumns(r.haskind);
-    if (mass && stiffness) f["rao"] = ComplexColumns(bem::MotionRao(r.omega_rad_s, *mass, r.added_mass, r.damping, *stiffness, r.excitation));
-    if (!field.empty()) {
-      const auto fp = solver.Field(r, field);
-      const Complex iw(0.0, r.omega_rad_s);
-      FieldResult fr;
-      const Eigen::MatrixXcd fixed = fp.incident + fp.scattered;
-      fr.p_fixed = -iw * options.rho_kg_m3 * fixed;
-      fr.eta_fixed = -iw / options.gravity_m_s2 * fixed;
-      if (!raos.empty()) {
-        // Radiation potentials are per unit velocity: the motion xi radiates i omega xi phi_j.
-        const Eigen::MatrixXcd free = fixed + fp.radiation * (iw * raos.back());
-        fr.p_free = -iw * options.rho_kg_m3 * free;
-        fr.eta_free = -iw / options.gravity_m_s2 * free;
-      }
+    if (rec.rao) f["rao"] = ComplexColumns(*rec.rao);
+    if (rec.field) {
+      const BemFieldResult& fr = *rec.field;
       nlohmann::json pts = nlohmann::json::array();
       auto row = [](const Eigen::MatrixXcd& m, Eigen::Index i) {
         nlohmann::json out = nlohmann::json::array();
         for (Eigen::Index h = 0; h < m.cols(); ++h) out.push_back({m(i, h).real(), m(i, h).imag()});
         return out;
       };
-      for (std::size_t i = 0; i < field.size(); ++i) {
-        const auto ii = static_cast<Eigen::Index>(i);
+      for (std::size_t p = 0; p < field.size(); ++p) {
+        const auto ii = static_cast<Eigen::Index>(p);
         nlohmann::json q;
-        q["point_m"] = {field[i].x(), field[i].y(), field[i].z()};
+        q["point_m"] = {field[p].x(), field[p].y(), field[p].z()};
         q["pressure_fixed"] = row(fr.p_fixed, ii);
         if (fr.p_free.size()) q["pressure_free"] = row(fr.p_free, ii);
-        if (std::abs(field[i].z()) < 1e-9) {
+        if (std::abs(field[p].z()) < 1e-9) {
           q["elevation_fixed"] = row(fr.eta_fixed, ii);
           if (fr.eta_free.size()) q["elevation_free"] = row(fr.eta_free, ii);
         }
         pts.push_back(q);
       }
       f["field_points"] = pts;
-      fields.push_back(std::move(fr));
+      fields.push_back(fr);
     }
     f["rcond"] = r.rcond;
     f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};
+    f["from_checkpoint"] = stored != nullptr;
     freqs.push_back(f);
-    progress.Update(i + 1);
+    if (!stored && a.time_limit_s && solved < to_solve &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count() >= *a.time_limit_s) {
+      std::fprintf(stderr,
+                   "bem: stopped by --time-limit %g s with %zu of %zu frequencies solved; %s holds them: rerun the same command to continue\n",
+                   *a.time_limit_s, omegas.size() - (to_solve - solved), omegas.size(), checkpoint->path().c_str());
+      return kExitIncomplete;
+    }
   }
   progress.Finish();
   j["frequencies"] = freqs;
@@ -412,7 +492,7 @@ int RunBem(const BemArgs& a) {
       std::vector<double> pts;
       for (const auto& p : field) pts.insert(pts.end(), {p.x(), p.y(), p.z()});
       h5.Dataset("field/point_m", {static_cast<std::uint64_t>(field.size()), 3}, pts, "m");
-      auto put = [&](const std::string& name, Eigen::MatrixXcd FieldResult::*member, const std::string& units) {
+      auto put = [&](const std::string& name, Eigen::MatrixXcd BemFieldResult::*member, const std::string& units) {
         std::vector<double> re, im;
         for (const auto& fr : fields)
           for (Eigen::Index i = 0; i < (fr.*member).rows(); ++i)
@@ -424,10 +504,10 @@ int RunBem(const BemArgs& a) {
         h5.Dataset("field/" + name + "/re", {nw, static_cast<std::uint64_t>(field.size()), nh}, re, units);
         h5.Dataset("field/" + name + "/im", {nw, static_cast<std::uint64_t>(field.size()), nh}, im, units);
       };
-      put("pressure_fixed", &FieldResult::p_fixed, "Pa/m");
-      put("pressure_free", &FieldResult::p_free, "Pa/m");
-      put("elevation_fixed", &FieldResult::eta_fixed, "m/m (meaningful on z = 0)");
-      put("elevation_free", &FieldResult::eta_free, "m/m (meaningful on z = 0)");
+      put("pressure_fixed", &BemFieldResult::p_fixed, "Pa/m");
+      put("pressure_free", &BemFieldResult::p_free, "Pa/m");
+      put("elevation_fixed", &BemFieldResult::eta_fixed, "m/m (meaningful on z = 0)");
+      put("elevation_free", &BemFieldResult::eta_free, "m/m (meaningful on z = 0)");
     }
     h5.Attribute("/", "conventions", j["conventions"].get<std::string>());
     h5.Attribute("/", "input", a.input);
@@ -443,6 +523,7 @@ int RunBem(const BemArgs& a) {
     h5.Attribute("/", "symmetry_planes", solver.symmetry());
     h5.Commit();
   }
+  if (checkpoint) checkpoint->Remove();  // the results are written
   if (a.json) {
     PrintJson(j);
   } else {
@@ -473,6 +554,9 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
   c->add_flag("--no-symmetry", args->no_symmetry, "Solve the whole body even if it has planes of symmetry (a check)");
+  c->add_flag("--restart", args->restart, "Discard the checkpoint (OUTPUT.checkpoint) of an earlier, unfinished run instead of resuming it");
+  c->add_option("--time-limit", args->time_limit_s,
+                "Stop after the first frequency that ends past this many seconds (needs -o; exit status 5); the same command resumes");
   c->callback([args, run]() { *run = [args]() { return RunBem(*args); }; });
 }
 

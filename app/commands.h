@@ -20,6 +20,8 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;  // a check ran and found errors
 inline constexpr int kExitInputError = 2;
 inline constexpr int kExitNumericalError = 3;
+inline constexpr int kExitInternal = 4;    // a bug: please report it
+inline constexpr int kExitIncomplete = 5;  // stopped early on request (bem --time-limit); rerun to continue
 
 void AddMeshCommands(CLI::App& app, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);

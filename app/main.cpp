@@ -43,6 +43,6 @@ int main(int argc, char** argv) {
     return app::kExitNumericalError;
   } catch (const std::exception& e) {
     std::cerr << "breach: internal error: " << e.what() << "\n";
-    return 4;
+    return app::kExitInternal;
   }
 }

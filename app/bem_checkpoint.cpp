@@ -1,0 +1,190 @@
+#include "bem_checkpoint.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "breach/core/atomic_file.h"
+#include "breach/core/error.h"
+
+namespace breach::app {
+namespace {
+
+constexpr const char* kFormat = "breach bem checkpoint 1";
+
+using Json = nlohmann::json;
+using bem::Complex;
+
+// Doubles are written as JSON numbers, which round-trip exactly (shortest representation).
+Json ToJson(const bem::Matrix6d& m) {
+  Json j = Json::array();
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) j.push_back(m(r, c));
+  return j;
+}
+
+bem::Matrix6d Matrix6(const Json& j) {
+  if (!j.is_array() || j.size() != 36) throw std::invalid_argument("a 6x6 matrix needs 36 numbers");
+  bem::Matrix6d m;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) m(r, c) = j.at(static_cast<std::size_t>(6 * r + c)).get<double>();
+  return m;
+}
+
+// Complex matrices, column-major: {"rows", "cols", "re", "im"}.
+Json ToJson(const Eigen::MatrixXcd& m) {
+  Json re = Json::array(), im = Json::array();
+  for (Eigen::Index c = 0; c < m.cols(); ++c)
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      re.push_back(m(r, c).real());
+      im.push_back(m(r, c).imag());
+    }
+  return {{"rows", m.rows()}, {"cols", m.cols()}, {"re", re}, {"im", im}};
+}
+
+Eigen::MatrixXcd ComplexMatrix(const Json& j) {
+  const auto rows = j.at("rows").get<Eigen::Index>(), cols = j.at("cols").get<Eigen::Index>();
+  const Json &re = j.at("re"), &im = j.at("im");
+  if (rows < 0 || cols < 0 || re.size() != static_cast<std::size_t>(rows * cols) || im.size() != re.size())
+    throw std::invalid_argument("a complex matrix's re and im need rows x cols numbers");
+  Eigen::MatrixXcd m(rows, cols);
+  std::size_t k = 0;
+  for (Eigen::Index c = 0; c < cols; ++c)
+    for (Eigen::Index r = 0; r < rows; ++r, ++k) m(r, c) = Complex(re.at(k).get<double>(), im.at(k).get<double>());
+  return m;
+}
+
+bem::Matrix6Xcd Matrix6X(const Json& j) {
+  const Eigen::MatrixXcd m = ComplexMatrix(j);
+  if (m.rows() != 6) throw std::invalid_argument("a force matrix needs 6 rows");
+  return m;
+}
+
+Json ToJson(const BemFrequencyRecord& rec) {
+  const bem::FrequencyResult& r = rec.result;
+  Json j = {{"omega_rad_s", r.omega_rad_s},
+            {"wavenumber_per_m", r.wavenumber_per_m},
+            {"added_mass", ToJson(r.added_mass)},
+            {"damping", ToJson(r.damping)},
+            {"froude_krylov", ToJson(Eigen::MatrixXcd(r.froude_krylov))},
+            {"diffraction", ToJson(Eigen::MatrixXcd(r.diffraction))},
+            {"haskind", ToJson(Eigen::MatrixXcd(r.haskind))},
+            {"excitation", ToJson(Eigen::MatrixXcd(r.excitation))},
+            {"rcond", r.rcond},
+            {"seconds", {r.assembly_s, r.factor_s, r.solve_s}}};
+  if (rec.rao) j["rao"] = ToJson(Eigen::MatrixXcd(*rec.rao));
+  if (rec.field) {
+    j["field"] = {{"pressure_fixed", ToJson(rec.field->p_fixed)},
+                  {"pressure_free", ToJson(rec.field->p_free)},
+                  {"elevation_fixed", ToJson(rec.field->eta_fixed)},
+                  {"elevation_free", ToJson(rec.field->eta_free)}};
+  }
+  return j;
+}
+
+BemFrequencyRecord Record(const Json& j) {
+  BemFrequencyRecord rec;
+  bem::FrequencyResult& r = rec.result;
+  r.omega_rad_s = j.at("omega_rad_s").get<double>();
+  r.wavenumber_per_m = j.at("wavenumber_per_m").get<double>();
+  r.added_mass = Matrix6(j.at("added_mass"));
+  r.damping = Matrix6(j.at("damping"));
+  r.froude_krylov = Matrix6X(j.at("froude_krylov"));
+  r.diffraction = Matrix6X(j.at("diffraction"));
+  r.haskind = Matrix6X(j.at("haskind"));
+  r.excitation = Matrix6X(j.at("excitation"));
+  r.rcond = j.at("rcond").get<double>();
+  const Json& s = j.at("seconds");
+  r.assembly_s = s.at(0).get<double>();
+  r.factor_s = s.at(1).get<double>();
+  r.solve_s = s.at(2).get<double>();
+  if (j.contains("rao")) rec.rao = Matrix6X(j.at("rao"));
+  if (j.contains("field")) {
+    const Json& f = j.at("field");
+    rec.field = BemFieldResult{ComplexMatrix(f.at("pressure_fixed")), ComplexMatrix(f.at("pressure_free")), ComplexMatrix(f.at("elevation_fixed")),
+                               ComplexMatrix(f.at("elevation_free"))};
+  }
+  return rec;
+}
+
+}  // namespace
+
+BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart) : path_(std::move(path)), key_(std::move(key)) {
+  std::error_code ec;
+  if (restart || !std::filesystem::exists(path_, ec)) return;
+  const std::string remedy = "; delete it or rerun with --restart to discard it";
+  Json j;
+  {
+    std::ifstream in(path_, std::ios::binary);
+    if (!in) throw core::InputError("cannot read the checkpoint" + remedy, {path_});
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    try {
+      j = Json::parse(buffer.str());
+    } catch (const Json::parse_error& e) {
+      throw core::InputError("not a readable checkpoint (not valid JSON)" + remedy,
+                             {path_, 0, 0, static_cast<std::int64_t>(e.byte)});
+    }
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+    throw core::InputError(std::string("expected a checkpoint with \"format\": \"") + kFormat + "\", found " +
+                               (j.is_object() && j.contains("format") ? j["format"].dump() : std::string("none")) + remedy,
+                           {path_});
+  const Json& old_key = j.contains("run") ? j["run"] : Json();
+  if (old_key != key_) {
+    std::string differs;
+    for (const auto& [name, value] : key_.items())
+      if (!old_key.is_object() || !old_key.contains(name) || old_key[name] != value) differs += (differs.empty() ? "" : ", ") + name;
+    if (old_key.is_object())
+      for (const auto& [name, value] : old_key.items())
+        if (!key_.contains(name)) differs += (differs.empty() ? "" : ", ") + name;
+    throw core::InputError("the checkpoint was written by a different run (it differs in: " + differs +
+                               "); rerun that command to finish it" + remedy,
+                           {path_});
+  }
+  try {
+    if (j.contains("added_mass_zero_frequency"))
+      limits_.emplace(Matrix6(j.at("added_mass_zero_frequency")), Matrix6(j.at("added_mass_infinite_frequency")));
+    for (const Json& f : j.at("frequencies")) done_.push_back(Record(f));
+  } catch (const std::exception& e) {
+    throw core::InputError("a damaged checkpoint (" + std::string(e.what()) + ")" + remedy, {path_});
+  }
+  loaded_ = done_.size();
+}
+
+void BemCheckpoint::SetLimits(const bem::Matrix6d& zero, const bem::Matrix6d& infinite) {
+  limits_.emplace(zero, infinite);
+  Save();
+}
+
+const BemFrequencyRecord* BemCheckpoint::Find(double omega) const {
+  for (const auto& r : done_)
+    if (r.result.omega_rad_s == omega) return &r;
+  return nullptr;
+}
+
+void BemCheckpoint::Add(BemFrequencyRecord record) {
+  record.result.potentials.resize(0, 0);
+  done_.push_back(std::move(record));
+  Save();
+}
+
+void BemCheckpoint::Save() const {
+  Json j = {{"format", kFormat}, {"run", key_}};
+  if (limits_) {
+    j["added_mass_zero_frequency"] = ToJson(limits_->first);
+    j["added_mass_infinite_frequency"] = ToJson(limits_->second);
+  }
+  Json f = Json::array();
+  for (const auto& r : done_) f.push_back(ToJson(r));
+  j["frequencies"] = f;
+  core::WriteFileAtomically(path_, [&](std::ostream& os) { os << j.dump() << "\n"; });
+}
+
+void BemCheckpoint::Remove() {
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+}  // namespace breach::app
