@@ -32,7 +32,7 @@ using core::Vec3;
 using bem::Complex;
 
 struct BemArgs {
-  std::string input, omega, heading = "0", lid = "auto", output, field;
+  std::string input, omega, heading = "0", lid, output, field, formulation = "potential";
   std::optional<double> depth, time_limit_s;
   bool json = false, quiet = false, no_symmetry = false, restart = false;
 };
@@ -177,7 +177,14 @@ std::string GeometryHash(const core::Mesh& body, const core::Mesh& lid) {
 }
 
 int RunBem(const BemArgs& a) {
-  if (a.lid != "auto" && a.lid != "none") throw InputError("--lid: expected 'auto' or 'none', found '" + a.lid + "'");
+  if (a.formulation != "potential" && a.formulation != "source")
+    throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
+  const bool source = a.formulation == "source";
+  // The lid is automatic for the potential formulation; the source formulation has none.
+  const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;
+  if (lid_mode != "auto" && lid_mode != "none") throw InputError("--lid: expected 'auto' or 'none', found '" + lid_mode + "'");
+  if (source && lid_mode == "auto")
+    throw InputError("--lid auto: the source formulation has no irregular-frequency removal; use --lid none or the potential formulation");
   const std::vector<double> omegas = ParseList(a.omega, "--omega");
   for (double w : omegas)
     if (!(w > 0)) throw InputError("--omega: frequencies must be positive (rad/s), found " + std::to_string(w) +
@@ -248,15 +255,16 @@ int RunBem(const BemArgs& a) {
   options.headings_rad = headings;
   options.reference_point_m = reference;
   options.use_symmetry = !a.no_symmetry;
+  options.formulation = source ? bem::Formulation::kSource : bem::Formulation::kPotential;
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   core::Mesh lid;
-  if (a.lid == "auto") {
+  if (lid_mode == "auto") {
     // The body's own symmetry (a solver on the wetted surface alone finds it).
     const std::string planes = bem::BemSolver(wet.mesh, options).symmetry();
     lid = AutoLid(wet, planes.find("x = 0") != std::string::npos, planes.find("y = 0") != std::string::npos);
   }
   const std::size_t n = wet.mesh.num_panels() + lid.num_panels();
-  const double need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, headings.size())) / (1024.0 * 1024.0 * 1024.0);
+  const double need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, headings.size(), options.formulation)) / (1024.0 * 1024.0 * 1024.0);
   double avail_gb = 0.0;
   {
     std::ifstream mi("/proc/meminfo");
@@ -277,7 +285,9 @@ int RunBem(const BemArgs& a) {
   bem::BemSolver solver(wet.mesh, options, lid);
   solver.CheckFieldPoints(field);
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", solver.symmetry().c_str(),
-               solver.symmetry() == "none" ? " (the wetted surface or the lid is not mirrored panel by panel)" : "");
+               solver.symmetry() != "none" ? ""
+               : source                      ? " (the source formulation solves the whole body)"
+                                             : " (the wetted surface or the lid is not mirrored panel by panel)");
   // Everything that decides the numbers except the frequency list: a checkpoint of another run is
   // refused (docs/formats.md).
   std::optional<BemCheckpoint> checkpoint;
@@ -296,6 +306,7 @@ int RunBem(const BemArgs& a) {
     for (const auto& p : field) fp.push_back({p.x(), p.y(), p.z()});
     key["field_points_m"] = fp;
     key["symmetry_planes"] = solver.symmetry();
+    key["formulation"] = a.formulation;
     key["mass_matrix"] = mass ? nlohmann::json(std::vector<double>(mass->data(), mass->data() + 36)) : nlohmann::json();
     key["hydrostatic_stiffness"] = stiffness ? nlohmann::json(std::vector<double>(stiffness->data(), stiffness->data() + 36)) : nlohmann::json();
     checkpoint.emplace(a.output + ".checkpoint", key, a.restart);
@@ -315,6 +326,7 @@ int RunBem(const BemArgs& a) {
   j["panels"] = wet.mesh.num_panels();
   j["lid_panels"] = lid.num_panels();
   j["symmetry_planes"] = solver.symmetry();
+  j["formulation"] = a.formulation;
   nlohmann::json hd = nlohmann::json::array();
   for (double h : headings) hd.push_back(core::RadToDeg(h));
   j["headings_deg"] = hd;
@@ -521,6 +533,7 @@ int RunBem(const BemArgs& a) {
     h5.Attribute("/", "panels", static_cast<double>(wet.mesh.num_panels()));
     h5.Attribute("/", "lid_panels", static_cast<double>(lid.num_panels()));
     h5.Attribute("/", "symmetry_planes", solver.symmetry());
+    h5.Attribute("/", "formulation", a.formulation);
     h5.Commit();
   }
   if (checkpoint) checkpoint->Remove();  // the results are written
@@ -547,7 +560,9 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--omega", args->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
   c->add_option("--heading", args->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
   c->add_option("--depth", args->depth, "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
-  c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane) or none");
+  c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane; the default) or none (the default with --formulation source)");
+  c->add_option("--formulation", args->formulation,
+                "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, first order, as NEMOH/HydroStar: for comparisons on their meshes)");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");
   c->add_option("--field", args->field,
                 "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");

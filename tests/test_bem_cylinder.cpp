@@ -205,3 +205,37 @@ TEST_CASE("Truncated cylinder R = 1, T = 0.5, deep, K R = 1: exact heave, surge,
   CHECK(wa1 > 0.005);
   CHECK(wb1 > 0.005);
 }
+
+TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: the source formulation converges to the exact", "[verification][bem]") {
+  // bem::Formulation::kSource (the source codes' scheme, for comparisons with them on their
+  // meshes) in finite depth, on the meshes above (no symmetry: it solves the whole body), at
+  // T = 2.006 s. First order: the errors of A33, B33, A11, B11 about halve per halving of the panel
+  // size (1.1, 0.5, 0.18 % for A33; -5.1, -2.7, -1.4 % for B33; asserted order > 0.8), the finest
+  // mesh within 2 %.
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.depth_m = 7.14;
+  o.formulation = bem::Formulation::kSource;
+  const double omega = 2.0 * core::kPi / 2.006409;
+  const Exact heave = ExactHeave(1.0, 1.0, 7.14, omega), surge = ExactSurge(1.0, 1.0, 7.14, omega);
+  std::array<std::vector<double>, 4> err;  // A33, B33, A11, B11
+  for (const auto& m : std::vector<std::array<int, 3>>{{32, 5, 5}, {64, 10, 10}, {128, 20, 20}}) {
+    const bem::BemSolver solver(Cylinder(1.0, m[0], m[1], m[2]), o);
+    REQUIRE(solver.symmetry() == "none");
+    const auto r = solver.Solve(omega);
+    err[0].push_back(r.added_mass(2, 2) / heave.a - 1.0);
+    err[1].push_back(r.damping(2, 2) / heave.b - 1.0);
+    err[2].push_back(r.added_mass(0, 0) / surge.a - 1.0);
+    err[3].push_back(r.damping(0, 0) / surge.b - 1.0);
+    WARN("source formulation, test03 body, " << solver.num_panels() << " panels, from exact: A33 " << 100.0 * err[0].back() << " %, B33 "
+                                             << 100.0 * err[1].back() << " %, A11 " << 100.0 * err[2].back() << " %, B11 " << 100.0 * err[3].back()
+                                             << " %");
+  }
+  const char* names[] = {"A33", "B33", "A11", "B11"};
+  for (std::size_t q = 0; q < 4; ++q) {
+    INFO(names[q] << " errors " << err[q][0] << ", " << err[q][1] << ", " << err[q][2]);
+    CHECK(std::log2(std::abs(err[q][0] / err[q][1])) > 0.8);
+    CHECK(std::log2(std::abs(err[q][1] / err[q][2])) > 0.8);
+    CHECK(std::abs(err[q][2]) < 0.02);
+  }
+}

@@ -95,7 +95,10 @@ struct Curve {
 
 }  // namespace
 
-TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitation", "[verification][bem]") {
+namespace {
+
+// The NEMOH cylinder against Aquaplus with either formulation; returns the worst difference.
+double CheckAquaplusCylinder(bem::Formulation formulation) {
   const auto coef = ReadAquaplusCoefficients(kData + "/bem/aquaplus-cylinder/Cw.tec");
   const auto fex = ReadAquaplusExcitation(kData + "/bem/aquaplus-cylinder/Fex.tec");
   REQUIRE(coef.size() == 12);
@@ -105,6 +108,7 @@ TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitat
   o.rho_kg_m3 = 1000.0;
   o.gravity_m_s2 = 9.81;
   o.reference_point_m = {0, 0, -7.5};
+  o.formulation = formulation;
   const bem::BemSolver solver(mesh, o);
   // Aquaplus has no irregular-frequency removal: its first spike is at omega = 2.74-2.78 (ours,
   // on this mesh and without a lid, nearby); the comparison stays below it.
@@ -154,7 +158,19 @@ TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitat
     CHECK(x[static_cast<std::size_t>(k)].WorstOfPeak() < 0.03);
     worst = std::max(worst, x[static_cast<std::size_t>(k)].WorstOfPeak());
   }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitation", "[verification][bem]") {
+  const double worst = CheckAquaplusCylinder(bem::Formulation::kPotential);
   WARN("NEMOH cylinder against Aquaplus: worst difference " << worst << " of a curve's peak");
+}
+
+TEST_CASE("NEMOH cylinder against Aquaplus, source formulation (Aquaplus's scheme)", "[verification][bem]") {
+  const double worst = CheckAquaplusCylinder(bem::Formulation::kSource);
+  WARN("NEMOH cylinder against Aquaplus, source formulation: worst difference " << worst << " of a curve's peak");
 }
 
 namespace {
@@ -352,12 +368,20 @@ TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroSt
   o.rho_kg_m3 = 1000.0;
   o.gravity_m_s2 = 9.81;
   const bem::BemSolver potential(wet.mesh, o);
+  bem::BemOptions os = o;
+  os.formulation = bem::Formulation::kSource;
+  const bem::BemSolver source(wet.mesh, os);
   std::map<std::string, Curve> source_curves, potential_curves;
   const double x0 = 10.0 / 3.0;  // HydroStar's wave reference point (see CheckNonSymmetrical)
   for (std::size_t f = 0; f < ref.a.at(11).size(); f += 10) {
     const double w = ref.a.at(11)[f][0];
     const auto s = test::SolveSourceMethod(wet.mesh, w, 1000.0, 9.81, {0.0}, core::Vec3::Zero());
     const auto p = potential.Solve(w);
+    // bem::Formulation::kSource is the same scheme: the two implementations agree to round-off.
+    const auto q = source.Solve(w);
+    CHECK((q.added_mass - s.added_mass).cwiseAbs().maxCoeff() < 1e-9 * s.added_mass.cwiseAbs().maxCoeff());
+    CHECK((q.damping - s.damping).cwiseAbs().maxCoeff() < 1e-9 * s.damping.cwiseAbs().maxCoeff());
+    CHECK((q.excitation - s.excitation).cwiseAbs().maxCoeff() < 1e-9 * s.excitation.cwiseAbs().maxCoeff());
     for (const auto& [ij, rows] : ref.a) {
       const int i = ij / 10 - 1, j = ij % 10 - 1;
       for (auto [name, value, pvalue, rrows] : {std::tuple{"A", s.added_mass(i, j), p.added_mass(i, j), &rows},
@@ -508,4 +532,65 @@ TEST_CASE("NEMOH prism: the yaw moment's phase at omega = 2 is HydroStar's mesh"
   CHECK(gap[0] / gap[1] > 1.5);
   CHECK(gap[1] / gap[2] > 1.5);
   CHECK(gap[2] < 1.5);
+}
+
+TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar", "[verification][bem]") {
+  // The issue's comparison like for like, as WAMIT's runs are compared on WAMIT's meshes: the
+  // scheme HydroStar used (bem::Formulation::kSource) on the mesh it used, at all 41 of its
+  // frequencies (0.1 to 2.0 rad/s), full 6x6 A and B and the six forces (real and imaginary parts
+  // with its phase reference), each within 3 % of its curve's peak (observed at most 0.5 %).
+  const auto ref = ReadHydroStarPrism();
+  const auto mesh = meshtool::ReadNemoh(kData + "/nemoh/NonSymmetrical.dat");
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.gravity_m_s2 = 9.81;
+  o.formulation = bem::Formulation::kSource;
+  const bem::BemSolver solver(mesh, o);
+  std::map<std::string, Curve> curves;
+  for (std::size_t f = 0; f < ref.a.at(11).size(); ++f) {
+    const double w = ref.a.at(11)[f][0];
+    const auto r = solver.Solve(w);
+    for (const auto& [ij, rows] : ref.a) {
+      const int i = ij / 10 - 1, j = ij % 10 - 1;
+      curves["A" + std::to_string(ij)].ours.push_back(r.added_mass(i, j));
+      curves["A" + std::to_string(ij)].ref.push_back(rows[f][1] * std::cos(core::DegToRad(rows[f][2])));
+      const auto& b = ref.b.at(ij)[f];
+      curves["B" + std::to_string(ij)].ours.push_back(r.damping(i, j));
+      curves["B" + std::to_string(ij)].ref.push_back(b[1] * std::cos(core::DegToRad(b[2])));
+    }
+    const std::complex<double> shift = std::exp(std::complex<double>(0.0, r.wavenumber_per_m * 10.0 / 3.0));
+    for (int c = 0; c < 6; ++c) {
+      const auto& row = ref.x[static_cast<std::size_t>(c)][f];
+      REQUIRE(std::abs(row[0] - w) < 1e-6);
+      const std::complex<double> rv = std::polar(row[1], core::DegToRad(row[2])), ov = r.excitation(c, 0) * shift;
+      curves["Re X" + std::to_string(c + 1)].ours.push_back(ov.real());
+      curves["Re X" + std::to_string(c + 1)].ref.push_back(rv.real());
+      curves["Im X" + std::to_string(c + 1)].ours.push_back(ov.imag());
+      curves["Im X" + std::to_string(c + 1)].ref.push_back(rv.imag());
+    }
+  }
+  double worst = 0.0;
+  std::string where;
+  for (const auto& [name, c] : curves) {
+    double scale = c.Peak();
+    if (name[0] == 'A' || name[0] == 'B') {
+      // Small couplings against the geometric mean of the diagonal peaks, as above.
+      const int ij = std::stoi(name.substr(1));
+      const auto diag = [&](int d) { return curves.at(name.substr(0, 1) + std::to_string(11 * d)).Peak(); };
+      scale = std::max(scale, 0.05 * std::sqrt(diag(ij / 10) * diag(ij % 10)));
+    } else {
+      const std::string k = name.substr(4);
+      scale = std::max(curves.at("Re X" + k).Peak(), curves.at("Im X" + k).Peak());
+    }
+    double m = 0.0;
+    for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
+    INFO(name << " worst " << m / scale << " of the peak " << scale);
+    CHECK(m / scale < 0.03);
+    if (m / scale > worst) {
+      worst = m / scale;
+      where = name;
+    }
+  }
+  CHECK(curves.size() == 21 + 21 + 12);
+  WARN("NEMOH prism, source formulation on NEMOH's 280 panels against HydroStar at 41 frequencies: worst " << worst << " of a curve's peak (" << where << ")");
 }

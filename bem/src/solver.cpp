@@ -46,11 +46,12 @@ void Incident(double omega, double k, double g, double depth, double heading, co
 
 }  // namespace
 
-std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings) {
+std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings, Formulation formulation) {
   // D (N x N complex, factorised in place), right-hand sides and solutions, one thread-local
-  // copy of the right-hand sides per thread (2 here), panel data.
+  // copy of the right-hand sides per thread (2 here), panel data; the source formulation also
+  // keeps S (N x N complex).
   const std::size_t m = 6 + headings;
-  return 16 * n * n + 16 * n * m * 4 + 512 * n;
+  return (formulation == Formulation::kSource ? 32 : 16) * n * n + 16 * n * m * 4 + 512 * n;
 }
 
 BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid) : options_(std::move(options)) {
@@ -92,6 +93,8 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       bottom_images_.push_back(MakePanel(m, p.size()));
     }
   }
+  if (options_.formulation == Formulation::kSource && lid.num_panels() > 0)
+    throw core::InputError("bem: the source formulation has no irregular-frequency removal: give no lid (--lid none)");
   for (std::size_t i = 0; i < lid.num_panels(); ++i) {
     const auto& p = lid.panels[i];
     Vec3 c[4];
@@ -428,12 +431,52 @@ void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::Mat
   out.rcond = FactorAndSolve(dmat, rhs, omega, out.factor_s, out.solve_s);
 }
 
+void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const {
+  // M sigma = vn with M_ik = -2 pi delta_ik + integral over panel k (and its images) of dG/dn_x at
+  // centroid i; then phi_i = sum_k S_ik sigma_k, S_ik = integral over panel k of G. The Rankine
+  // parts exactly (their gradient in the field point), the wave term at the centroid of panel k.
+  const auto t_start = std::chrono::steady_clock::now();
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  core::LargeComplexMatrix m(n, n), s(n, n);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    const FlatPanel& pk = panels_[ks];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto is = static_cast<std::size_t>(i);
+      const FlatPanel& pi = panels_[is];
+      const Vec3& x = pi.centroid;
+      SourceInfluence r = SourceIntegral(pk, x, options_.far_ratio);
+      const SourceInfluence t = SourceIntegral(images_[ks], x, options_.far_ratio);
+      r.s += t.s;
+      r.grad += t.grad;
+      if (!bottom_images_.empty()) {
+        const SourceInfluence b = SourceIntegral(bottom_images_[ks], x, options_.far_ratio);
+        r.s += b.s;
+        r.grad += b.grad;
+      }
+      Complex w, dw_dr, dw_dzeta, dw_dz;
+      wave.EvaluatePanels(x, is, pk.centroid, ks, w, dw_dr, dw_dzeta, dw_dz);
+      const double dx = x.x() - pk.centroid.x(), dy = x.y() - pk.centroid.y(), rh = std::sqrt(dx * dx + dy * dy);
+      const double radial = rh > 0.0 ? (dx * pi.normal.x() + dy * pi.normal.y()) / rh : 0.0;  // grad_x R . n_i
+      m(i, k) = (i == k ? -2.0 * core::kPi : 0.0) + r.grad.dot(pi.normal) + pk.area * (dw_dr * radial + dw_dz * pi.normal.z());
+      s(i, k) = r.s + pk.area * w;
+    }
+  }
+  out.assembly_s = Seconds(t_start);
+  Eigen::MatrixXcd sigma = vn;
+  out.rcond = FactorAndSolve(m, sigma, omega, out.factor_s, out.solve_s);
+  const auto t_phi = std::chrono::steady_clock::now();
+  solution = s.map() * sigma;
+  out.solve_s += Seconds(t_phi);
+}
+
 std::string BemSolver::symmetry() const { return detail::SymmetryName(sym_.mirror_x, sym_.mirror_y); }
 
 
 void BemSolver::DetectSymmetry() {
   sym_ = Symmetry{};
-  if (!options_.use_symmetry) return;
+  if (!options_.use_symmetry || options_.formulation == Formulation::kSource) return;
   double size = 0.0;
   for (const FlatPanel& p : panels_) size = std::max(size, p.centroid.norm() + p.diameter);
   const double tol = 1e-6 * size;
@@ -633,7 +676,8 @@ FrequencyResult BemSolver::Solve(double omega) const {
   out.wavenumber_per_m = IncidentWavenumber(omega);
   const double setup_s = Seconds(t_start);  // the finite-depth table and the boundary data
   Eigen::MatrixXcd rhs;
-  if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
+  if (options_.formulation == Formulation::kSource) SolveSource(omega, wave, vn, rhs, out);
+  else if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
   else SolveSystem(omega, wave, vn, rhs, out);
   out.assembly_s += setup_s;
   const auto t_solve = std::chrono::steady_clock::now();

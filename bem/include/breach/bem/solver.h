@@ -37,6 +37,14 @@ using Complex = std::complex<double>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Matrix6Xcd = Eigen::Matrix<Complex, 6, Eigen::Dynamic>;
 
+// The unknown of the integral equation. kPotential (the default): phi per panel from Green's
+// identity, second order on smooth bodies, with irregular-frequency removal and symmetry.
+// kSource: a source strength sigma per panel, phi = integral of sigma G and
+//   dphi/dn at centroid i = -2 pi sigma_i + sum_k sigma_k integral over panel k of dG/dn_x,
+// the scheme of the source codes (Hess & Smith; NEMOH, HydroStar, Capytaine): first order, for
+// comparisons with them on their meshes; no lid (its irregular frequencies stay) and no symmetry.
+enum class Formulation { kPotential, kSource };
+
 struct BemOptions {
   double rho_kg_m3 = 1025.0;
   double gravity_m_s2 = 9.80665;
@@ -51,6 +59,7 @@ struct BemOptions {
   // (every panel mirrored by another within 1e-6 of the body's size; no panel on a plane): the
   // problem splits into 2 or 4 independent systems of N/2 or N/4 unknowns (docs/theory/bem.md).
   bool use_symmetry = true;
+  Formulation formulation = Formulation::kPotential;
 };
 
 struct FrequencyResult {
@@ -67,8 +76,9 @@ struct FrequencyResult {
   Eigen::MatrixXcd potentials;
 };
 
-// Bytes of the two complex N x N influence matrices plus right-hand sides.
-std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings);
+// Bytes the solver needs at one frequency: one complex N x N matrix (two for the source
+// formulation) plus right-hand sides and solutions.
+std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings, Formulation formulation = Formulation::kPotential);
 
 class BemSolver {
  public:
@@ -154,6 +164,8 @@ class BemSolver {
   // The solution (body unknowns, then the lid's) for all right-hand sides, full or by symmetry.
   void SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
   void SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
+  // The source formulation (Formulation::kSource): the panel potentials phi = S sigma.
+  void SolveSource(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
 
   BemOptions options_;
   std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
