@@ -244,7 +244,9 @@ void CheckNonSymmetrical(int part) {
       xim[static_cast<std::size_t>(c)].ref.push_back(ref.imag());
     }
   }
-  // Not within the issue's 3 % (docs/theory/bem.md): heave is 5 % (A33) and 7 % (B33) below
+  // Our potential formulation on the refined mesh against HydroStar (the like-for-like
+  // comparison, HydroStar's scheme on its mesh, is "our source formulation on NEMOH's mesh
+  // against HydroStar" below: within 0.5 %). Not within 3 %: heave is 5 % (A33) and 7 % (B33) below
   // HydroStar at every frequency, the heave couplings up to 22 % of their scale; at omega 1.8-2.0
   // (not the irregular frequency, which is at 2.62; the lid moves B66 there by 0.1 %) Im X6 4.6 %,
   // B66 and Im X2 3.1 % of their peaks. HydroStar's numbers are those of a constant-panel source
