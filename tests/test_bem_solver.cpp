@@ -307,6 +307,43 @@ TEST_CASE("Floating hemisphere in heave against Hulme's exact solution (1982), K
   }
 }
 
+TEST_CASE("WAMIT's hemisphere run at T = 1.5 and 2 s against Hulme's exact solution", "[verification][bem]") {
+  // No panel method here: the reference itself. At K R = 5.03 and 8.95 (T = 2, 1.5 s; deep water
+  // to 1e-40 in 50 m) WAMIT's added mass agrees with Hulme's (tests/data/bem/hulme-1982-...,
+  // log-linear in K R between the tabulated 5/6 and 8/9) within 0.1 %, but its damping is 4.6 % and
+  // 20 % high and its heave force 2.6 % and 11 % above the exact force from Hulme's damping,
+  // |X3| / (rho g) = sqrt(2 B V / k). The damping is 2.7 % and 0.44 % of the added mass there, a
+  // small part of the radiation impedance whose relative error a mesh of 31 and 17 waterline
+  // panels per wavelength (WAMIT's 2564 panels, 155 on the waterline) amplifies, as ours (test
+  // above). So WAMIT's damping and excitation at these periods are no reference at 2 %
+  // (docs/theory/bem.md).
+  const auto ref = test::ReadWamitOut(kData + "/bem/wamit-hemisphere-R5-h50.out");
+  const auto hulme = test::ReadRows3(kData + "/bem/hulme-1982-hemisphere-heave.dat");
+  const double radius = 5.0, volume = 2.0 / 3.0 * core::kPi * radius * radius * radius;
+  auto table = [&](double kr, int col) {
+    for (std::size_t i = 0; i + 1 < hulme.size(); ++i)
+      if (hulme[i][0] <= kr && kr <= hulme[i + 1][0]) {
+        const double t = (kr - hulme[i][0]) / (hulme[i + 1][0] - hulme[i][0]);
+        return std::exp((1.0 - t) * std::log(hulme[i][static_cast<std::size_t>(col)]) + t * std::log(hulme[i + 1][static_cast<std::size_t>(col)]));
+      }
+    FAIL("K R = " << kr << " outside Hulme's table");
+    return 0.0;
+  };
+  struct Expect {
+    double period, b_excess, x_excess;
+  };
+  for (const Expect e : {Expect{2.0, 0.03, 0.025}, Expect{1.5, 0.15, 0.08}}) {
+    const auto& w = Period(ref, e.period);
+    const double k = w.wavenumber, kr = k * radius;
+    const double a = w.a[2][2] / volume, b = w.b[2][2] / volume, x3 = std::sqrt(2.0 * table(kr, 2) * volume / k);
+    INFO("T = " << e.period << " s, K R = " << kr << ": WAMIT A " << a << " B " << b << " |X3| " << w.diffraction_mod[2] << "; Hulme A "
+                << table(kr, 1) << " B " << table(kr, 2) << " |X3| " << x3);
+    CHECK(Rel(a, table(kr, 1)) < 0.003);
+    CHECK(b / table(kr, 2) - 1.0 > e.b_excess);
+    CHECK(w.diffraction_mod[2] / x3 - 1.0 > e.x_excess);
+  }
+}
+
 TEST_CASE("Hemisphere at K R = 5: |X3| is mesh-independent and the heave energy balance closes with refinement", "[verification][bem]") {
   // T = 2 s, deep water, with the lid. Our |X3| sits 2.5 % below WAMIT's (2564 + 1379 panels) on
   // every mesh and our B33 moves from +6 % to -2.8 % of WAMIT's between 1024 and 9216 panels. Two
