@@ -1,6 +1,7 @@
-// `breach bem CASE|MESH --omega LIST|RANGE --heading LIST [--lid auto|none] [--json] [-o result.json]`:
-// radiation and diffraction at each frequency, the zero- and infinite-frequency added mass, and
-// (for a case, which gives the mass) motion RAOs.
+// `breach bem CASE|MESH --omega LIST|RANGE --heading LIST [--lid auto|none] [--formulation potential|source]
+// [--json] [-o result.json|result.h5] [--time-limit S] [--restart]`: radiation and diffraction at each
+// frequency, the zero- and infinite-frequency added mass, (for a case, which gives the mass) motion
+// RAOs; with -o a checkpoint of the sweep that an interrupted run resumes (bem_checkpoint.h).
 #include <algorithm>
 #include <array>
 #include <chrono>
