@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
 #include "bem_checkpoint.h"
+#include "bem_plots.h"
 #include "commands.h"
 #include "stability.h"
 
@@ -33,7 +35,7 @@ using core::Vec3;
 using bem::Complex;
 
 struct BemArgs {
-  std::string input, omega, heading = "0", lid, output, field, formulation = "potential";
+  std::string input, omega, heading = "0", lid, output, field, formulation = "potential", plot;
   std::optional<double> depth, time_limit_s;
   bool json = false, quiet = false, no_symmetry = false, restart = false;
 };
@@ -206,6 +208,8 @@ int RunBem(const BemArgs& a) {
   const std::string out_ext = a.output.empty() ? "" : meshtool::Extension(a.output);
   if (!a.output.empty() && out_ext != "json" && out_ext != "h5")
     throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
+  if (!a.plot.empty() && meshtool::Extension(a.plot) != "png")
+    throw InputError("--plot: the picture must end in .png, found '" + a.plot + "'", {a.plot, 0, 0, -1});
   if (a.time_limit_s && a.output.empty())
     throw InputError("--time-limit: needs -o (the finished frequencies are kept in the checkpoint next to the result file)");
   if (a.time_limit_s && !(*a.time_limit_s >= 0.0))
@@ -538,6 +542,14 @@ int RunBem(const BemArgs& a) {
     h5.Commit();
   }
   if (checkpoint) checkpoint->Remove();  // the results are written
+  if (!a.plot.empty()) {
+    // The title: the input's name (a case's folder when the file is the usual case.toml).
+    const std::filesystem::path in(a.input);
+    std::string title = in.stem().string();
+    if (title == "case" && in.has_parent_path()) title = std::filesystem::absolute(in).parent_path().filename().string();
+    const std::string rao_png = PlotBem(a.plot, title, results, raos, a_inf, headings.front());
+    std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
+  }
   if (a.json) {
     PrintJson(j);
   } else {
@@ -565,6 +577,8 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--formulation", args->formulation,
                 "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, first order, as NEMOH/HydroStar: for comparisons on their meshes)");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");
+  c->add_option("--plot", args->plot,
+                "Picture of the coefficients against frequency (.png: added mass, damping, exciting force); for a case also the RAOs (<stem>-rao.png)");
   c->add_option("--field", args->field,
                 "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");

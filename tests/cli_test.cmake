@@ -164,6 +164,14 @@ if(leftovers)
   message(FATAL_ERROR "bem left temporary files: ${leftovers}")
 endif()
 expect_status(2 ${BREACH} bem ${CYL} --omega 2 -o ${WORK}/cyl-bem.txt)
+# --plot: the coefficients picture (PNG signature checked); a picture name not ending in .png is refused.
+file(REMOVE ${WORK}/cyl-bem.png)
+expect_status(0 ${BREACH} bem ${CYL} --omega 1:3:5 --quiet --plot ${WORK}/cyl-bem.png)
+file(READ ${WORK}/cyl-bem.png png_head LIMIT 8 HEX)
+if(NOT png_head STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "bem --plot: not a PNG file (${png_head})")
+endif()
+expect_status(2 ${BREACH} bem ${CYL} --omega 2 --plot ${WORK}/cyl-bem.jpg)
 # A sweep that stops (--time-limit 0: after its first frequency, exit 5) keeps the finished
 # frequencies in OUTPUT.checkpoint; the same command resumes, takes them from it bit for bit,
 # solves the rest and removes the checkpoint. Another run's checkpoint and a damaged one are

@@ -7,6 +7,7 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/render.h"
+#include "breach/report/plot.h"
 #include "test_util.h"
 
 using namespace breach;
@@ -59,4 +60,29 @@ TEST_CASE("Render writes a PNG with a field legend and rejects bad options", "[u
   o.field.pop_back();
   CHECK_THROWS_AS(meshtool::RenderMesh(m, o), core::InputError);
   CHECK_THROWS_AS(meshtool::SetNamedView("sideways", &o), core::InputError);
+}
+
+TEST_CASE("ComposeGrid places tiles row by row in cells of the largest tile", "[unit][render]") {
+  auto tile = [](int w, int h, std::uint8_t v) {
+    meshtool::Image t;
+    t.width = w;
+    t.height = h;
+    t.rgb.assign(static_cast<std::size_t>(3 * w * h), v);
+    return t;
+  };
+  const auto g = report::ComposeGrid({tile(4, 3, 10), tile(2, 2, 20), tile(3, 3, 30)}, 2);
+  REQUIRE(g.width == 8);
+  REQUIRE(g.height == 6);
+  auto at = [&](int x, int y) { return g.rgb[static_cast<std::size_t>(3 * (y * g.width + x))]; };
+  CHECK(at(0, 0) == 10);
+  CHECK(at(3, 2) == 10);
+  CHECK(at(4, 0) == 20);
+  CHECK(at(5, 1) == 20);
+  CHECK(at(6, 0) == 255);  // the smaller tile's cell is padded white
+  CHECK(at(4, 2) == 255);
+  CHECK(at(0, 3) == 30);
+  CHECK(at(2, 5) == 30);
+  CHECK(at(3, 3) == 255);
+  CHECK(at(7, 5) == 255);  // the empty fourth cell
+  CHECK(report::ComposeGrid({}, 2).width == 0);
 }

@@ -203,4 +203,26 @@ meshtool::Image RenderPlot(const PlotSpec& s) {
   return cv.Take();
 }
 
+meshtool::Image ComposeGrid(const std::vector<meshtool::Image>& tiles, int columns) {
+  meshtool::Image out;
+  if (tiles.empty() || columns < 1) return out;
+  int cw = 0, ch = 0;
+  for (const auto& t : tiles) {
+    cw = std::max(cw, t.width);
+    ch = std::max(ch, t.height);
+  }
+  const int cols = std::min<int>(columns, static_cast<int>(tiles.size()));
+  const int rows = (static_cast<int>(tiles.size()) + cols - 1) / cols;
+  out.width = cols * cw;
+  out.height = rows * ch;
+  out.rgb.assign(static_cast<std::size_t>(3 * out.width * out.height), 255);
+  for (std::size_t k = 0; k < tiles.size(); ++k) {
+    const auto& t = tiles[k];
+    const int x0 = static_cast<int>(k) % cols * cw, y0 = static_cast<int>(k) / cols * ch;
+    for (int y = 0; y < t.height; ++y)
+      std::copy_n(&t.rgb[static_cast<std::size_t>(3 * y * t.width)], 3 * t.width, &out.rgb[static_cast<std::size_t>(3 * ((y0 + y) * out.width + x0))]);
+  }
+  return out;
+}
+
 }  // namespace breach::report

@@ -1,4 +1,4 @@
-// Line plots as PNG pictures (GZ curves today; coefficients, RAOs and time series later).
+// Line plots as PNG pictures (GZ curves, BEM coefficients and RAOs; time series later).
 // Text is drawn with FreeType and the DejaVu Sans font from Debian's fonts-dejavu-core.
 #pragma once
 
@@ -47,5 +47,9 @@ struct PlotSpec {
 };
 
 meshtool::Image RenderPlot(const PlotSpec& spec);
+
+// Tiles in rows of `columns`, left to right then top to bottom, each cell as large as the largest
+// tile (smaller tiles top-left in their cell, the rest white).
+meshtool::Image ComposeGrid(const std::vector<meshtool::Image>& tiles, int columns);
 
 }  // namespace breach::report

@@ -1,0 +1,90 @@
+#include "bem_plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+#include "breach/core/units.h"
+#include "breach/meshtool/render.h"
+#include "breach/report/plot.h"
+
+namespace breach::app {
+namespace {
+
+const report::Rgb kPalette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}};
+const char* kDof[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+// One panel: three DOFs (first = 0 translations, 3 rotations) of value(result index, dof).
+template <typename F>
+meshtool::Image Panel(const std::string& title, const std::string& y_label, const std::vector<double>& omega, const std::vector<std::size_t>& order,
+                      int first, F value, const std::string& symbol, const bem::Matrix6d* limit) {
+  report::PlotSpec spec;
+  spec.title = title;
+  spec.x_label = "omega (rad/s)";
+  spec.y_label = y_label;
+  spec.width_px = 900;
+  spec.height_px = 560;
+  spec.y_from_zero = true;
+  for (int d = first; d < first + 3; ++d) {
+    report::Series s;
+    s.label = symbol + std::to_string(d + 1) + std::to_string(d + 1) + " " + kDof[d];
+    if (symbol.empty()) s.label = kDof[d];
+    s.colour = kPalette[d - first];
+    s.markers = order.size() < 30;
+    for (std::size_t i : order) {
+      s.x.push_back(omega[i]);
+      s.y.push_back(value(i, d));
+    }
+    spec.series.push_back(s);
+    if (limit) {
+      report::Series inf;
+      inf.label = s.label.substr(0, 3) + "(inf)";
+      inf.colour = s.colour;
+      inf.dashed = true;
+      inf.width_px = 1.5;
+      inf.x = {omega[order.front()], omega[order.back()]};
+      inf.y = {(*limit)(d, d), (*limit)(d, d)};
+      spec.series.push_back(inf);
+    }
+  }
+  return report::RenderPlot(spec);
+}
+
+}  // namespace
+
+std::string PlotBem(const std::string& path, const std::string& title, const std::vector<bem::FrequencyResult>& results,
+                    const std::vector<bem::Matrix6Xcd>& raos, const bem::Matrix6d& a_inf, double heading_rad) {
+  std::vector<double> omega;
+  for (const auto& r : results) omega.push_back(r.omega_rad_s);
+  std::vector<std::size_t> order(results.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return omega[a] < omega[b]; });
+  char heading[64];
+  std::snprintf(heading, sizeof heading, "heading %.0f deg", core::RadToDeg(heading_rad));
+  auto a = [&](std::size_t i, int d) { return results[i].added_mass(d, d); };
+  auto b = [&](std::size_t i, int d) { return results[i].damping(d, d); };
+  auto x = [&](std::size_t i, int d) { return std::abs(results[i].excitation(d, 0)); };
+  const std::vector<meshtool::Image> tiles = {
+      Panel(title + ": added mass, translations", "kg", omega, order, 0, a, "A", &a_inf),
+      Panel(title + ": added mass, rotations", "kg m^2", omega, order, 3, a, "A", &a_inf),
+      Panel(title + ": damping, translations", "kg/s", omega, order, 0, b, "B", nullptr),
+      Panel(title + ": damping, rotations", "kg m^2/s", omega, order, 3, b, "B", nullptr),
+      Panel(title + ": exciting force, " + heading, "|X| (N/m)", omega, order, 0, x, "", nullptr),
+      Panel(title + ": exciting moment, " + heading, "|X| (N m/m)", omega, order, 3, x, "", nullptr)};
+  meshtool::WritePng(path, report::ComposeGrid(tiles, 2));
+  if (raos.empty()) return {};
+  const std::filesystem::path p(path);
+  const std::string rao_path = (p.parent_path() / (p.stem().string() + "-rao.png")).string();
+  auto t = [&](std::size_t i, int d) { return std::abs(raos[i](d, 0)); };
+  auto r = [&](std::size_t i, int d) { return core::RadToDeg(std::abs(raos[i](d, 0))); };
+  meshtool::WritePng(rao_path, report::ComposeGrid({Panel(title + ": motion RAO, translations, " + heading, "m/m", omega,
+                                                          order, 0, t, "", nullptr),
+                                                    Panel(title + ": motion RAO, rotations, " + heading, "deg/m", omega,
+                                                          order, 3, r, "", nullptr)},
+                                                   2));
+  return rao_path;
+}
+
+}  // namespace breach::app
