@@ -38,6 +38,7 @@ struct BemArgs {
   std::string input, omega, heading = "0", lid, output, field, formulation = "potential", plot;
   std::optional<double> depth, time_limit_s;
   bool json = false, quiet = false, no_symmetry = false, restart = false;
+  bool table = true;  // print the summary table on stdout (not from breach run)
 };
 
 using Segment = std::array<Vec3, 2>;
@@ -552,7 +553,7 @@ int RunBem(const BemArgs& a) {
   }
   if (a.json) {
     PrintJson(j);
-  } else {
+  } else if (a.table) {
     std::printf("%s: %zu panels (+%zu lid), reference point (%.3f, %.3f, %.3f) m\n", a.input.c_str(), wet.mesh.num_panels(), lid.num_panels(),
                 reference.x(), reference.y(), reference.z());
     std::printf("%10s %12s %12s %12s %12s %12s %12s\n", "omega", "A11", "A33", "A55", "B11", "B33", "B55");
@@ -565,6 +566,27 @@ int RunBem(const BemArgs& a) {
 }
 
 }  // namespace
+
+void RunBemSweep(const BemSweep& sweep) {
+  BemArgs a;
+  a.input = sweep.input;
+  auto join = [](const std::vector<double>& v) {
+    std::string out;
+    char buf[32];
+    for (double x : v) {
+      std::snprintf(buf, sizeof buf, "%.17g", x);
+      out += (out.empty() ? "" : ",") + std::string(buf);
+    }
+    return out;
+  };
+  a.omega = join(sweep.omega_rad_s);
+  a.heading = sweep.headings_deg.empty() ? "0" : join(sweep.headings_deg);
+  a.lid = sweep.lid;
+  a.output = sweep.output;
+  a.plot = sweep.plot;
+  a.table = false;
+  RunBem(a);
+}
 
 void AddBemCommand(CLI::App& app, Runner* run) {
   auto args = std::make_shared<BemArgs>();

@@ -29,6 +29,14 @@ void AddStabilityCommands(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
 
+// The sweep `breach bem` runs, for `breach run`: results to `output` (.h5 or .json, with its
+// checkpoint), the pictures to `plot` (.png); progress on stderr, nothing on stdout.
+struct BemSweep {
+  std::string input, lid = "auto", output, plot;
+  std::vector<double> omega_rad_s, headings_deg;
+};
+void RunBemSweep(const BemSweep& sweep);
+
 // Loads a mesh file, or the mesh of a case file (*.toml) with its scale applied.
 core::Mesh LoadMeshOrCase(const std::string& path, std::optional<core::Case>* case_out = nullptr);
 // The bundled damaged ro-ro case.

@@ -1,5 +1,6 @@
 // `breach run [CASE]`: the main job on a case (by default the bundled damaged ro-ro).
-// Today: check, render and export the hull; hydrostatics, equilibrium and the intact GZ curve.
+// Check, render and export the hull; hydrostatics, equilibrium and the intact GZ curve; the damaged
+// condition (Hull Reshaped Method); with a [bem] section, the intact hull's panel-method sweep.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -97,7 +98,23 @@ int Run(const RunArgs& a) {
     PlotGz(gz_png, {{"intact", &gz}}, cs->ship.name + " (intact)");
   pictures.push_back(gz_png);
 
-  // 5. Report.
+  // 5. The intact hull's hydrodynamic coefficients and RAOs at its equilibrium ([bem]).
+  std::string bem_h5;
+  if (cs->bem && !cs->bem->omega_rad_s.empty()) {
+    BemSweep sweep;
+    sweep.input = case_path;
+    sweep.omega_rad_s = cs->bem->omega_rad_s;
+    sweep.headings_deg = cs->bem->headings_deg;
+    sweep.lid = cs->bem->lid;
+    bem_h5 = (fs::path(out_dir) / "bem.h5").string();
+    sweep.output = bem_h5;
+    sweep.plot = (fs::path(out_dir) / "bem.png").string();
+    RunBemSweep(sweep);
+    pictures.push_back(sweep.plot);
+    pictures.push_back((fs::path(out_dir) / "bem-rao.png").string());
+  }
+
+  // 6. Report.
   core::Vec3 lo, hi;
   hull.BoundingBox(&lo, &hi);
   nlohmann::json j;
@@ -126,6 +143,7 @@ int Run(const RunArgs& a) {
     j["damaged"] = DamageJson(*damage);
     j["outputs"]["damaged_paraview"] = damaged_vtp;
   }
+  if (!bem_h5.empty()) j["outputs"]["bem"] = bem_h5;
   j["compartments"] = cs->compartments.size();
   j["openings"] = cs->openings.size();
   if (a.json) {
@@ -146,6 +164,7 @@ int Run(const RunArgs& a) {
                 cs->openings.size());
     for (const auto& p : pictures) std::printf("  picture: %s\n", p.c_str());
     std::printf("  ParaView: %s\n", vtp.c_str());
+    if (!bem_h5.empty()) std::printf("  BEM results (HDF5, docs/formats.md): %s\n", bem_h5.c_str());
   }
   return check.passed() ? kExitOk : kExitCheckFailed;
 }

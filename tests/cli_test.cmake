@@ -91,6 +91,11 @@ endif()
 if(NOT EXISTS ${WORK}/run/hull-iso.png)
   message(FATAL_ERROR "breach run did not write its picture")
 endif()
+# Its [bem] sweep: the HDF5 results and both pictures, no checkpoint left behind.
+string(JSON bem_file GET "${last_out}" outputs bem)
+if(NOT EXISTS ${bem_file} OR NOT EXISTS ${WORK}/run/bem.png OR NOT EXISTS ${WORK}/run/bem-rao.png OR EXISTS ${WORK}/run/bem.h5.checkpoint)
+  message(FATAL_ERROR "breach run: BEM outputs missing (${bem_file})")
+endif()
 
 # Hydrostatics and GZ on the bundled case.
 set(CASE ${CMAKE_CURRENT_LIST_DIR}/../data/cases/roro-demo/case.toml)
