@@ -346,6 +346,7 @@ int RunBem(const BemArgs& a) {
     a_zero = checkpoint->zero_frequency();
     a_inf = checkpoint->infinite_frequency();
   } else {
+    if (!a.quiet) std::fprintf(stderr, "bem: added mass at zero and infinite frequency (two real systems of %zu unknowns)...\n", wet.mesh.num_panels());
     const auto t_limits = std::chrono::steady_clock::now();
     a_zero = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kZero, lo);
     a_inf = bem::AddedMassLimit(wet.mesh, bem::FrequencyLimit::kInfinite, lo);
