@@ -165,7 +165,6 @@ const BemFrequencyRecord* BemCheckpoint::Find(double omega) const {
 }
 
 void BemCheckpoint::Add(BemFrequencyRecord record) {
-  record.result.potentials.resize(0, 0);
   done_.push_back(std::move(record));
   Save();
 }

@@ -42,7 +42,7 @@ class BemCheckpoint {
 
   // The finished frequency equal to omega (bit for bit), or nullptr.
   const BemFrequencyRecord* Find(double omega) const;
-  void Add(BemFrequencyRecord record);  // and saves
+  void Add(BemFrequencyRecord record);  // and saves (potentials are not kept: leave them empty)
 
   // After the results are written: the checkpoint is no longer needed.
   void Remove();

@@ -431,7 +431,7 @@ int RunBem(const BemArgs& a) {
         pts.push_back(q);
       }
       f["field_points"] = pts;
-      fields.push_back(fr);
+      fields.push_back(std::move(*rec.field));
     }
     f["rcond"] = r.rcond;
     f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};

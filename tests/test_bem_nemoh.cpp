@@ -355,6 +355,26 @@ HydroStarPrism ReadHydroStarPrism() {
   return h;
 }
 
+// The largest difference of a named curve ("A31", "B66", "Re X2", ...) of HydroStar's prism, over
+// its scale: its own peak, at least 5 % of the geometric mean of the two diagonal peaks for a
+// coupling (a small coupling's own peak is round-off-sized), the larger of the real and imaginary
+// parts' peaks for a force.
+double WorstOfScale(const std::map<std::string, Curve>& curves, const std::string& name) {
+  double scale = 0.0;
+  if (name[0] == 'A' || name[0] == 'B') {
+    const int ij = std::stoi(name.substr(1));
+    const auto diag = [&](int d) { return curves.at(name.substr(0, 1) + std::to_string(11 * d)).Peak(); };
+    scale = std::max(curves.at(name).Peak(), 0.05 * std::sqrt(diag(ij / 10) * diag(ij % 10)));
+  } else {
+    const std::string k = name.substr(4);
+    scale = std::max(curves.at("Re X" + k).Peak(), curves.at("Im X" + k).Peak());
+  }
+  const Curve& c = curves.at(name);
+  double m = 0.0;
+  for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
+  return m / scale;
+}
+
 }  // namespace
 
 TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroStar", "[verification][bem]") {
@@ -409,25 +429,10 @@ TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroSt
       }
     }
   }
-  auto scale = [&](const std::map<std::string, Curve>& curves, const std::string& name) {
-    if (name[0] == 'A' || name[0] == 'B') {
-      const int ij = std::stoi(name.substr(1));
-      const auto diag = [&](int d) { return curves.at(name.substr(0, 1) + std::to_string(11 * d)).Peak(); };
-      return std::max(curves.at(name).Peak(), 0.05 * std::sqrt(diag(ij / 10) * diag(ij % 10)));
-    }
-    const std::string c = name.substr(4);
-    return std::max(curves.at("Re X" + c).Peak(), curves.at("Im X" + c).Peak());
-  };
-  auto worst = [&](const std::map<std::string, Curve>& curves, const std::string& name) {
-    const Curve& c = curves.at(name);
-    double m = 0.0;
-    for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
-    return m / scale(curves, name);
-  };
   double worst_source = 0.0, worst_potential = 0.0;
   std::string where_potential;
   for (const auto& [name, c] : source_curves) {
-    const double e = worst(source_curves, name), ep = worst(potential_curves, name);
+    const double e = WorstOfScale(source_curves, name), ep = WorstOfScale(potential_curves, name);
     INFO(name << ": source method " << e << ", potential formulation " << ep << " of the peak");
     CHECK(e < 0.01);
     worst_source = std::max(worst_source, e);
@@ -574,22 +579,11 @@ TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar
   double worst = 0.0;
   std::string where;
   for (const auto& [name, c] : curves) {
-    double scale = c.Peak();
-    if (name[0] == 'A' || name[0] == 'B') {
-      // Small couplings against the geometric mean of the diagonal peaks, as above.
-      const int ij = std::stoi(name.substr(1));
-      const auto diag = [&](int d) { return curves.at(name.substr(0, 1) + std::to_string(11 * d)).Peak(); };
-      scale = std::max(scale, 0.05 * std::sqrt(diag(ij / 10) * diag(ij % 10)));
-    } else {
-      const std::string k = name.substr(4);
-      scale = std::max(curves.at("Re X" + k).Peak(), curves.at("Im X" + k).Peak());
-    }
-    double m = 0.0;
-    for (std::size_t i = 0; i < c.ours.size(); ++i) m = std::max(m, std::abs(c.ours[i] - c.ref[i]));
-    INFO(name << " worst " << m / scale << " of the peak " << scale);
-    CHECK(m / scale < 0.03);
-    if (m / scale > worst) {
-      worst = m / scale;
+    const double e = WorstOfScale(curves, name);
+    INFO(name << " worst " << e << " of its scale");
+    CHECK(e < 0.03);
+    if (e > worst) {
+      worst = e;
       where = name;
     }
   }
