@@ -37,7 +37,7 @@ using bem::Complex;
 struct BemArgs {
   std::string input, omega, heading = "0", lid, output, field, formulation = "potential", plot;
   std::optional<double> depth, time_limit_s;
-  bool json = false, quiet = false, no_symmetry = false, restart = false;
+  bool json = false, quiet = false, no_symmetry = false, restart = false, accept_gaps = false;
   bool table = true;  // print the summary table on stdout (not from breach run)
 };
 
@@ -186,7 +186,9 @@ int RunBem(const BemArgs& a) {
   const bool source = a.formulation == "source";
   // The lid is automatic for the potential formulation; the source formulation has none.
   const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;
-  if (lid_mode != "auto" && lid_mode != "none") throw InputError("--lid: expected 'auto' or 'none', found '" + lid_mode + "'");
+  const bool lid_file = lid_mode != "auto" && lid_mode != "none";
+  if (lid_file && !std::filesystem::exists(lid_mode))
+    throw InputError("--lid: expected auto, none or a mesh file of lid panels, found '" + lid_mode + "' (no such file)");
   if (source && lid_mode == "auto")
     throw InputError("--lid auto: the source formulation has no irregular-frequency removal; use --lid none or the potential formulation");
   const std::vector<double> omegas = ParseList(a.omega, "--omega");
@@ -261,10 +263,16 @@ int RunBem(const BemArgs& a) {
   options.headings_rad = headings;
   options.reference_point_m = reference;
   options.use_symmetry = !a.no_symmetry;
+  options.accept_gaps = a.accept_gaps;
   options.formulation = source ? bem::Formulation::kSource : bem::Formulation::kPotential;
   if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   core::Mesh lid;
-  if (lid_mode == "auto") {
+  if (lid_file) {
+    // Supplied lid panels (e.g. HAMS's WaterplaneMesh.pnl): in the mesh's frame, so only with a mesh.
+    if (meshtool::Extension(a.input) == "toml")
+      throw InputError("--lid " + lid_mode + ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid auto builds the lid");
+    lid = meshtool::ReadMesh(lid_mode);
+  } else if (lid_mode == "auto") {
     // The body's own symmetry (a solver on the wetted surface alone finds it).
     const std::string planes = bem::BemSolver(wet.mesh, options).symmetry();
     lid = AutoLid(wet, planes.find("x = 0") != std::string::npos, planes.find("y = 0") != std::string::npos);
@@ -289,6 +297,7 @@ int RunBem(const BemArgs& a) {
 
   options.keep_potentials = !field.empty();
   bem::BemSolver solver(wet.mesh, options, lid);
+  if (!solver.mesh_note().empty()) std::fprintf(stderr, "bem: note: %s\n", solver.mesh_note().c_str());
   solver.CheckFieldPoints(field);
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", solver.symmetry().c_str(),
                solver.symmetry() != "none" ? ""
@@ -596,7 +605,10 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--omega", args->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
   c->add_option("--heading", args->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
   c->add_option("--depth", args->depth, "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
-  c->add_option("--lid", args->lid, "Irregular-frequency removal: auto (lid on the waterplane; the default) or none (the default with --formulation source)");
+  c->add_option("--lid", args->lid,
+                "Irregular-frequency removal: auto (lid on the waterplane; the default), none (the default with --formulation source) or a mesh file of lid panels on z = 0 (with a mesh input)");
+  c->add_flag("--accept-gaps", args->accept_gaps,
+              "Solve a wetted surface with gaps below the waterline as meshed (some peer codes' meshes have them where members meet) instead of refusing it");
   c->add_option("--formulation", args->formulation,
                 "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, first order, as NEMOH/HydroStar: for comparisons on their meshes)");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");

@@ -269,7 +269,20 @@ string(JSON nlid GET "${last_out}" lid_panels)
 if(a33 LESS 1500 OR a33 GREATER 1700 OR NOT form STREQUAL "source" OR NOT nlid EQUAL 0)
   message(FATAL_ERROR "bem --formulation source: A33 ${a33}, formulation ${form}, lid panels ${nlid}")
 endif()
-foreach(bad "--omega;0" "--omega;1,-2" "--omega;1;--heading;" "--omega;1;--depth;0.3" "--omega;1;--depth;-5" "--omega;1:2:x" "--omega;1;--lid;sometimes"
+# A HAMS mesh with its own waterplane lid (--lid FILE): refused for its gaps where the pontoons
+# meet the columns, naming them, and solved as meshed with --accept-gaps.
+set(HAMS ${CMAKE_CURRENT_LIST_DIR}/data/bem/hams-deepcwind)
+expect_status(2 ${BREACH} bem ${HAMS}/HullMesh.pnl --lid ${HAMS}/WaterplaneMesh.pnl --omega 2.2143 --depth 200 --quiet)
+if(NOT last_err MATCHES "78 free edge\\(s\\) below the waterline" OR NOT last_err MATCHES "--accept-gaps")
+  message(FATAL_ERROR "bem on the HAMS mesh without --accept-gaps: ${last_err}")
+endif()
+expect_status(0 ${BREACH} bem ${HAMS}/HullMesh.pnl --lid ${HAMS}/WaterplaneMesh.pnl --omega 2.2143 --depth 200 --accept-gaps --json --quiet)
+string(JSON nlid GET "${last_out}" lid_panels)
+string(JSON a11 GET "${last_out}" frequencies 0 added_mass 0 0)
+if(NOT nlid EQUAL 276 OR a11 LESS 5.6e6 OR a11 GREATER 5.8e6 OR NOT last_err MATCHES "gaps accepted")
+  message(FATAL_ERROR "bem on the HAMS mesh with its lid: lid panels ${nlid}, A11 ${a11}, stderr ${last_err}")
+endif()
+foreach(bad "--omega;0" "--omega;1,-2" "--omega;1;--heading;" "--omega;1;--depth;0.3" "--omega;1;--depth;-5" "--omega;1:2:x" "--omega;1;--lid;sometimes" "--omega;1;--lid;no-such-lid.gdf"
             "--omega;1;--formulation;dipole" "--omega;1;--formulation;source;--lid;auto")
   expect_status(2 ${BREACH} bem ${CYL} ${bad})
 endforeach()

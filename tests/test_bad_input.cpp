@@ -55,6 +55,30 @@ TEST_CASE("A GDF with a wrong panel count names NPAN's line", "[unit][bad-input]
   CHECK_THAT(ReadError(tmp.File("bad.gdf")), Contains("bad.gdf:6") && Contains("'x'"));
 }
 
+TEST_CASE("A HAMS .pnl with wrong counts, an unknown node or a missing section", "[unit][bad-input]") {
+  breach::test::TempDir tmp;
+  const std::string counts = "# Number of Panels, Nodes, X-Symmetry and Y-Symmetry\n";
+  const std::string nodes = "#Start Definition of Node Coordinates\n1 0 0 -1\n2 1 0 -1\n3 1 1 -1\n#End Definition of Node Coordinates\n";
+  const std::string rel = "#Start Definition of Node Relations\n";
+  const std::string end = "#End Definition of Node Relations\n";
+  breach::test::WriteText(tmp.File("ok.pnl"), "  HAMS mesh\n" + counts + "1 3 0 0\n" + nodes + rel + "1 3 1 2 3\n" + end + " trailing banner\n");
+  CHECK(meshtool::ReadMesh(tmp.File("ok.pnl")).num_panels() == 1);
+  breach::test::WriteText(tmp.File("nodes.pnl"), counts + "1 4 0 0\n" + nodes + rel + "1 3 1 2 3\n" + end);
+  CHECK_THAT(ReadError(tmp.File("nodes.pnl")), Contains("nodes.pnl:7") && Contains("holds 3 nodes, expected 4") && Contains("line 2"));
+  breach::test::WriteText(tmp.File("id.pnl"), counts + "1 3 0 0\n" + nodes + rel + "1 3 1 2 9\n" + end);
+  CHECK_THAT(ReadError(tmp.File("id.pnl")), Contains("id.pnl:9") && Contains("names node 9"));
+  breach::test::WriteText(tmp.File("n.pnl"), counts + "1 3 0 0\n" + nodes + rel + "1 4 1 2 3\n" + end);
+  CHECK_THAT(ReadError(tmp.File("n.pnl")), Contains("n.pnl:9") && Contains("n = 3 or 4"));
+  breach::test::WriteText(tmp.File("count.pnl"), counts + "2 3 0 0\n" + nodes + rel + "1 3 1 2 3\n" + end);
+  CHECK_THAT(ReadError(tmp.File("count.pnl")), Contains("holds 1 panels, expected 2"));
+  breach::test::WriteText(tmp.File("cut.pnl"), counts + "1 3 0 0\n" + nodes + rel + "1 3 1 2 3\n");
+  CHECK_THAT(ReadError(tmp.File("cut.pnl")), Contains("cut.pnl:") && Contains("ends before '#End Definition of Node Relations'"));
+  breach::test::WriteText(tmp.File("sym.pnl"), counts + "1 3 0 2\n" + nodes + rel + "1 3 1 2 3\n" + end);
+  CHECK_THAT(ReadError(tmp.File("sym.pnl")), Contains("sym.pnl:2") && Contains("symmetry flags 0 or 1"));
+  breach::test::WriteText(tmp.File("none.pnl"), "1 2 3\n");
+  CHECK_THAT(ReadError(tmp.File("none.pnl")), Contains("not a HAMS .pnl mesh"));
+}
+
 TEST_CASE("A NEMOH file without its terminator line", "[unit][bad-input]") {
   breach::test::TempDir tmp;
   breach::test::WriteText(tmp.File("n.dat"), "2 0\n1 0 0 0\n2 1 0 0\n3 1 1 0\n0 0. 0. 0.\n1 2 3 3\n");

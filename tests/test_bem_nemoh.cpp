@@ -5,6 +5,7 @@
 //   f?f1st.rao), rotations about the origin, wave phases referred to (3.3333, 1.6667).
 // Both in deep water, rho = 1000, g = 9.81. Tolerance: 3 % of each curve's peak over the compared
 // frequencies (the issue's figure; the two codes' own meshes and panel schemes differ from ours).
+// At the end, HAMS's OC4 DeepCwind semi-submersible benchmark in 200 m on HAMS's own mesh.
 #include <catch2/catch.hpp>
 #include <array>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "breach/bem/limits.h"
 #include "breach/bem/solver.h"
 #include "breach/core/units.h"
 #include "breach/hrm/lid.h"
@@ -589,4 +591,63 @@ TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar
   }
   CHECK(curves.size() == 21 + 21 + 12);
   WARN("NEMOH prism, source formulation on NEMOH's 280 panels against HydroStar at 41 frequencies: worst " << worst << " of a curve's peak (" << where << ")");
+}
+
+TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and its limits", "[verification][bem]") {
+  // HAMS (constant panels, potential formulation, waterplane lid: our scheme) on its own mesh of
+  // the OC4 semi-submersible (tests/data/bem/hams-deepcwind: 2958 panels by its y = 0 symmetry,
+  // 276 lid panels, depth 200 m; Buoy.1 in WAMIT's form A / rho, B / (rho omega); rows 0 and -1 are
+  // omega = 0 and infinity, the others finite-depth wavenumbers k = 0.5, 1, 1.5 1/m). The mesh has
+  // gaps of up to 0.39 m where the pontoons meet the base columns, solved as meshed (accept_gaps).
+  // Like for like, the diagonal terms and the surge-pitch and sway-roll couplings of A(0), A(inf)
+  // and A(k) within 1 % (observed: limits 0.02-0.4 %, A(k) 0.0-0.8 %), A33(0) within 1.5 % (1.0 %).
+  // Not compared: B and X at these wavenumbers, which neither code resolves on this mesh (3 to 8
+  // panels of about 1.5 m per wavelength; refining every panel in four moves our A by 2 % and our
+  // X by 3-10 %, towards HAMS's X), docs/theory/bem.md.
+  const std::string dir = kData + "/bem/hams-deepcwind/";
+  const auto hull = meshtool::ReadMesh(dir + "HullMesh.pnl");
+  const auto lid = meshtool::ReadMesh(dir + "WaterplaneMesh.pnl");
+  std::map<std::tuple<double, int, int>, double> a_ref;
+  {
+    std::ifstream in(dir + "Buoy.1");
+    REQUIRE(in);
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream row(line);
+      double key, a;
+      int i, j;
+      if (row >> key >> i >> j >> a) a_ref[{key, i, j}] = a;
+    }
+  }
+  REQUIRE(a_ref.size() == 5 * 36);
+  const double depth = 200.0, g = 9.80665;
+  auto compare = [&](const bem::Matrix6d& a, double key) {
+    for (int i = 1; i <= 6; ++i)
+      for (int j = 1; j <= 6; ++j) {
+        const double ref = a_ref.at({key, i, j});
+        const bool coupling = (i == 1 && j == 5) || (i == 5 && j == 1) || (i == 2 && j == 4) || (i == 4 && j == 2);
+        if (i != j && !coupling) continue;
+        INFO("row " << key << ": A" << i << j << " ours " << a(i - 1, j - 1) << ", HAMS " << ref);
+        // A33 at omega = 0 in finite depth depends on the constant of the zero-frequency Green
+        // function (docs/theory/bem.md, frequency limits; the hemisphere's is 1.1 % from WAMIT's).
+        CHECK(std::abs(a(i - 1, j - 1) / ref - 1.0) < (key == 0.0 && i == 3 && j == 3 ? 0.015 : 0.01));
+      }
+  };
+  bem::LimitOptions lo;
+  lo.rho_kg_m3 = 1.0;
+  lo.depth_m = depth;
+  compare(bem::AddedMassLimit(hull, bem::FrequencyLimit::kZero, lo), 0.0);
+  compare(bem::AddedMassLimit(hull, bem::FrequencyLimit::kInfinite, lo), -1.0);
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.gravity_m_s2 = g;
+  o.depth_m = depth;
+  o.accept_gaps = true;
+  const bem::BemSolver solver(hull, o, lid);
+  CHECK(solver.symmetry() == "y = 0");
+  CHECK_THAT(solver.mesh_note(), Catch::Contains("78 free edge(s)"));
+  for (double k : {0.5, 1.0, 1.5}) {
+    const auto r = solver.Solve(std::sqrt(g * k * std::tanh(k * depth)));
+    CHECK(r.wavenumber_per_m == Approx(k).epsilon(1e-9));
+    compare(r.added_mass, k);
+  }
 }

@@ -445,6 +445,39 @@ TEST_CASE("BEM bad input: clear errors", "[unit][bem]") {
   CHECK_THROWS_WITH(bem::BemSolver(holed, o), Catch::Contains("not closed below the waterline"));
 }
 
+TEST_CASE("A pontoon abutting a column is accepted; one short of it is a gap, refused unless accepted", "[unit][bem]") {
+  // An open-topped square column and a pontoon whose open end lies on the column's wall x = 1 (no
+  // shared vertices, the wall not cut): the divergence theorem's three volumes differ (by the open
+  // end's area), but every free edge below the waterline lies on the wall, so the surface is closed
+  // in the sense that matters and is solved with a note. Moved 0.2 m off the wall, the pontoon
+  // leaves a gap: refused, naming it, unless accept_gaps.
+  const auto column = TopPanels(meshtool::GenerateBox({-1, -1, -2}, {1, 1, 0}, 4, 4, 4), false);
+  auto pontoon = [&](double x0) {
+    const auto box = meshtool::GenerateBox({x0, -0.3, -1.5}, {3, 0.3, -0.9}, 4, 3, 3);
+    core::Mesh open;
+    open.vertices = box.vertices;
+    for (const auto& p : box.panels) {
+      bool end = true;
+      for (int k = 0; k < p.size(); ++k) end = end && std::abs(box.vertex(p, k).x() - x0) < 1e-12;
+      if (!end) open.panels.push_back(p);
+    }
+    auto body = column;
+    body.Append(open);
+    return body;
+  };
+  bem::BemOptions o;
+  const bem::BemSolver abutting(pontoon(1.0), o);
+  CHECK_THAT(abutting.mesh_note(), Catch::Contains("abut or overlap"));
+  CHECK(std::isfinite(abutting.Solve(1.0).added_mass(0, 0)));
+  CHECK_THROWS_WITH(bem::BemSolver(pontoon(1.2), o), Catch::Contains("not closed below the waterline") && Catch::Contains("gaps up to 0.2 m") &&
+                                                        Catch::Contains("--accept-gaps"));
+  o.accept_gaps = true;
+  const bem::BemSolver gapped(pontoon(1.2), o);
+  CHECK_THAT(gapped.mesh_note(), Catch::Contains("gaps accepted") && Catch::Contains("12 free edge(s)"));
+  // A closed surface gets no note.
+  CHECK(bem::BemSolver(column, o).mesh_note().empty());
+}
+
 TEST_CASE("Field points: radiated wave energy flux equals the near-field heave damping", "[verification][bem]") {
   // Heave at unit velocity radiates the power B33 / 2; an outgoing ring wave of elevation
   // eta = -(i omega / g) phi at radius R carries (1/2) rho g |eta|^2 c_g 2 pi R (deep water,

@@ -137,3 +137,38 @@ TEST_CASE("VTK exports carry per-panel fields", "[unit][io]") {
   CHECK_THROWS_AS(meshtool::WriteMesh(tmp.File("c.vtp"), box, w), core::InputError);
   CHECK_FALSE(std::filesystem::exists(tmp.File("c.vtp")));
 }
+
+TEST_CASE("HAMS .pnl: the OC4 DeepCwind semi-submersible's half hull and waterplane", "[unit][io]") {
+  // HAMS's benchmark mesh (tests/data/bem/hams-deepcwind): 1479 panels on the side y <= 0 with
+  // Y-symmetry 1, quads and triangles by node id. The full body's volume against the displaced mass
+  // of its Hydrostatic.in, which WAMIT_MeshTran computed from this mesh: 1.40179e7 kg / 1025 kg/m^3
+  // = 13676 m^3 (ours 13672.6: 0.03 %, the mesh's own x/z volume integrals differ by 0.07 %).
+  const std::string dir = DataDir() + "/bem/hams-deepcwind/";
+  meshtool::MeshFileInfo info;
+  const auto hull = meshtool::ReadMesh(dir + "HullMesh.pnl", &info);
+  CHECK(info.format == "pnl");
+  CHECK(info.panels_in_file == 1479);
+  CHECK_FALSE(info.symmetric_x);
+  CHECK(info.symmetric_y);
+  REQUIRE(hull.num_panels() == 2958);
+  std::size_t tris = 0;
+  for (const auto& p : hull.panels) tris += p.is_triangle();
+  CHECK(tris == 126);
+  core::Vec3 lo, hi;
+  hull.BoundingBox(&lo, &hi);
+  CHECK(lo.y() == Approx(-hi.y()));
+  CHECK(lo.z() == Approx(-20.0));
+  CHECK(hi.z() == Approx(0.0).margin(1e-12));
+  const auto in = core::Integrate(hull);
+  CHECK(in.volume.x() == Approx(1.40179e7 / 1025.0).epsilon(5e-4));
+  // The waterplane mesh fills the hull's waterline: the lid's area equals the area the wetted
+  // surface's normals project on z (their sum is minus the waterplane area for a surface closed by
+  // z = 0), within the 1 % of the gaps where the pontoons meet the columns.
+  const auto lid = meshtool::ReadMesh(dir + "WaterplaneMesh.pnl", &info);
+  CHECK(info.panels_in_file == 138);
+  CHECK(lid.num_panels() == 276);
+  double lid_area = 0.0, nz_area = 0.0;
+  for (std::size_t i = 0; i < lid.num_panels(); ++i) lid_area += lid.Geometry(i).area;
+  for (std::size_t i = 0; i < hull.num_panels(); ++i) nz_area += hull.Geometry(i).area * hull.Geometry(i).normal.z();
+  CHECK(lid_area == Approx(-nz_area).epsilon(0.015));
+}

@@ -1,6 +1,8 @@
 #include "breach/bem/solver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -42,6 +44,82 @@ void Incident(double omega, double k, double g, double depth, double heading, co
   }
   phi = i * g / omega * profile * std::exp(-i * k * (x.x() * c + x.y() * s));
   grad = Eigen::Vector3cd(-i * k * c * phi, -i * k * s * phi, k * slope * phi);
+}
+
+// Distance from x to the triangle (a, b, c): the nearest point is inside it, on an edge or a corner.
+double DistanceToTriangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  if (n2 > 0.0) {
+    // Barycentric coordinates of the projection of x on the plane.
+    const Vec3 ax = x - a;
+    const double v = ax.cross(ac).dot(n) / n2, w = ab.cross(ax).dot(n) / n2;
+    if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) return std::abs(ax.dot(n)) / std::sqrt(n2);
+  }
+  auto segment = [&](const Vec3& p, const Vec3& q) {
+    const Vec3 d = q - p;
+    const double l2 = d.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp((x - p).dot(d) / l2, 0.0, 1.0) : 0.0;
+    return (p + t * d - x).norm();
+  };
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
+// The boundary edges of the wetted surface below the waterline (an edge used by one panel only,
+// the waterline's excepted) that no other panel covers: a hole, as opposed to the seam of two
+// components that abut or overlap without sharing vertices (a T-junction, a brace ending on a
+// column's wall), whose free edges lie on the other component's panels. An edge counts as covered
+// when its midpoint lies within a tenth of its length of another panel; a hole's nearest other
+// panel is half an edge away or more. Returns the uncovered edges: owner panel, midpoint, and the
+// distance from the midpoint to the nearest panel that does not touch the edge (the gap's width).
+struct FreeEdge {
+  std::size_t panel;
+  Vec3 midpoint;
+  double gap;
+};
+std::vector<FreeEdge> UncoveredBoundaryEdges(const core::Mesh& mesh, const std::vector<FlatPanel>& panels) {
+  std::map<std::pair<std::int32_t, std::int32_t>, std::pair<int, std::size_t>> edges;  // undirected edge -> use count, owner
+  for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
+    const auto& p = mesh.panels[i];
+    for (int k = 0; k < p.size(); ++k) {
+      const std::int32_t a = p.v[static_cast<std::size_t>(k)], b = p.v[static_cast<std::size_t>((k + 1) % p.size())];
+      auto& e = edges[{std::min(a, b), std::max(a, b)}];
+      ++e.first;
+      e.second = i;
+    }
+  }
+  std::vector<FreeEdge> out;
+  for (const auto& [key, use] : edges) {
+    if (use.first != 1) continue;
+    const Vec3& a = mesh.vertices[static_cast<std::size_t>(key.first)];
+    const Vec3& b = mesh.vertices[static_cast<std::size_t>(key.second)];
+    const double length = (b - a).norm();
+    if (std::abs(a.z()) <= 1e-6 * (1.0 + length) && std::abs(b.z()) <= 1e-6 * (1.0 + length)) continue;  // the waterline
+    const Vec3 m = 0.5 * (a + b);
+    const double tol = 0.1 * length;
+    bool covered = false;
+    for (std::size_t j = 0; j < panels.size() && !covered; ++j) {
+      if (j == use.second) continue;
+      const FlatPanel& q = panels[j];
+      if ((q.centroid - m).norm() > q.diameter + tol) continue;
+      covered = DistanceToTriangle(m, q.corner[0], q.corner[1], q.corner[2]) <= tol ||
+                (q.n == 4 && DistanceToTriangle(m, q.corner[0], q.corner[2], q.corner[3]) <= tol);
+    }
+    if (covered) continue;
+    // The gap: how far the nearest panel not touching the edge is.
+    double gap = 1e300;
+    for (std::size_t j = 0; j < panels.size(); ++j) {
+      const auto& pj = mesh.panels[j];
+      bool touches = false;
+      for (int k = 0; k < pj.size(); ++k) touches = touches || pj.v[static_cast<std::size_t>(k)] == key.first || pj.v[static_cast<std::size_t>(k)] == key.second;
+      if (touches) continue;
+      const FlatPanel& q = panels[j];
+      gap = std::min(gap, DistanceToTriangle(m, q.corner[0], q.corner[1], q.corner[2]));
+      if (q.n == 4) gap = std::min(gap, DistanceToTriangle(m, q.corner[0], q.corner[2], q.corner[3]));
+    }
+    out.push_back({use.second, m, gap});
+  }
+  return out;
 }
 
 }  // namespace
@@ -122,10 +200,29 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       throw core::InputError("bem: the wetted surface's normals point into the body (displaced volume " + std::to_string(v[2]) +
                              " m^3); give normals out of the body into the water (breach mesh repair orients them)");
     const double tol = 1e-6 * area * extent;
-    if (std::abs(v[0] - v[2]) > tol || std::abs(v[1] - v[2]) > tol)
-      throw core::InputError("bem: the wetted surface is not closed below the waterline (volume from x n_x, y n_y, z n_z: " + std::to_string(v[0]) +
-                             ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
-                             " m^3): a hole or missing panels (breach mesh check lists the boundary edges)");
+    if (std::abs(v[0] - v[2]) > tol || std::abs(v[1] - v[2]) > tol) {
+      const std::string volumes = "volume from x n_x, y n_y, z n_z: " + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + " m^3";
+      const auto holes = UncoveredBoundaryEdges(mesh, panels_);
+      if (!holes.empty()) {
+        double widest = 0.0;
+        for (const auto& h : holes) widest = std::max(widest, h.gap);
+        char where[200];
+        std::snprintf(where, sizeof where, "%zu free edge(s) below the waterline border no other panel (gaps up to %.3g m), the first at (%.4g, %.4g, %.4g) m on panel %zu",
+                      holes.size(), widest, holes.front().midpoint.x(), holes.front().midpoint.y(), holes.front().midpoint.z(), holes.front().panel);
+        if (!options_.accept_gaps)
+          throw core::InputError("bem: the wetted surface is not closed below the waterline (" + volumes + "): " + where +
+                                 ": a hole or missing panels (breach mesh check lists the boundary edges; --accept-gaps solves it as meshed)");
+        mesh_note_ = std::string("the wetted surface is not closed below the waterline, solved as meshed (gaps accepted): ") + where + "; " + volumes;
+      } else {
+        // Every free edge lies on another panel: components that abut or overlap without being
+        // joined (e.g. a brace ending on a column's wall). Solved as meshed, the patch a brace
+        // covers stays wetted, as in the codes that accept such meshes; the caller is told.
+        char note[256];
+        std::snprintf(note, sizeof note, "the wetted surface is made of components that abut or overlap without shared edges (volumes %.6g, %.6g, %.6g m^3 differ by %.2g %%)",
+                      v[0], v[1], v[2], 100.0 * std::max(std::abs(v[0] - v[2]), std::abs(v[1] - v[2])) / std::abs(v[2]));
+        mesh_note_ = note;
+      }
+    }
   }
   generalized_normals_.resize(static_cast<Eigen::Index>(panels_.size()), 6);
   for (std::size_t i = 0; i < panels_.size(); ++i) {

@@ -213,8 +213,9 @@ Mesh ReadMesh(const std::string& path, MeshFileInfo* info) {
   const std::string ext = Extension(path);
   if (ext == "gdf") return ReadGdf(path, info);
   if (ext == "dat") return ReadNemoh(path, info);
+  if (ext == "pnl") return ReadHamsPnl(path, info);
   if (ext == "stl" || ext == "obj" || ext == "ply") return ReadWithAssimp(path, info);
-  throw InputError("unknown mesh format '." + ext + "': expected .gdf, .dat (NEMOH), .stl, .obj or .ply", {path, 0, 0, -1});
+  throw InputError("unknown mesh format '." + ext + "': expected .gdf, .dat (NEMOH), .pnl (HAMS), .stl, .obj or .ply", {path, 0, 0, -1});
 }
 
 void WriteMesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {

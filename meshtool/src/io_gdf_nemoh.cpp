@@ -1,4 +1,6 @@
-// Our own readers and writers for the WAMIT GDF and NEMOH mesh formats.
+// Our own readers and writers for the WAMIT GDF and NEMOH mesh formats, and a reader of HAMS .pnl.
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -231,6 +233,112 @@ Mesh ReadNemoh(const std::string& path, MeshFileInfo* info) {
   if (m.panels.empty()) r.Fail("the panel list is empty");
   fi.panels_in_file = m.panels.size();
   detail::ExpandSymmetry(m, false, fi.symmetric_y);
+  core::MergeVertices(m, 0.0);
+  return m;
+}
+
+// HAMS .pnl: a banner, '# Number of Panels, Nodes, X-Symmetry and Y-Symmetry' followed by those
+// four integers, then '#Start Definition of Node Coordinates' ('id x y z' lines) to its '#End',
+// then '#Start Definition of Node Relations' ('id n v1 .. vn', n = 3 or 4, by node id) to its
+// '#End'. Text outside the sections (banners, the closing line) is not data.
+Mesh ReadHamsPnl(const std::string& path, MeshFileInfo* info) {
+  LineReader r(path);
+  MeshFileInfo local;
+  MeshFileInfo& fi = info ? *info : local;
+  fi = {};
+  fi.format = "pnl";
+  auto lower = [](std::string s) {
+    for (auto& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return s;
+  };
+  enum Section { kHeader, kCounts, kBetween, kNodes, kAfterNodes, kPanels, kDone };
+  Section section = kHeader;
+  long long counts[4] = {0, 0, 0, 0};
+  int counts_line = 0;
+  Mesh m;
+  std::vector<std::pair<long long, std::int32_t>> ids;  // node id -> index, sorted once the nodes end
+  auto index_of = [&](long long id) -> std::int32_t {
+    const auto it = std::lower_bound(ids.begin(), ids.end(), std::make_pair(id, std::int32_t{-1}));
+    return it != ids.end() && it->first == id ? it->second : -1;
+  };
+  std::string line;
+  while (section != kDone && r.Next(&line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    if (line[first] == '#') {
+      const std::string t = lower(line);
+      const bool start = t.find("start definition of") != std::string::npos, end = t.find("end definition of") != std::string::npos;
+      const bool nodes = t.find("node coordinates") != std::string::npos, relations = t.find("node relations") != std::string::npos;
+      if (t.find("number of panels") != std::string::npos) {
+        if (section != kHeader) r.Fail("a second '# Number of Panels, Nodes, X-Symmetry and Y-Symmetry' line");
+        section = kCounts;
+      } else if (start && nodes) {
+        if (section != kBetween) r.Fail("'#Start Definition of Node Coordinates' before the line of panel and node counts");
+        section = kNodes;
+      } else if (end && nodes) {
+        if (section != kNodes) r.Fail("'#End Definition of Node Coordinates' without its start");
+        if (m.vertices.size() != static_cast<std::size_t>(counts[1]))
+          r.Fail("the node section holds " + std::to_string(m.vertices.size()) + " nodes, expected " + std::to_string(counts[1]) +
+                 " (the node count on line " + std::to_string(counts_line) + ")");
+        std::sort(ids.begin(), ids.end());
+        for (std::size_t i = 1; i < ids.size(); ++i)
+          if (ids[i].first == ids[i - 1].first) r.Fail("node id " + std::to_string(ids[i].first) + " is defined twice");
+        section = kAfterNodes;
+      } else if (start && relations) {
+        if (section != kAfterNodes) r.Fail("'#Start Definition of Node Relations' before the node coordinates have ended");
+        section = kPanels;
+      } else if (end && relations) {
+        if (section != kPanels) r.Fail("'#End Definition of Node Relations' without its start");
+        section = kDone;
+      }
+      continue;
+    }
+    if (section == kHeader || section == kBetween || section == kAfterNodes) continue;  // banner text
+    if (section == kCounts) {
+      const auto v = NumbersOrFail(r, line, "'panels nodes x-symmetry y-symmetry' (four integers)");
+      if (v.size() != 4 || !IsInteger(v[0]) || !IsInteger(v[1]) || v[0] < 1 || v[1] < 3 || (v[2] != 0 && v[2] != 1) || (v[3] != 0 && v[3] != 1))
+        r.Fail("expected 'panels nodes x-symmetry y-symmetry' (positive counts, symmetry flags 0 or 1), found '" + line.substr(first) + "'");
+      for (int k = 0; k < 4; ++k) counts[k] = static_cast<long long>(v[static_cast<std::size_t>(k)]);
+      counts_line = r.number();
+      section = kBetween;
+      continue;
+    }
+    if (section == kNodes) {
+      const auto v = NumbersOrFail(r, line, "a node line 'id x y z'");
+      if (v.size() != 4 || !IsInteger(v[0])) r.Fail("expected a node line 'id x y z' (an integer id and three coordinates), found '" + line.substr(first) + "'");
+      if (m.vertices.size() == static_cast<std::size_t>(counts[1]))
+        r.Fail("more nodes than the " + std::to_string(counts[1]) + " announced on line " + std::to_string(counts_line));
+      ids.emplace_back(static_cast<long long>(v[0]), static_cast<std::int32_t>(m.vertices.size()));
+      m.vertices.emplace_back(v[1], v[2], v[3]);
+      continue;
+    }
+    // section == kPanels
+    const auto v = NumbersOrFail(r, line, "a panel line 'id n v1 .. vn'");
+    if (v.size() < 2 || !IsInteger(v[1]) || (v[1] != 3 && v[1] != 4) || v.size() != 2 + static_cast<std::size_t>(v[1]))
+      r.Fail("expected a panel line 'id n v1 .. vn' with n = 3 or 4 node ids, found '" + line.substr(first) + "'");
+    if (m.panels.size() == static_cast<std::size_t>(counts[0]))
+      r.Fail("more panels than the " + std::to_string(counts[0]) + " announced on line " + std::to_string(counts_line));
+    Panel p;
+    const int n = static_cast<int>(v[1]);
+    for (int k = 0; k < n; ++k) {
+      const double id = v[static_cast<std::size_t>(2 + k)];
+      const std::int32_t index = IsInteger(id) ? index_of(static_cast<long long>(id)) : -1;
+      if (index < 0) r.Fail("panel " + std::to_string(m.panels.size() + 1) + " names node " + std::to_string(id) + ", which the node section does not define");
+      p.v[static_cast<std::size_t>(k)] = index;
+    }
+    if (n == 3) p.v[3] = -1;
+    m.panels.push_back(p);
+  }
+  if (section == kHeader) r.Fail("no '# Number of Panels, Nodes, X-Symmetry and Y-Symmetry' line: not a HAMS .pnl mesh");
+  if (section != kDone)
+    r.Fail(std::string("file ends before '") + (section == kPanels ? "#End Definition of Node Relations" : section == kNodes ? "#End Definition of Node Coordinates" : "#Start Definition of Node Coordinates") + "'");
+  if (m.panels.size() != static_cast<std::size_t>(counts[0]))
+    r.Fail("the panel section holds " + std::to_string(m.panels.size()) + " panels, expected " + std::to_string(counts[0]) + " (the panel count on line " +
+           std::to_string(counts_line) + ")");
+  fi.symmetric_x = counts[2] == 1;
+  fi.symmetric_y = counts[3] == 1;
+  fi.panels_in_file = m.panels.size();
+  detail::ExpandSymmetry(m, fi.symmetric_x, fi.symmetric_y);
   core::MergeVertices(m, 0.0);
   return m;
 }

@@ -59,6 +59,10 @@ struct BemOptions {
   // (every panel mirrored by another within 1e-6 of the body's size; no panel on a plane): the
   // problem splits into 2 or 4 independent systems of N/2 or N/4 unknowns (docs/theory/bem.md).
   bool use_symmetry = true;
+  // A wetted surface with gaps below the waterline (free edges that no other panel covers, as
+  // peer codes' meshes sometimes have where a pontoon meets a column) is refused unless this is
+  // set; then it is solved as meshed and mesh_note() says where the gaps are and how wide.
+  bool accept_gaps = false;
   Formulation formulation = Formulation::kPotential;
 };
 
@@ -108,6 +112,9 @@ class BemSolver {
   // The planes of symmetry in use: "none", "y = 0", "x = 0" or "x = 0, y = 0".
   std::string symmetry() const;
   std::size_t num_lid_panels() const { return lid_.size(); }
+  // Empty, or a remark on the mesh worth telling the user (components that abut or overlap
+  // without shared edges: accepted, unlike a hole).
+  const std::string& mesh_note() const { return mesh_note_; }
   const BemOptions& options() const { return options_; }
 
  private:
@@ -169,6 +176,7 @@ class BemSolver {
 
   BemOptions options_;
   std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
+  std::string mesh_note_;
   Symmetry sym_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
 };

@@ -4,6 +4,8 @@
 //   .gdf          WAMIT low-order geometric data file (our reader/writer). ISX/ISY symmetry planes
 //                 are expanded to the full body on import.
 //   .dat          NEMOH mesh (our reader/writer); its xOz symmetry flag is expanded on import.
+//   .pnl          HAMS hull or waterplane mesh (our reader; import only); its X- and Y-symmetry
+//                 flags (planes x = 0 and y = 0) are expanded on import.
 //   .stl .obj .ply  through assimp (STL header/size validated by us first). Polygons with more
 //                 than four corners are fan-triangulated; quads stay quads.
 //   .vtp .vtk     export only (ParaView), with per-panel fields.
@@ -20,10 +22,10 @@
 namespace breach::meshtool {
 
 struct MeshFileInfo {
-  std::string format;           // "gdf", "nemoh", "stl", "obj", "ply"
+  std::string format;           // "gdf", "nemoh", "pnl", "stl", "obj", "ply"
   std::size_t panels_in_file = 0;  // before symmetry expansion
-  bool symmetric_x = false;     // GDF ISX = 1 (mirror in the plane x = 0)
-  bool symmetric_y = false;     // GDF ISY = 1 or NEMOH isym = 1 (mirror in the plane y = 0)
+  bool symmetric_x = false;     // GDF ISX = 1 or HAMS X-symmetry 1 (mirror in the plane x = 0)
+  bool symmetric_y = false;     // GDF ISY = 1, NEMOH isym = 1 or HAMS Y-symmetry 1 (mirror in y = 0)
   double ulen = 1.0;            // GDF length scale
   double gravity = 9.80665;     // GDF gravity
   std::string title;            // GDF first line
@@ -33,6 +35,7 @@ struct MeshFileInfo {
 core::Mesh ReadMesh(const std::string& path, MeshFileInfo* info = nullptr);
 core::Mesh ReadGdf(const std::string& path, MeshFileInfo* info = nullptr);
 core::Mesh ReadNemoh(const std::string& path, MeshFileInfo* info = nullptr);
+core::Mesh ReadHamsPnl(const std::string& path, MeshFileInfo* info = nullptr);
 core::Mesh ReadWithAssimp(const std::string& path, MeshFileInfo* info = nullptr);
 
 // A scalar per panel, written to VTK files as cell data.
