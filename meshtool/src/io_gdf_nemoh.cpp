@@ -93,14 +93,20 @@ std::vector<double> LeadingNumbers(const std::string& line) {
 
 bool IsInteger(double v) { return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 2e9; }
 
+// The caller's file information (or a local one), cleared and marked with the format.
+MeshFileInfo& FreshInfo(MeshFileInfo* info, MeshFileInfo& local, const char* format) {
+  MeshFileInfo& fi = info ? *info : local;
+  fi = {};
+  fi.format = format;
+  return fi;
+}
+
 }  // namespace
 
 Mesh ReadGdf(const std::string& path, MeshFileInfo* info) {
   LineReader r(path);
   MeshFileInfo local;
-  MeshFileInfo& fi = info ? *info : local;
-  fi = {};
-  fi.format = "gdf";
+  MeshFileInfo& fi = FreshInfo(info, local, "gdf");
   std::string line;
   if (!r.Next(&fi.title)) r.Fail("empty file: expected a GDF title line", 1);
   if (!r.Next(&line)) r.Fail("file ends after the title: expected 'ULEN GRAV' on line 2", 2);
@@ -185,9 +191,7 @@ Mesh ReadGdf(const std::string& path, MeshFileInfo* info) {
 Mesh ReadNemoh(const std::string& path, MeshFileInfo* info) {
   LineReader r(path);
   MeshFileInfo local;
-  MeshFileInfo& fi = info ? *info : local;
-  fi = {};
-  fi.format = "nemoh";
+  MeshFileInfo& fi = FreshInfo(info, local, "nemoh");
   std::string line;
   if (!r.Next(&line)) r.Fail("empty file: expected the NEMOH header '2 isym'", 1);
   auto v = NumbersOrFail(r, line, "the NEMOH header '2 isym'");
@@ -244,9 +248,7 @@ Mesh ReadNemoh(const std::string& path, MeshFileInfo* info) {
 Mesh ReadHamsPnl(const std::string& path, MeshFileInfo* info) {
   LineReader r(path);
   MeshFileInfo local;
-  MeshFileInfo& fi = info ? *info : local;
-  fi = {};
-  fi.format = "pnl";
+  MeshFileInfo& fi = FreshInfo(info, local, "pnl");
   auto lower = [](std::string s) {
     for (auto& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return s;
