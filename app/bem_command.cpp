@@ -226,7 +226,8 @@ int RunBem(const BemArgs& a) {
   Vec3 reference = Vec3::Zero();
   std::optional<double> water_depth = a.depth;
   meshtool::WettedSurface wet;
-  if (meshtool::Extension(a.input) == "toml") {
+  const bool is_case = meshtool::Extension(a.input) == "toml";
+  if (is_case) {
     StabilitySetup s = LoadStability(a.input);
     const core::Case& c = *s.case_file;
     options.rho_kg_m3 = c.environment.rho_kg_m3;
@@ -269,7 +270,7 @@ int RunBem(const BemArgs& a) {
   core::Mesh lid;
   if (lid_file) {
     // Supplied lid panels (e.g. HAMS's WaterplaneMesh.pnl): in the mesh's frame, so only with a mesh.
-    if (meshtool::Extension(a.input) == "toml")
+    if (is_case)
       throw InputError("--lid " + lid_mode + ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid auto builds the lid");
     lid = meshtool::ReadMesh(lid_mode);
   } else if (lid_mode == "auto") {

@@ -65,6 +65,12 @@ double DistanceToTriangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec
   return std::min({segment(a, b), segment(b, c), segment(c, a)});
 }
 
+// Distance from x to a flat panel (a quad as its two triangles).
+double DistanceToPanel(const Vec3& x, const FlatPanel& q) {
+  const double d = DistanceToTriangle(x, q.corner[0], q.corner[1], q.corner[2]);
+  return q.n == 4 ? std::min(d, DistanceToTriangle(x, q.corner[0], q.corner[2], q.corner[3])) : d;
+}
+
 // The boundary edges of the wetted surface below the waterline (an edge used by one panel only,
 // the waterline's excepted) that no other panel covers: a hole, as opposed to the seam of two
 // components that abut or overlap without sharing vertices (a T-junction, a brace ending on a
@@ -102,8 +108,7 @@ std::vector<FreeEdge> UncoveredBoundaryEdges(const core::Mesh& mesh, const std::
       if (j == use.second) continue;
       const FlatPanel& q = panels[j];
       if ((q.centroid - m).norm() > q.diameter + tol) continue;
-      covered = DistanceToTriangle(m, q.corner[0], q.corner[1], q.corner[2]) <= tol ||
-                (q.n == 4 && DistanceToTriangle(m, q.corner[0], q.corner[2], q.corner[3]) <= tol);
+      covered = DistanceToPanel(m, q) <= tol;
     }
     if (covered) continue;
     // The gap: how far the nearest panel not touching the edge is.
@@ -113,9 +118,7 @@ std::vector<FreeEdge> UncoveredBoundaryEdges(const core::Mesh& mesh, const std::
       bool touches = false;
       for (int k = 0; k < pj.size(); ++k) touches = touches || pj.v[static_cast<std::size_t>(k)] == key.first || pj.v[static_cast<std::size_t>(k)] == key.second;
       if (touches) continue;
-      const FlatPanel& q = panels[j];
-      gap = std::min(gap, DistanceToTriangle(m, q.corner[0], q.corner[1], q.corner[2]));
-      if (q.n == 4) gap = std::min(gap, DistanceToTriangle(m, q.corner[0], q.corner[2], q.corner[3]));
+      gap = std::min(gap, DistanceToPanel(m, panels[j]));
     }
     out.push_back({use.second, m, gap});
   }
@@ -298,16 +301,23 @@ double BemSolver::IncidentWavenumber(double omega) const {
   return finite_depth() ? FiniteDepthWavenumber(nu, options_.depth_m) : nu;
 }
 
+SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k) const {
+  SourceInfluence r = SourceIntegral(panels_[k], x, options_.far_ratio);
+  auto add = [&](const FlatPanel& image) {
+    const SourceInfluence t = SourceIntegral(image, x, options_.far_ratio);
+    r.s += t.s;
+    r.grad += t.grad;
+    r.omega += t.omega;
+  };
+  add(images_[k]);
+  if (!bottom_images_.empty()) add(bottom_images_[k]);
+  return r;
+}
+
 void BemSolver::RankineInfluence(const Vec3& x, std::size_t k, double& dipole, double& source) const {
-  const SourceInfluence s = SourceIntegral(panels_[k], x, options_.far_ratio);
-  const SourceInfluence t = SourceIntegral(images_[k], x, options_.far_ratio);
-  dipole = s.omega + t.omega;
-  source = s.s + t.s;
-  if (!bottom_images_.empty()) {
-    const SourceInfluence b = SourceIntegral(bottom_images_[k], x, options_.far_ratio);
-    dipole += b.omega;
-    source += b.s;
-  }
+  const SourceInfluence r = RankineWithImages(x, k);
+  dipole = r.omega;
+  source = r.s;
 }
 
 void BemSolver::RankinePair(const Vec3& xa, std::size_t kb, const Vec3& xb, std::size_t ka, double& dip_ab, double& src_ab, double& dip_ba,
@@ -543,15 +553,7 @@ void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::Mat
       const auto is = static_cast<std::size_t>(i);
       const FlatPanel& pi = panels_[is];
       const Vec3& x = pi.centroid;
-      SourceInfluence r = SourceIntegral(pk, x, options_.far_ratio);
-      const SourceInfluence t = SourceIntegral(images_[ks], x, options_.far_ratio);
-      r.s += t.s;
-      r.grad += t.grad;
-      if (!bottom_images_.empty()) {
-        const SourceInfluence b = SourceIntegral(bottom_images_[ks], x, options_.far_ratio);
-        r.s += b.s;
-        r.grad += b.grad;
-      }
+      const SourceInfluence r = RankineWithImages(x, ks);
       Complex w, dw_dr, dw_dzeta, dw_dz;
       wave.EvaluatePanels(x, is, pk.centroid, ks, w, dw_dr, dw_dzeta, dw_dz);
       const double dx = x.x() - pk.centroid.x(), dy = x.y() - pk.centroid.y(), rh = std::sqrt(dx * dx + dy * dy);

@@ -147,6 +147,8 @@ class BemSolver {
   // px: the depth profile of x when known (finite depth).
   void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source,
                  const FiniteDepthGreen::Profile* px = nullptr) const;
+  // Rankine integrals of body panel k and of its images (free surface, and sea bed in finite depth) at x.
+  SourceInfluence RankineWithImages(const core::Vec3& x, std::size_t k) const;
   // Rankine part only (the panel and its images), real.
   void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source) const;
   // The same for two exchanged pairs, (xa, panel kb) and (xb, panel ka), whose distances to each
