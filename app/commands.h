@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "breach/bem/sweep.h"
 #include "breach/core/case_file.h"
 #include "breach/core/mesh.h"
 #include "breach/meshtool/check.h"
@@ -29,13 +30,26 @@ void AddStabilityCommands(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
 
-// The sweep `breach bem` runs, for `breach run`: results to `output` (.h5 or .json, with its
-// checkpoint), the pictures to `plot` (.png); progress on stderr, nothing on stdout.
-struct BemSweep {
-  std::string input, lid = "auto", output, plot;
-  std::vector<double> omega_rad_s, headings_deg;
+// What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
+// .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.
+struct BemRequest {
+  std::string input, lid, output, formulation = "potential", plot;
+  std::vector<double> omega_rad_s, headings_deg{0.0};
+  std::vector<core::Vec3> field_points_m;
+  std::optional<double> depth_m, time_limit_s;
+  bool json = false, quiet = false, no_symmetry = false, restart = false, accept_gaps = false;
+  bool table = true;  // print the summary table on stdout
 };
-void RunBemSweep(const BemSweep& sweep);
+struct FloatingBody;
+// `body`: the case's hull already at its equilibrium (breach run), else prepared from `input`.
+void RunBemSweep(const BemRequest& request, const FloatingBody* body = nullptr);
+// The summary table of a sweep on stdout (A11, A33, A55, B11, B33, B55 per frequency).
+void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result);
+
+// "a,b,c" or "start:stop:count" (count values, both ends included); InputError naming the option.
+std::vector<double> ParseList(const std::string& text, const std::string& option);
+// "x,y,z/x,y,z/..." (empty text: no point); InputError naming the option.
+std::vector<core::Vec3> ParsePoints(const std::string& text, const std::string& option);
 
 // Loads a mesh file, or the mesh of a case file (*.toml) with its scale applied.
 core::Mesh LoadMeshOrCase(const std::string& path, std::optional<core::Case>* case_out = nullptr);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/check.h"
@@ -27,9 +28,11 @@ struct RunArgs {
 int Run(const RunArgs& a) {
   namespace fs = std::filesystem;
   const std::string case_path = a.case_path.empty() ? DefaultCasePath() : a.case_path;
-  std::optional<core::Case> cs;
-  const core::Mesh hull = LoadMeshOrCase(case_path, &cs);
-  if (!cs) throw core::InputError("breach run expects a case file (.toml)", {case_path, 0, 0, -1});
+  if (core::FileExtension(case_path) != "toml") throw core::InputError("breach run expects a case file (.toml)", {case_path, 0, 0, -1});
+  // The case and its hull, read once (validated for hydrostatics and the loading condition).
+  const StabilitySetup st = LoadStability(case_path);
+  const std::optional<core::Case>& cs = st.case_file;
+  const core::Mesh& hull = st.hull;
   const std::string out_dir = a.out_dir.empty() ? ("breach-out/" + cs->ship.name) : a.out_dir;
   fs::create_directories(out_dir);
   std::fprintf(stderr, "breach run: case %s, output in %s\n", case_path.c_str(), out_dir.c_str());
@@ -56,7 +59,6 @@ int Run(const RunArgs& a) {
   meshtool::WriteMesh(vtp, hull);
 
   // 3. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
-  StabilitySetup st = LoadStability(case_path);
   meshtool::FloatingPosition design;
   design.z_m = st.draft_guess_m;
   const auto hs_design = meshtool::ComputeHydrostatics(st.hull, design, st.options);
@@ -101,15 +103,17 @@ int Run(const RunArgs& a) {
   // 5. The intact hull's hydrodynamic coefficients and RAOs at its equilibrium ([bem]).
   std::string bem_h5;
   if (cs->bem && !cs->bem->omega_rad_s.empty()) {
-    BemSweep sweep;
+    BemRequest sweep;
     sweep.input = case_path;
     sweep.omega_rad_s = cs->bem->omega_rad_s;
-    sweep.headings_deg = cs->bem->headings_deg;
+    if (!cs->bem->headings_deg.empty()) sweep.headings_deg = cs->bem->headings_deg;
     sweep.lid = cs->bem->lid;
     bem_h5 = (fs::path(out_dir) / "bem.h5").string();
     sweep.output = bem_h5;
     sweep.plot = (fs::path(out_dir) / "bem.png").string();
-    RunBemSweep(sweep);
+    sweep.table = false;
+    const FloatingBody body = FloatingBodyAt(st, eq);  // the equilibrium reported above
+    RunBemSweep(sweep, &body);
     pictures.push_back(sweep.plot);
     pictures.push_back((fs::path(out_dir) / "bem-rao.png").string());
   }

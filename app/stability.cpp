@@ -8,6 +8,7 @@
 #include "breach/core/case_file.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
+#include "breach/dynamics/rigid_body.h"
 #include "breach/meshtool/io.h"
 #include "breach/report/plot.h"
 #include "commands.h"
@@ -43,6 +44,32 @@ StabilitySetup LoadStability(const std::string& path) {
     s.draft_guess_m = s.info.kind == meshtool::HullKind::kWaterlineCut ? s.info.waterline_z_m : 0.0;
   }
   return s;
+}
+
+FloatingBody FloatingBodyAt(const StabilitySetup& s, const meshtool::Equilibrium& eq) {
+  const core::Case& c = *s.case_file;
+  FloatingBody b;
+  b.wet = meshtool::ExtractWettedSurface(s.hull, eq.position, s.options);
+  b.reference_point_m = Vec3(0, 0, -b.wet.waterplane_z_earth_m);
+  b.rho_kg_m3 = c.environment.rho_kg_m3;
+  b.g_m_s2 = c.environment.g_m_s2;
+  b.depth_m = c.environment.water_depth_m;
+  b.stiffness = eq.hydrostatics.stiffness;
+  b.mass = dynamics::RigidBodyMass(*s.options.mass_kg, eq.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
+  return b;
+}
+
+FloatingBody FloatingBodyOfCase(const std::string& path) {
+  const StabilitySetup s = LoadStability(path);
+  meshtool::FloatingPosition start;
+  start.z_m = s.draft_guess_m;
+  return FloatingBodyAt(s, meshtool::SolveEquilibrium(s.hull, s.options, start));
+}
+
+FloatingBody FloatingBodyOfMesh(const std::string& path) {
+  FloatingBody b;
+  b.wet = meshtool::ExtractWettedSurface(LoadMeshOrCase(path), meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
+  return b;
 }
 
 namespace {

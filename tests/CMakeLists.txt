@@ -4,6 +4,7 @@ include(Catch)
 
 add_executable(breach_tests
   test_main.cpp
+  test_frames.cpp
   test_io.cpp
   test_generate.cpp
   test_check.cpp
@@ -17,22 +18,27 @@ add_executable(breach_tests
   test_bem_finite.cpp
   test_bem_nemoh.cpp
   test_bem_cylinder.cpp
+  test_bem_sweep.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)
-target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_hrm breach_report breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags
+target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_dynamics breach_hrm breach_report breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags
   OpenMP::OpenMP_CXX PkgConfig::LAPACKE)
 target_compile_definitions(breach_tests PRIVATE
   BREACH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Each Catch test carries exactly one of these tags; it becomes the CTest label (ctest -L verification).
+# Each Catch test carries exactly one of these tags; it becomes the CTest label (ctest -L verification):
+# unit (invariants), verification (exact solutions, closed forms, convergence orders), regression
+# (peer codes' published output), slow (long runs; the default run and CI include them).
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 foreach(label unit verification regression slow)
   catch_discover_tests(breach_tests TEST_SPEC "[${label}]" PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "${test_env}")
 endforeach()
 
-# The command line: exit statuses and JSON output.
-add_test(NAME cli.exit_status_bad_input
-  COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
-set_tests_properties(cli.exit_status_bad_input PROPERTIES LABELS "unit" ENVIRONMENT "${test_env}")
+# The command line as a user runs it, one script per topic (tests/cli_<topic>.cmake), label cli.
+foreach(topic mesh stability bem run)
+  add_test(NAME cli.${topic}
+    COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${topic}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_${topic}.cmake)
+  set_tests_properties(cli.${topic} PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${test_env}")
+endforeach()

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
@@ -119,7 +120,7 @@ TEST_CASE("Fuzz: corrupted files give a clean error or a valid mesh", "[unit][ba
   const char* kJunk[] = {"nan", "-", "1e400", " 0 0 0 0\n", "\n", "x", "99999999", "-1", "\0", "3 0 0"};
   for (const char* seed : {"seed.gdf", "seed.dat", "seed.stl", "seed-ascii.stl", "seed.obj", "seed.ply"}) {
     const std::string original = breach::test::ReadText(tmp.File(seed));
-    const std::string ext = meshtool::Extension(seed);
+    const std::string ext = core::FileExtension(seed);
     std::size_t clean_errors = 0, valid = 0;
     for (int trial = 0; trial < 200; ++trial) {
       std::string s = original;

@@ -9,8 +9,10 @@
 #include "breach/bem/green_deep.h"
 #include "breach/bem/limits.h"
 #include "breach/bem/rankine.h"
+#include "breach/bem/symmetry.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
+#include "support/convergence.h"
 
 using namespace breach;
 using core::Vec3;
@@ -69,7 +71,7 @@ TEST_CASE("Sphere in infinite fluid: added mass rho 2/3 pi R^3, second-order con
   const double exact = 2.0 / 3.0 * core::kPi;  // rho = 1, R = 1
   std::vector<double> e11, e33;
   for (int n : {8, 16, 32}) {
-    bem::LimitOptions o;
+    bem::BemOptions o;
     o.rho_kg_m3 = 1.0;
     const auto a = bem::AddedMassLimit(meshtool::GenerateSphere(1.0, Vec3::Zero(), n, 2 * n), bem::FrequencyLimit::kInfiniteFluid, o);
     e11.push_back(std::abs(a(0, 0) - exact) / exact);
@@ -77,8 +79,8 @@ TEST_CASE("Sphere in infinite fluid: added mass rho 2/3 pi R^3, second-order con
     CHECK(std::abs(a(3, 3)) < 1e-3 * exact);  // a sphere rotating about its centre moves no fluid
   }
   for (std::size_t i = 0; i + 1 < e33.size(); ++i) {
-    CHECK(std::log(e11[i] / e11[i + 1]) / std::log(2.0) > 1.8);
-    CHECK(std::log(e33[i] / e33[i + 1]) / std::log(2.0) > 1.8);
+    CHECK(test::ObservedOrder(e11[i], e11[i + 1]) > 1.8);
+    CHECK(test::ObservedOrder(e33[i], e33[i + 1]) > 1.8);
   }
   CHECK(e33.back() < 3e-3);
 }
@@ -95,7 +97,7 @@ TEST_CASE("Floating hemisphere R = 5: added mass at zero and infinite frequency 
   auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
   for (double depth : {50.0, std::numeric_limits<double>::infinity()}) {
     INFO("depth " << depth);
-    bem::LimitOptions o;
+    bem::BemOptions o;
     o.rho_kg_m3 = 1.0;
     o.reference_point_m = {0, 0, -2};
     o.depth_m = depth;
@@ -127,13 +129,13 @@ TEST_CASE("Frequency limits by planes of symmetry equal the full solve", "[verif
     for (double depth : {30.0, std::numeric_limits<double>::infinity()})
       for (auto limit : {bem::FrequencyLimit::kZero, bem::FrequencyLimit::kInfinite, bem::FrequencyLimit::kInfiniteFluid}) {
         INFO("shifted " << (hull == &shifted) << " depth " << depth << " limit " << static_cast<int>(limit));
-        bem::LimitOptions o;
+        bem::BemOptions o;
         o.rho_kg_m3 = 1.0;
         o.reference_point_m = {0.7, -0.4, -2.0};
         o.depth_m = depth;
-        std::string planes;
-        const auto split = bem::AddedMassLimit(*hull, limit, o, &planes);
-        CHECK(planes == (hull == &centred ? "x = 0, y = 0" : "y = 0"));
+        const bem::SymmetryPlanes planes = bem::DetectSymmetry(*hull, core::Mesh{}, o);
+        const auto split = bem::AddedMassLimit(*hull, limit, o, planes);
+        CHECK(planes.Name() == (hull == &centred ? "x = 0, y = 0" : "y = 0"));
         o.use_symmetry = false;
         const auto full = bem::AddedMassLimit(*hull, limit, o);
         CHECK((split - full).cwiseAbs().maxCoeff() < 1e-10 * full.cwiseAbs().maxCoeff());

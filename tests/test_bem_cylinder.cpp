@@ -14,6 +14,7 @@
 #include "breach/bem/solver.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
+#include "support/convergence.h"
 #include "test_util.h"
 #include "wamit_out.h"
 
@@ -113,7 +114,7 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave, surge converge to 
   Errors ea3(meshes.size()), eb3(meshes.size()), ex3(meshes.size()), ea1(meshes.size()), eb1(meshes.size()), ex1(meshes.size());
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const bem::BemSolver solver(Cylinder(1.0, meshes[m][0], meshes[m][1], meshes[m][2]), o);
-    REQUIRE(solver.symmetry() == "x = 0, y = 0");
+    REQUIRE(solver.symmetry().Name() == "x = 0, y = 0");
     for (std::size_t p = 0; p < periods.size(); ++p) {
       const auto r = solver.Solve(2.0 * core::kPi / periods[p]);
       ea3[m].push_back(r.added_mass(2, 2) / heave[p].a - 1.0);
@@ -135,16 +136,16 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: BEM heave, surge converge to 
       CHECK(ea3[m][p] > 0.0);
       CHECK(eb3[m][p] < 0.0);
     }
-    CHECK(std::log2(ea3[1][p] / ea3[2][p]) > 0.9);
-    CHECK(std::log2(eb3[1][p] / eb3[2][p]) > 1.1);
-    CHECK(std::log2(ex3[1][p] / ex3[2][p]) > 1.0);
+    CHECK(test::ObservedOrder(ea3[1][p], ea3[2][p]) > 0.9);
+    CHECK(test::ObservedOrder(eb3[1][p], eb3[2][p]) > 1.1);
+    CHECK(test::ObservedOrder(ex3[1][p], ex3[2][p]) > 1.0);
     CHECK(ea3[2][p] < 0.008);
     CHECK(eb3[2][p] > -0.015);
     CHECK(std::abs(ex3[2][p]) < 0.01);
     // Surge: A11 and B11 from above at order 1.0-1.2 (1.4 %, 0.6 %, 0.3 %); the surge force is within
     // 0.3 % on every mesh.
-    CHECK(std::log2(ea1[1][p] / ea1[2][p]) > 0.9);
-    CHECK(std::log2(eb1[1][p] / eb1[2][p]) > 0.8);
+    CHECK(test::ObservedOrder(ea1[1][p], ea1[2][p]) > 0.9);
+    CHECK(test::ObservedOrder(eb1[1][p], eb1[2][p]) > 0.8);
     CHECK(std::abs(ea1[2][p]) < 0.005);
     CHECK(std::abs(eb1[2][p]) < 0.005);
     for (std::size_t m = 0; m < meshes.size(); ++m) CHECK(std::abs(ex1[m][p]) < 0.004);
@@ -183,11 +184,11 @@ TEST_CASE("Truncated cylinder R = 1, T = 0.5, deep, K R = 1: exact heave, surge,
     WARN("test01 body, " << solver.num_panels() << " panels, from exact: A33 " << 100.0 * ea3.back() << " %, B33 " << 100.0 * eb3.back() << " %, A11 "
                          << 100.0 * ea1.back() << " %, B11 " << 100.0 * eb1.back() << " %");
   }
-  CHECK(std::log2(ea3[1] / ea3[2]) > 0.8);
-  CHECK(std::log2(eb3[1] / eb3[2]) > 1.1);
+  CHECK(test::ObservedOrder(ea3[1], ea3[2]) > 0.8);
+  CHECK(test::ObservedOrder(eb3[1], eb3[2]) > 1.1);
   CHECK(std::abs(ea3[2]) < 0.008);
   CHECK(std::abs(eb3[2]) < 0.01);
-  CHECK(std::log2(ea1[1] / ea1[2]) > 0.8);
+  CHECK(test::ObservedOrder(ea1[1], ea1[2]) > 0.8);
   CHECK(std::abs(ea1[2]) < 0.008);
   CHECK(std::abs(eb1[2]) < 0.01);
   // WAMIT's own run (1024 panels, tests/data/bem/wamit-test01.out, A / rho and B / (rho omega)) carries
@@ -221,7 +222,7 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: the source formulation conver
   std::array<std::vector<double>, 4> err;  // A33, B33, A11, B11
   for (const auto& m : std::vector<std::array<int, 3>>{{32, 5, 5}, {64, 10, 10}, {128, 20, 20}}) {
     const bem::BemSolver solver(Cylinder(1.0, m[0], m[1], m[2]), o);
-    REQUIRE(solver.symmetry() == "none");
+    REQUIRE(solver.symmetry().Name() == "none");
     const auto r = solver.Solve(omega);
     err[0].push_back(r.added_mass(2, 2) / heave.a - 1.0);
     err[1].push_back(r.damping(2, 2) / heave.b - 1.0);
@@ -234,8 +235,8 @@ TEST_CASE("Truncated cylinder R = T = 1 in 7.14 m: the source formulation conver
   const char* names[] = {"A33", "B33", "A11", "B11"};
   for (std::size_t q = 0; q < 4; ++q) {
     INFO(names[q] << " errors " << err[q][0] << ", " << err[q][1] << ", " << err[q][2]);
-    CHECK(std::log2(std::abs(err[q][0] / err[q][1])) > 0.8);
-    CHECK(std::log2(std::abs(err[q][1] / err[q][2])) > 0.8);
+    CHECK(test::ObservedOrder(err[q][0], err[q][1]) > 0.8);
+    CHECK(test::ObservedOrder(err[q][1], err[q][2]) > 0.8);
     CHECK(std::abs(err[q][2]) < 0.02);
   }
 }

@@ -11,9 +11,11 @@
 #include "breach/bem/green_finite.h"
 #include "breach/bem/solver.h"
 #include "breach/core/error.h"
+#include "breach/dynamics/rigid_body.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
+#include "support/convergence.h"
 #include "test_util.h"
 #include "wamit_out.h"
 
@@ -151,7 +153,7 @@ TEST_CASE("Finite depth tends to infinite depth as h grows", "[verification][bem
   }
   WARN("finite against infinite depth at nu h = 3, 6, 12, 24: " << diff[0] << ", " << diff[1] << ", " << diff[2] << ", " << diff[3]);
   for (std::size_t i = 1; i < diff.size(); ++i) {
-    const double order = std::log2(diff[i - 1] / diff[i]);
+    const double order = test::ObservedOrder(diff[i - 1], diff[i]);
     INFO("order between nu h = " << 3 * (1 << (i - 1)) << " and " << 3 * (1 << i) << ": " << order);
     CHECK(order > 2.5);
   }
@@ -166,7 +168,7 @@ TEST_CASE("Finite-depth Green function: bad input", "[unit][bem]") {
   CHECK_THROWS_WITH(t.Evaluate(1.0, -1.5, -2.5), Catch::Contains("outside its table"));
 }
 
-TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[verification][bem]") {
+TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[regression][bem]") {
   // WAMIT's test03 output holds the motion RAOs (not the coefficients): they test A, B and X
   // together, across the heave resonance (about 2.5 s). Body origin (and G) 0.515 m below the
   // waterline; radii of gyration 0.742, 0.742, 1; restoring C33, C44, C55 from the file (rho = 1).
@@ -179,7 +181,7 @@ TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[ver
   o.depth_m = 7.14;
   o.reference_point_m = {0, 0, -0.515};
   const bem::BemSolver solver(mesh, o);
-  bem::Matrix6d mass = bem::Matrix6d::Zero(), c = bem::Matrix6d::Zero();
+  core::Matrix66 mass = core::Matrix66::Zero(), c = core::Matrix66::Zero();
   const double m = 3.13263;
   mass.diagonal() << m, m, m, m * 0.742 * 0.742, m * 0.742 * 0.742, m;
   c(2, 2) = kG * 3.1326;
@@ -190,7 +192,7 @@ TEST_CASE("WAMIT test03: cylinder R = T = 1 in 7.14 m depth, motion RAOs", "[ver
     const auto r = solver.Solve(omega);
     INFO("T = " << w.period_s);
     CHECK(r.wavenumber_per_m == Approx(w.wavenumber).epsilon(1e-5));
-    const auto rao = bem::MotionRao(omega, mass, r.added_mass, r.damping, c, r.excitation);
+    const auto rao = dynamics::MotionRao(omega, mass, r.added_mass, r.damping, c, r.excitation);
     for (int i : {0, 2, 4}) {
       INFO("RAO " << i + 1);
       CHECK(std::abs(std::abs(rao(i, 0)) / w.rao_mod[static_cast<std::size_t>(i)] - 1.0) < 0.01);
@@ -216,7 +218,7 @@ void CheckWamitHemisphere(double t_from, double t_to, int expected_periods) {
   o.depth_m = 50.0;
   o.reference_point_m = {0, 0, -2};  // WAMIT's body origin (ZBODY = -2)
   const bem::BemSolver solver(TopPanels(closed, false), o, TopPanels(closed, true));
-  REQUIRE(solver.symmetry() == "x = 0, y = 0");
+  REQUIRE(solver.symmetry().Name() == "x = 0, y = 0");
   int periods = 0;
   for (const auto& w : ref) {
     if (!(w.period_s > 0.0) || !w.has_a[2][2] || w.period_s < t_from - 1e-9 || w.period_s > t_to + 1e-9) continue;
@@ -241,9 +243,9 @@ void CheckWamitHemisphere(double t_from, double t_to, int expected_periods) {
 
 }  // namespace
 
-TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 0.5 s to 20 s", "[verification][bem]") { CheckWamitHemisphere(0.5, 20.0, 40); }
-TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 20.5 s to 40 s", "[verification][bem]") { CheckWamitHemisphere(20.5, 40.0, 40); }
-TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 40.5 s to 60 s", "[verification][bem]") { CheckWamitHemisphere(40.5, 60.0, 40); }
+TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 0.5 s to 20 s", "[regression][bem]") { CheckWamitHemisphere(0.5, 20.0, 40); }
+TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 20.5 s to 40 s", "[regression][bem]") { CheckWamitHemisphere(20.5, 40.0, 40); }
+TEST_CASE("WAMIT hemisphere R = 5 in 50 m depth: periods 40.5 s to 60 s", "[regression][bem]") { CheckWamitHemisphere(40.5, 60.0, 40); }
 
 TEST_CASE("Barge 40 m x 10 m x 2 m in 5 m of water: damping from the radiated energy flux in finite depth", "[verification][bem]") {
   // Most panel pairs of this long body are farther apart than the depth, where the fast form
@@ -281,7 +283,7 @@ TEST_CASE("Finite-depth BEM: bad input", "[unit][bem]") {
   o.depth_m = 0.5;  // the hemisphere's draft is 1 m
   CHECK_THROWS_WITH(bem::BemSolver(hull, o), Catch::Contains("shallower than the draft"));
   o.depth_m = -3.0;
-  CHECK_THROWS_WITH(bem::BemSolver(hull, o), Catch::Contains("depth must be positive"));
+  CHECK_THROWS_WITH(bem::BemSolver(hull, o), Catch::Contains("depth_m (the water depth) must be positive"));
   o.depth_m = 5.0;
   o.keep_potentials = true;
   const bem::BemSolver s(hull, o);

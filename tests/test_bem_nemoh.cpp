@@ -24,6 +24,7 @@
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
+#include "support/convergence.h"
 #include "source_method.h"
 #include "test_util.h"
 
@@ -165,12 +166,12 @@ double CheckAquaplusCylinder(bem::Formulation formulation) {
 
 }  // namespace
 
-TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitation", "[verification][bem]") {
+TEST_CASE("NEMOH cylinder R = 5, draft 10 against Aquaplus: 6x6 A, B and excitation", "[regression][bem]") {
   const double worst = CheckAquaplusCylinder(bem::Formulation::kPotential);
   WARN("NEMOH cylinder against Aquaplus: worst difference " << worst << " of a curve's peak");
 }
 
-TEST_CASE("NEMOH cylinder against Aquaplus, source formulation (Aquaplus's scheme)", "[verification][bem]") {
+TEST_CASE("NEMOH cylinder against Aquaplus, source formulation (Aquaplus's scheme)", "[regression][bem]") {
   const double worst = CheckAquaplusCylinder(bem::Formulation::kSource);
   WARN("NEMOH cylinder against Aquaplus, source formulation: worst difference " << worst << " of a curve's peak");
 }
@@ -220,7 +221,7 @@ void CheckNonSymmetrical(int part) {
     else {
       r.added_mass.setConstant(nan);
       r.damping.setConstant(nan);
-      r.excitation = bem::Matrix6Xcd::Constant(6, 1, std::complex<double>(nan, nan));
+      r.excitation = core::Matrix6Xcd::Constant(6, 1, std::complex<double>(nan, nan));
       r.wavenumber_per_m = w * w / o.gravity_m_s2;
     }
     for (const auto& [ij, rows] : ra) {
@@ -330,9 +331,9 @@ void CheckNonSymmetrical(int part) {
 
 }  // namespace
 
-TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 1", "[verification][bem]") { CheckNonSymmetrical(0); }
-TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 2", "[verification][bem]") { CheckNonSymmetrical(1); }
-TEST_CASE("NEMOH non-symmetrical body: long-wave heave damping against the references' own", "[verification][bem]") { CheckNonSymmetrical(2); }
+TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 1", "[regression][bem]") { CheckNonSymmetrical(0); }
+TEST_CASE("NEMOH non-symmetrical body against HydroStar: 6x6 A, B and excitation, part 2", "[regression][bem]") { CheckNonSymmetrical(1); }
+TEST_CASE("NEMOH non-symmetrical body: long-wave heave damping against the references' own", "[regression][bem]") { CheckNonSymmetrical(2); }
 
 // What the references computed. HydroStar's and Aquaplus's prism coefficients are those of a
 // constant-panel source method on NEMOH's 280-panel mesh: tests/source_method.h (a second panel
@@ -379,7 +380,7 @@ double WorstOfScale(const std::map<std::string, Curve>& curves, const std::strin
 
 }  // namespace
 
-TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroStar", "[verification][bem]") {
+TEST_CASE("NEMOH prism: a source method on NEMOH's 280 panels reproduces HydroStar", "[regression][bem]") {
   // Every tenth HydroStar frequency (0.1, 0.575, 1.05, 1.525, 2.0 rad/s), the full 6x6 A and B and
   // the six forces (real and imaginary parts), each against its curve's peak over these
   // frequencies as in the comparison above. Tolerance 1 %: the two source codes differ only in
@@ -474,7 +475,7 @@ TEST_CASE("NEMOH prism: the source method's long-wave heave error is its flux er
   }
   INFO("source sum error " << flux_error[0] << ", " << flux_error[1] << "; B33 balance " << balance_error[0] << ", " << balance_error[1]);
   CHECK(flux_error[0] > 0.07);  // 8.3 % on NEMOH's mesh, where HydroStar's B33 is 8.4 % above its own balance
-  CHECK(std::log2(flux_error[0] / flux_error[1]) > 0.8);  // first order
+  CHECK(test::ObservedOrder(flux_error[0], flux_error[1]) > 0.8);  // first order
 }
 
 TEST_CASE("NEMOH prism: source and potential formulations converge to the same coefficients", "[verification][bem]") {
@@ -513,7 +514,7 @@ TEST_CASE("NEMOH prism: source and potential formulations converge to the same c
   }
 }
 
-TEST_CASE("NEMOH prism: the yaw moment's phase at omega = 2 is HydroStar's mesh", "[verification][bem]") {
+TEST_CASE("NEMOH prism: the yaw moment's phase at omega = 2 is HydroStar's mesh", "[regression][bem]") {
   // HydroStar's yaw moment at omega = 2 is 3-5 degrees in phase from ours on every mesh (126.1
   // against 120.4-121.6 degrees, 280 to 4480 panels). The source method gives HydroStar's phase on
   // NEMOH's 280 panels (126.2) and moves to ours with refinement (122.9, 122.0): the gap between
@@ -543,7 +544,7 @@ TEST_CASE("NEMOH prism: the yaw moment's phase at omega = 2 is HydroStar's mesh"
   CHECK(gap[2] < 1.5);
 }
 
-TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar", "[verification][bem]") {
+TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar", "[regression][bem]") {
   // The issue's comparison like for like, as WAMIT's runs are compared on WAMIT's meshes: the
   // scheme HydroStar used (bem::Formulation::kSource) on the mesh it used, at all 41 of its
   // frequencies (0.1 to 2.0 rad/s), full 6x6 A and B and the six forces (real and imaginary parts
@@ -593,7 +594,7 @@ TEST_CASE("NEMOH prism: our source formulation on NEMOH's mesh against HydroStar
   WARN("NEMOH prism, source formulation on NEMOH's 280 panels against HydroStar at 41 frequencies: worst " << worst << " of a curve's peak (" << where << ")");
 }
 
-TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and its limits", "[verification][bem]") {
+TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and its limits", "[regression][bem]") {
   // HAMS (constant panels, potential formulation, waterplane lid: our scheme) on its own mesh of
   // the OC4 semi-submersible (tests/data/bem/hams-deepcwind: 2958 panels by its y = 0 symmetry,
   // 276 lid panels, depth 200 m; Buoy.1 in WAMIT's form A / rho, B / (rho omega); rows 0 and -1 are
@@ -620,7 +621,7 @@ TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and 
   }
   REQUIRE(a_ref.size() == 5 * 36);
   const double depth = 200.0, g = 9.80665;
-  auto compare = [&](const bem::Matrix6d& a, double key) {
+  auto compare = [&](const core::Matrix66& a, double key) {
     for (int i = 1; i <= 6; ++i)
       for (int j = 1; j <= 6; ++j) {
         const double ref = a_ref.at({key, i, j});
@@ -632,7 +633,7 @@ TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and 
         CHECK(std::abs(a(i - 1, j - 1) / ref - 1.0) < (key == 0.0 && i == 3 && j == 3 ? 0.015 : 0.01));
       }
   };
-  bem::LimitOptions lo;
+  bem::BemOptions lo;
   lo.rho_kg_m3 = 1.0;
   lo.depth_m = depth;
   compare(bem::AddedMassLimit(hull, bem::FrequencyLimit::kZero, lo), 0.0);
@@ -643,7 +644,7 @@ TEST_CASE("HAMS's OC4 DeepCwind semi-submersible on HAMS's mesh: added mass and 
   o.depth_m = depth;
   o.accept_gaps = true;
   const bem::BemSolver solver(hull, o, lid);
-  CHECK(solver.symmetry() == "y = 0");
+  CHECK(solver.symmetry().Name() == "y = 0");
   CHECK_THAT(solver.mesh_note(), Catch::Contains("78 free edge(s)"));
   for (double k : {0.5, 1.0, 1.5}) {
     const auto r = solver.Solve(std::sqrt(g * k * std::tanh(k * depth)));

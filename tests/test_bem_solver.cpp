@@ -18,6 +18,7 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
+#include "support/convergence.h"
 #include "test_util.h"
 #include "wamit_out.h"
 
@@ -95,7 +96,7 @@ TEST_CASE("Fast wave term against direct quadrature of the defining integral", "
     }
 }
 
-TEST_CASE("WAMIT test01: truncated cylinder R = 1, T = 0.5, infinite depth", "[verification][bem]") {
+TEST_CASE("WAMIT test01: truncated cylinder R = 1, T = 0.5, infinite depth", "[regression][bem]") {
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-test01.out");
   REQUIRE(ref.size() == 3);
   const auto mesh = meshtool::ReadGdf(kData + "/wamit-test01/test01.gdf");
@@ -131,7 +132,7 @@ TEST_CASE("WAMIT test01: truncated cylinder R = 1, T = 0.5, infinite depth", "[v
   }
 }
 
-TEST_CASE("WAMIT test02: the lid removes the irregular frequencies", "[verification][bem]") {
+TEST_CASE("WAMIT test02: the lid removes the irregular frequencies", "[regression][bem]") {
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-test02.out");
   const auto ref01 = test::ReadWamitOut(kData + "/bem/wamit-test01.out");
   REQUIRE(ref.size() == 2);
@@ -169,7 +170,7 @@ TEST_CASE("WAMIT test02: the lid removes the irregular frequencies", "[verificat
   CHECK(Rel(lidded.Solve(omega).added_mass(2, 2), a33) < 0.01);
 }
 
-TEST_CASE("WAMIT hemisphere R = 5: radiation and excitation over periods", "[verification][bem]") {
+TEST_CASE("WAMIT hemisphere R = 5: radiation and excitation over periods", "[regression][bem]") {
   // WAMIT's run is in 50 m depth; periods up to 7 s are deep water to better than 0.1 % (K h >= 4.1),
   // so the deep-water solver is compared there (all periods in finite depth: test_bem_finite.cpp).
   const auto ref = test::ReadWamitOut(kData + "/bem/wamit-hemisphere-R5-h50.out");
@@ -225,7 +226,7 @@ TEST_CASE("Physics: Haskind = direct, far-field damping, positive damping, recip
       CHECK(Rel(far, r.damping(j, j)) < (j < 3 ? 0.01 : 0.04));
     }
     // B positive semi-definite (radiated power >= 0 for any motion).
-    const Eigen::SelfAdjointEigenSolver<bem::Matrix6d> es(0.5 * (r.damping + r.damping.transpose()));
+    const Eigen::SelfAdjointEigenSolver<core::Matrix66> es(0.5 * (r.damping + r.damping.transpose()));
     CHECK(es.eigenvalues().minCoeff() > -1e-3 * es.eigenvalues().maxCoeff());  // B is nearly rank-deficient: discretisation
     // Reciprocity A_ij = A_ji, B_ij = B_ji holds for the exact solution; collocation keeps it to
     // the discretisation error, large at this sharp-edged cylinder on this mesh (WAMIT's own A15
@@ -253,8 +254,8 @@ TEST_CASE("Hemisphere heave: A33 and B33 converge at second order", "[slow][bem]
     a33.push_back(r.added_mass(2, 2));
     b33.push_back(r.damping(2, 2));
   }
-  const double pa = std::log2(std::abs(a33[0] - a33[1]) / std::abs(a33[1] - a33[2]));
-  const double pb = std::log2(std::abs(b33[0] - b33[1]) / std::abs(b33[1] - b33[2]));
+  const double pa = test::ObservedOrderOfSolutions(a33[0], a33[1], a33[2]);
+  const double pb = test::ObservedOrderOfSolutions(b33[0], b33[1], b33[2]);
   WARN("observed order A33 " << pa << ", B33 " << pb);
   CHECK(pa > 1.7);
   CHECK(pb > 1.7);
@@ -367,7 +368,7 @@ TEST_CASE("Hemisphere at K R = 5: |X3| is mesh-independent and the heave energy 
   }
   INFO("|X3| " << x3[0] << " " << x3[1] << " " << x3[2] << "; energy residual " << residual[0] << " " << residual[1] << " " << residual[2]);
   CHECK(Rel(x3[1], x3[2]) < 0.003);
-  const double p1 = std::log(residual[0] / residual[1]) / std::log(1.5), p2 = std::log(residual[1] / residual[2]) / std::log(1.5);
+  const double p1 = test::ObservedOrder(residual[0], residual[1], 1.5), p2 = test::ObservedOrder(residual[1], residual[2], 1.5);
   CHECK(p1 > 1.4);
   CHECK(p2 > 1.4);
   CHECK(residual[2] < 0.03);
@@ -381,7 +382,7 @@ TEST_CASE("Reciprocity: A and B symmetric to 1e-6 on a smooth hull, the asymmetr
   // B 4.1e-6, 6.0e-7, 4.5e-8 at 384, 1536, 6144 panels (order 2.8-3.9). A truncated cylinder's sharp bottom edge slows it to order
   // 1.1-1.4 (5.9e-3, 2.2e-3, 9.7e-4 for A15 at 384 to 6144 panels): 1e-6 there would need some
   // 10^7 panels, the reason WAMIT's own A15 and A51 differ by 3 % on test01's mesh.
-  auto asymmetry = [](const bem::Matrix6d& m) {
+  auto asymmetry = [](const core::Matrix66& m) {
     double worst = 0.0;
     for (int i = 0; i < 5; ++i)
       for (int j = i + 1; j < 5; ++j) worst = std::max(worst, std::abs(m(i, j) - m(j, i)) / std::sqrt(std::abs(m(i, i) * m(j, j))));
@@ -406,12 +407,12 @@ TEST_CASE("Reciprocity: A and B symmetric to 1e-6 on a smooth hull, the asymmetr
   CHECK(ha[2] < 1e-6);
   CHECK(hb[2] < 1e-6);
   for (const auto* v : {&ha, &hb}) {
-    CHECK(std::log2((*v)[0] / (*v)[1]) > 2.5);
-    CHECK(std::log2((*v)[1] / (*v)[2]) > 2.5);
+    CHECK(test::ObservedOrder((*v)[0], (*v)[1]) > 2.5);
+    CHECK(test::ObservedOrder((*v)[1], (*v)[2]) > 2.5);
   }
   for (const auto* v : {&ca, &cb}) {
-    CHECK(std::log2((*v)[0] / (*v)[1]) > 0.9);
-    CHECK(std::log2((*v)[1] / (*v)[2]) > 0.9);
+    CHECK(test::ObservedOrder((*v)[0], (*v)[1]) > 0.9);
+    CHECK(test::ObservedOrder((*v)[1], (*v)[2]) > 0.9);
   }
 }
 
@@ -421,7 +422,7 @@ TEST_CASE("BEM bad input: clear errors", "[unit][bem]") {
   CHECK_THROWS_WITH(bem::BemSolver(core::Mesh{}, o), Catch::Contains("no panels"));
   bem::BemOptions none = o;
   none.headings_rad.clear();
-  CHECK_THROWS_WITH(bem::BemSolver(hull, none), Catch::Contains("heading list is empty"));
+  CHECK_THROWS_WITH(bem::BemSolver(hull, none), Catch::Contains("headings_rad is empty"));
   const auto above = meshtool::GenerateSphere(1.0, Vec3(0, 0, 0.5), 6, 12);
   CHECK_THROWS_WITH(bem::BemSolver(above, o), Catch::Contains("above the free surface"));
   bem::BemSolver s(hull, o);
@@ -510,8 +511,8 @@ TEST_CASE("Symmetry planes: the split problems reproduce the full solve", "[veri
     const bem::BemSolver a(mesh, o, lid);
     o.use_symmetry = false;
     const bem::BemSolver b(mesh, o, lid);
-    CHECK(a.symmetry() == expect);
-    CHECK(b.symmetry() == "none");
+    CHECK(a.symmetry().Name() == expect);
+    CHECK(b.symmetry().Name() == "none");
     const auto ra = a.Solve(omega), rb = b.Solve(omega);
     CHECK((ra.added_mass - rb.added_mass).cwiseAbs().maxCoeff() < 1e-10 * rb.added_mass.cwiseAbs().maxCoeff());
     CHECK((ra.damping - rb.damping).cwiseAbs().maxCoeff() < 1e-10 * rb.damping.cwiseAbs().maxCoeff());

@@ -6,6 +6,7 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/generate.h"
+#include "support/convergence.h"
 
 using namespace breach;
 using core::kPi;
@@ -16,21 +17,14 @@ struct Errors {
   double area, volume;
 };
 
-// Observed order p = log(e_h / e_{h/2}) / log 2 for each successive pair (MFEM's rate).
-std::vector<double> Orders(const std::vector<double>& e) {
-  std::vector<double> p;
-  for (std::size_t i = 0; i + 1 < e.size(); ++i) p.push_back(std::log(e[i] / e[i + 1]) / std::log(2.0));
-  return p;
-}
-
 void RequireSecondOrder(const std::vector<Errors>& errs) {
   std::vector<double> ea, ev;
   for (const auto& e : errs) {
     ea.push_back(e.area);
     ev.push_back(e.volume);
   }
-  for (double p : Orders(ea)) CHECK(p == Approx(2.0).margin(0.1));
-  for (double p : Orders(ev)) CHECK(p == Approx(2.0).margin(0.1));
+  for (double p : test::ObservedOrders(ea)) CHECK(p == Approx(2.0).margin(0.1));
+  for (double p : test::ObservedOrders(ev)) CHECK(p == Approx(2.0).margin(0.1));
 }
 
 }  // namespace

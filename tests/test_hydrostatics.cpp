@@ -10,6 +10,7 @@
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/meshtool/io.h"
+#include "support/convergence.h"
 #include "test_util.h"
 
 using namespace breach;
@@ -168,7 +169,7 @@ TEST_CASE("Vertical cylinder and sphere: volume and stiffness converge at second
     e44.push_back(Rel(h.stiffness(3, 3), c44));
   }
   for (const auto* e : {&ev, &e33, &e44})
-    for (std::size_t i = 0; i + 1 < e->size(); ++i) CHECK(std::log((*e)[i] / (*e)[i + 1]) / std::log(2.0) == Approx(2.0).margin(0.1));
+    for (std::size_t i = 0; i + 1 < e->size(); ++i) CHECK(test::ObservedOrder((*e)[i], (*e)[i + 1]) == Approx(2.0).margin(0.1));
 
   std::vector<double> sv, s33, s44;
   for (int n : {16, 32, 64}) {
@@ -187,7 +188,7 @@ TEST_CASE("Vertical cylinder and sphere: volume and stiffness converge at second
     s44.push_back(Rel(h.stiffness(3, 3), c44));
   }
   for (const auto* e : {&sv, &s33, &s44})
-    for (std::size_t i = 0; i + 1 < e->size(); ++i) CHECK(std::log((*e)[i] / (*e)[i + 1]) / std::log(2.0) == Approx(2.0).margin(0.15));
+    for (std::size_t i = 0; i + 1 < e->size(); ++i) CHECK(test::ObservedOrder((*e)[i], (*e)[i + 1]) == Approx(2.0).margin(0.15));
 }
 
 TEST_CASE("WAMIT test01: volume and hydrostatic coefficients on WAMIT's own mesh", "[regression][hydrostatics]") {

@@ -18,12 +18,12 @@ namespace breach::bem {
 
 using core::Vec3;
 
-Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const LimitOptions& o, std::string* symmetry) {
+core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const BemOptions& o, std::optional<SymmetryPlanes> symmetry) {
+  o.Validate();
   const auto n = static_cast<Eigen::Index>(mesh.num_panels());
   if (n == 0) throw core::InputError("added mass: the mesh has no panels");
   std::vector<FlatPanel> panels, images;
   const bool finite = std::isfinite(o.depth_m) && limit != FrequencyLimit::kInfiniteFluid;
-  if (finite && !(o.depth_m > 0.0)) throw core::InputError("added mass: the water depth must be positive (got " + std::to_string(o.depth_m) + " m)");
   // Bottom images (finite depth): for n = +-1 .. +-kImages, the panel shifted by 2nh and its
   // free-surface mirror shifted by 2nh, with their signs; n = +-1 integrated over the panel, the
   // farther ones (at least 2h away) as point sources at their centroids. The truncation leaves
@@ -37,7 +37,7 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   std::vector<std::vector<Image>> bottom(finite ? mesh.num_panels() : 0);
   double constant = 0.0;  // the zero-frequency subtraction, sum of 1/(|n| h)
   panels.reserve(mesh.num_panels());
-  const double zfs = o.free_surface_z_m;
+  const double zfs = 0.0;
   for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
     const auto& p = mesh.panels[i];
     Vec3 c[4];
@@ -102,16 +102,19 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   // (y > 0, x > 0 as mirrored), D^c_ik = sum_g chi_c(g) D_(i, g k), r^c_i = (1/|G|) sum_g chi_c(g)
   // r_(g i), and phi_(g k) = sum_c chi_c(g) phi^c_k (as the finite-frequency solver does). The
   // rows r_(g i) come from row i by S_(g i, k) = S_(i, g k).
+  const SymmetryPlanes planes = symmetry ? *symmetry : DetectSymmetry(mesh, core::Mesh{}, o);
   std::optional<std::vector<std::size_t>> partner[2];
-  if (o.use_symmetry) {
-    double size = 0.0;
-    for (const FlatPanel& p : panels) size = std::max(size, p.centroid.norm() + p.diameter);
-    for (int axis = 0; axis < 2; ++axis) partner[axis] = detail::MirrorPartners(panels, axis, 1e-6 * size);
-  }
-  const bool mx = partner[0].has_value(), my = partner[1].has_value();
+  const double tol = detail::MirrorTolerance(panels);
+  for (int axis = 0; axis < 2; ++axis)
+    if (axis == 0 ? planes.x0 : planes.y0) {
+      partner[axis] = detail::MirrorPartners(panels, axis, tol);
+      if (!partner[axis])
+        throw core::InputError(std::string("added mass: the mesh is not mirrored in the plane ") + (axis == 0 ? "x = 0" : "y = 0") +
+                               " that the given symmetry names");
+    }
+  const bool mx = planes.x0, my = planes.y0;
   const std::vector<int> elements = detail::GroupElements(mx, my);
   const int order = static_cast<int>(elements.size());
-  if (symmetry) *symmetry = detail::SymmetryName(mx, my);
   auto image = [&](int g, std::size_t k) {
     if (g == 1) return (*partner[1])[k];
     if (g == 2) return (*partner[0])[k];
@@ -198,7 +201,7 @@ Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& mesh, FrequencyLimi
   Eigen::VectorXd area(n);
   for (Eigen::Index i = 0; i < n; ++i) area[i] = panels[static_cast<std::size_t>(i)].area;
   // A_kj = -rho sum_i phi_j(x_i) n_k,i area_i
-  Eigen::Matrix<double, 6, 6> a = -o.rho_kg_m3 * normals.transpose() * area.asDiagonal() * phi;
+  core::Matrix66 a = -o.rho_kg_m3 * normals.transpose() * area.asDiagonal() * phi;
   return a;
 }
 

@@ -4,8 +4,13 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <algorithm>
 
-namespace breach::bem::detail {
+#include "breach/bem/solver.h"
+#include "breach/bem/symmetry.h"
+
+namespace breach::bem {
+namespace detail {
 
 using core::Vec3;
 
@@ -52,11 +57,43 @@ std::vector<int> GroupElements(bool mirror_x, bool mirror_y) {
   return e;
 }
 
-const char* SymmetryName(bool mirror_x, bool mirror_y) {
-  if (mirror_x && mirror_y) return "x = 0, y = 0";
-  if (mirror_y) return "y = 0";
-  if (mirror_x) return "x = 0";
+double MirrorTolerance(const std::vector<FlatPanel>& body) {
+  double size = 0.0;
+  for (const FlatPanel& p : body) size = std::max(size, p.centroid.norm() + p.diameter);
+  return 1e-6 * size;
+}
+
+std::vector<FlatPanel> FlatPanels(const core::Mesh& mesh) {
+  std::vector<FlatPanel> out;
+  out.reserve(mesh.num_panels());
+  for (const auto& p : mesh.panels) {
+    Vec3 c[4];
+    for (int k = 0; k < p.size(); ++k) c[k] = mesh.vertex(p, k);
+    out.push_back(MakePanel(c, p.size()));
+  }
+  return out;
+}
+
+}  // namespace detail
+
+std::string SymmetryPlanes::Name() const {
+  if (x0 && y0) return "x = 0, y = 0";
+  if (y0) return "y = 0";
+  if (x0) return "x = 0";
   return "none";
 }
 
-}  // namespace breach::bem::detail
+SymmetryPlanes DetectSymmetry(const core::Mesh& wetted, const core::Mesh& lid, const BemOptions& options) {
+  if (!options.use_symmetry || options.formulation == Formulation::kSource) return {};
+  const std::vector<FlatPanel> body = detail::FlatPanels(wetted), cover = detail::FlatPanels(lid);
+  const double tol = detail::MirrorTolerance(body);
+  bool ok[2];
+  for (int axis = 0; axis < 2; ++axis)
+    ok[axis] = detail::MirrorPartners(body, axis, tol).has_value() && detail::MirrorPartners(cover, axis, tol).has_value();
+  return {ok[0], ok[1]};
+}
+
+namespace detail {
+
+}  // namespace detail
+}  // namespace breach::bem

@@ -6,12 +6,19 @@
 #include <vector>
 
 #include "breach/bem/rankine.h"
+#include "breach/core/mesh.h"
 
 namespace breach::bem::detail {
 
 // For each panel, the index of its mirror image in the plane (axis 0: x = 0, axis 1: y = 0), or
 // nothing if some panel has none or lies on the plane. tol: distance between centroids.
 std::optional<std::vector<std::size_t>> MirrorPartners(const std::vector<FlatPanel>& panels, int axis, double tol);
+
+// The distance within which mirrored centroids are taken to coincide: 1e-6 of the body's size.
+double MirrorTolerance(const std::vector<FlatPanel>& body);
+
+// The flat panels of a mesh (MakePanel of each).
+std::vector<FlatPanel> FlatPanels(const core::Mesh& mesh);
 
 // The group of the planes used: elements 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both.
 std::vector<int> GroupElements(bool mirror_x, bool mirror_y);
@@ -23,7 +30,5 @@ inline double Character(int order, int c, int g) {
   return (__builtin_popcount(static_cast<unsigned>(c & g)) % 2) ? -1.0 : 1.0;
 }
 
-// "x = 0, y = 0", "y = 0", "x = 0" or "none".
-const char* SymmetryName(bool mirror_x, bool mirror_y);
 
 }  // namespace breach::bem::detail

@@ -135,11 +135,38 @@ std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings, Formulation
   return (formulation == Formulation::kSource ? 32 : 16) * n * n + 16 * n * m * 4 + 512 * n;
 }
 
-BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid) : options_(std::move(options)) {
+const char* FormulationName(Formulation f) { return f == Formulation::kSource ? "source" : "potential"; }
+
+void BemOptions::Validate() const {
+  auto fail = [](const std::string& field, const std::string& bound, double found) {
+    throw core::InputError("bem options: " + field + " must be " + bound + ", found " + std::to_string(found));
+  };
+  if (!(rho_kg_m3 > 0.0) || !std::isfinite(rho_kg_m3)) fail("rho_kg_m3", "positive and finite", rho_kg_m3);
+  if (!(gravity_m_s2 > 0.0) || !std::isfinite(gravity_m_s2)) fail("gravity_m_s2", "positive and finite", gravity_m_s2);
+  if (!(depth_m > 0.0)) fail("depth_m (the water depth)", "positive (infinity for deep water)", depth_m);
+  if (!(far_ratio >= 1.0) || !std::isfinite(far_ratio)) fail("far_ratio", "at least 1 and finite", far_ratio);
+  if (!reference_point_m.allFinite()) throw core::InputError("bem options: reference_point_m must be finite");
+  if (headings_rad.empty()) throw core::InputError("bem options: headings_rad is empty (give at least one heading)");
+  for (double h : headings_rad)
+    if (!std::isfinite(h)) fail("headings_rad", "finite", h);
+}
+
+WaveCondition WaveCondition::At(double omega, double g, double depth) {
+  if (!(omega > 0.0) || !std::isfinite(omega)) throw core::InputError("bem: omega must be positive and finite (rad/s), found " + std::to_string(omega));
+  if (!(g > 0.0)) throw core::InputError("bem: g must be positive, found " + std::to_string(g));
+  if (!(depth > 0.0)) throw core::InputError("bem: the water depth must be positive, found " + std::to_string(depth) + " m");
+  WaveCondition w;
+  w.omega_rad_s = omega;
+  w.nu_per_m = omega * omega / g;
+  w.k0_per_m = std::isfinite(depth) ? FiniteDepthWavenumber(w.nu_per_m, depth) : w.nu_per_m;
+  return w;
+}
+
+BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid, std::optional<SymmetryPlanes> symmetry)
+    : options_(std::move(options)) {
+  options_.Validate();
   if (mesh.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
-  if (options_.headings_rad.empty()) throw core::InputError("bem: the heading list is empty");
   const double depth = options_.depth_m;
-  if (!(depth > 0.0)) throw core::InputError("bem: the water depth must be positive (got " + std::to_string(depth) + " m)");
   panels_.reserve(mesh.num_panels());
   images_.reserve(mesh.num_panels());
   for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
@@ -237,7 +264,7 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
     }
   }
-  DetectSymmetry();
+  BuildSymmetry(symmetry ? *symmetry : DetectSymmetry(mesh, lid, options_));
 }
 
 void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const {
@@ -294,11 +321,6 @@ std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(double nu, const std::vec
     for (int k = 0; k < p.n; ++k) add(p.corner[static_cast<std::size_t>(k)]);
   const double r_max = std::hypot(xmax - xmin, ymax - ymin);
   return std::make_unique<FiniteDepthGreen>(nu, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m));
-}
-
-double BemSolver::IncidentWavenumber(double omega) const {
-  const double nu = omega * omega / options_.gravity_m_s2;
-  return finite_depth() ? FiniteDepthWavenumber(nu, options_.depth_m) : nu;
 }
 
 SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k) const {
@@ -405,10 +427,10 @@ Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wa
   return wave.nu * (rankine + w);
 }
 
-void BemSolver::BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const {
+void BemSolver::BoundaryData(const WaveCondition& wc, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const {
   // Normal velocities: the six radiation modes, then -dphi_I/dn per heading; the incident
   // potential and its normal derivative at the centroids.
-  const double g = options_.gravity_m_s2, k = IncidentWavenumber(omega);
+  const double g = options_.gravity_m_s2, k = wc.k0_per_m, omega = wc.omega_rad_s;
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   vn.resize(n, 6 + nh);
@@ -570,26 +592,26 @@ void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::Mat
   out.solve_s += Seconds(t_phi);
 }
 
-std::string BemSolver::symmetry() const { return detail::SymmetryName(sym_.mirror_x, sym_.mirror_y); }
 
-
-void BemSolver::DetectSymmetry() {
+void BemSolver::BuildSymmetry(SymmetryPlanes planes) {
   sym_ = Symmetry{};
-  if (!options_.use_symmetry || options_.formulation == Formulation::kSource) return;
-  double size = 0.0;
-  for (const FlatPanel& p : panels_) size = std::max(size, p.centroid.norm() + p.diameter);
-  const double tol = 1e-6 * size;
+  if (!planes.any()) return;
+  if (options_.formulation == Formulation::kSource)
+    throw core::InputError("bem: the source formulation solves the whole body; it takes no planes of symmetry");
+  const double tol = detail::MirrorTolerance(panels_);
   std::optional<std::vector<std::size_t>> by[2], bl[2];  // per axis: body, lid partners
-  bool ok[2];
+  const bool ok[2] = {planes.x0, planes.y0};
   for (int axis = 0; axis < 2; ++axis) {
+    if (!ok[axis]) continue;
     by[axis] = detail::MirrorPartners(panels_, axis, tol);
     bl[axis] = detail::MirrorPartners(lid_, axis, tol);
-    ok[axis] = by[axis].has_value() && bl[axis].has_value();
+    if (!by[axis] || !bl[axis])
+      throw core::InputError(std::string("bem: the ") + (by[axis] ? "lid" : "wetted surface") + " is not mirrored in the plane " +
+                             (axis == 0 ? "x = 0" : "y = 0") + " that the given symmetry names");
   }
   sym_.mirror_x = ok[0];
   sym_.mirror_y = ok[1];
-  sym_.order = (ok[0] ? 2 : 1) * (ok[1] ? 2 : 1);
-  if (sym_.order == 1) return;
+  sym_.order = planes.order();
   // Group elements: 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both. The fundamental part:
   // y > 0 (if mirrored in y) and x > 0 (if mirrored in x).
   auto fill = [&](const std::vector<FlatPanel>& panels, const std::optional<std::vector<std::size_t>>& px,
@@ -758,7 +780,8 @@ FrequencyResult BemSolver::Solve(double omega) const {
     throw core::InputError("bem: the frequency must be positive and finite (got omega = " + std::to_string(omega) +
                            " rad/s); the limits 0 and infinity are computed by AddedMassLimit");
   const auto t_start = std::chrono::steady_clock::now();
-  const double g = options_.gravity_m_s2, nu = omega * omega / g, rho = options_.rho_kg_m3;
+  const WaveCondition wc = WaveCondition::At(omega, options_.gravity_m_s2, options_.depth_m);
+  const double nu = wc.nu_per_m, rho = options_.rho_kg_m3;
   const auto n = static_cast<Eigen::Index>(panels_.size());
   const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
   WaveTerm wave{nu, table.get(), {}, {}, false};
@@ -769,10 +792,10 @@ FrequencyResult BemSolver::Solve(double omega) const {
   }
   const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
   Eigen::MatrixXcd vn, phi_inc, dphi_inc;
-  BoundaryData(omega, vn, &phi_inc, &dphi_inc);
+  BoundaryData(wc, vn, &phi_inc, &dphi_inc);
   FrequencyResult out;
   out.omega_rad_s = omega;
-  out.wavenumber_per_m = IncidentWavenumber(omega);
+  out.wavenumber_per_m = wc.k0_per_m;
   const double setup_s = Seconds(t_start);  // the finite-depth table and the boundary data
   Eigen::MatrixXcd rhs;
   if (options_.formulation == Formulation::kSource) SolveSource(omega, wave, vn, rhs, out);
@@ -824,7 +847,7 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k0 = result.wavenumber_per_m;
   const double nu = omega * omega / g;
   Eigen::MatrixXcd vn;
-  BoundaryData(omega, vn, nullptr, nullptr);
+  BoundaryData(WaveCondition{omega, nu, k0}, vn, nullptr, nullptr);
   const auto np = static_cast<Eigen::Index>(points.size());
   FieldPotentials out;
   out.incident.resize(np, nh);
@@ -852,17 +875,6 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
   }
   out.radiation = total.leftCols(6);
   out.scattered = total.rightCols(nh);
-  return out;
-}
-
-Matrix6Xcd MotionRao(double omega, const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping, const Matrix6d& stiffness,
-                     const Matrix6Xcd& excitation) {
-  const Complex i(0.0, 1.0);
-  const Eigen::Matrix<Complex, 6, 6> h = (-omega * omega * (mass + added_mass) + stiffness).cast<Complex>() + i * omega * damping.cast<Complex>();
-  Eigen::FullPivLU<Eigen::Matrix<Complex, 6, 6>> lu(h);
-  Matrix6Xcd out(6, excitation.cols());
-  // Modes without mass, stiffness or coupling (e.g. yaw of a free body at rest) stay at zero.
-  for (Eigen::Index c = 0; c < excitation.cols(); ++c) out.col(c) = lu.solve(excitation.col(c));
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "breach/core/atomic_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +37,13 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
     std::remove(tmp.c_str());
     throw InputError("cannot move the finished file into place: " + ec.message(), {path, 0, 0, -1});
   }
+}
+
+std::string FileExtension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  if (!e.empty() && e[0] == '.') e.erase(0, 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
 }
 
 }  // namespace breach::core

@@ -4,11 +4,12 @@
 
 namespace breach::core {
 
+Eigen::Quaterniond AttitudeQuaternion(double heel_rad, double trim_rad, double yaw_rad) {
+  return Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()) * Eigen::AngleAxisd(trim_rad, Vec3::UnitY()) * Eigen::AngleAxisd(heel_rad, Vec3::UnitX());
+}
+
 Mat3 RotationFromAttitude(double heel_rad, double trim_rad, double yaw_rad) {
-  const Mat3 rx = Eigen::AngleAxisd(heel_rad, Vec3::UnitX()).toRotationMatrix();
-  const Mat3 ry = Eigen::AngleAxisd(trim_rad, Vec3::UnitY()).toRotationMatrix();
-  const Mat3 rz = Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix();
-  return rz * ry * rx;
+  return AttitudeQuaternion(heel_rad, trim_rad, yaw_rad).toRotationMatrix();
 }
 
 RigidTransform RigidTransform::Inverse() const {

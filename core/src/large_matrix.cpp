@@ -1,5 +1,8 @@
 #include "breach/core/large_matrix.h"
 
+#include <fstream>
+#include <string>
+
 #include <sys/mman.h>
 
 #include <cstdlib>
@@ -25,5 +28,14 @@ LargeComplexMatrix::LargeComplexMatrix(Eigen::Index rows, Eigen::Index cols) : r
 }
 
 void LargeComplexMatrix::Free::operator()(std::complex<double>* p) const { std::free(p); }
+
+std::size_t AvailableMemoryBytes() {
+  std::ifstream mi("/proc/meminfo");
+  std::string key, unit;
+  double kb = 0.0;
+  while (mi >> key >> kb >> unit)
+    if (key == "MemAvailable:") return static_cast<std::size_t>(kb * 1024.0);
+  return 0;
+}
 
 }  // namespace breach::core

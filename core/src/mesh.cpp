@@ -1,6 +1,8 @@
 #include "breach/core/mesh.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -75,6 +77,23 @@ void Mesh::FlipAll() {
     else
       std::swap(p.v[1], p.v[3]);
   }
+}
+
+std::string GeometryHash(std::initializer_list<const Mesh*> meshes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto add = [&](const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ b[i]) * 1099511628211ULL;
+  };
+  for (const Mesh* m : meshes) {
+    const std::size_t n = m->num_panels();
+    add(&n, sizeof n);
+    for (const auto& v : m->vertices) add(v.data(), 3 * sizeof(double));
+    for (const auto& p : m->panels) add(p.v.data(), sizeof(p.v));
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 Mesh Mesh::Mirrored(int axis) const {

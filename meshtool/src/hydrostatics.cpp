@@ -22,9 +22,9 @@ using core::NumericalError;
 using core::Vec3;
 
 core::Mat3 AttitudeRotation(const FloatingPosition& p) {
-  return (Eigen::AngleAxisd(p.trim_rad, Vec3::UnitY()) * Eigen::AngleAxisd(p.heel_rad, Vec3::UnitX()) *
-          Eigen::AngleAxisd(-p.heel_axis_rad, Vec3::UnitZ()))
-      .toRotationMatrix();
+  // The one attitude convention (core::RotationFromAttitude, docs/conventions.md), after turning the
+  // ship by -heel_axis about z so that the heel axis lies along x.
+  return (core::AttitudeQuaternion(p.heel_rad, p.trim_rad, 0.0) * Eigen::AngleAxisd(-p.heel_axis_rad, Vec3::UnitZ())).toRotationMatrix();
 }
 
 namespace {
@@ -340,7 +340,7 @@ Hydrostatics ComputeHydrostatics(const Mesh& hull, const FloatingPosition& pos, 
   out.km_t_m = out.kb_m + out.bm_t_m;
   out.km_l_m = out.kb_m + out.bm_l_m;
 
-  Matrix6& c = out.stiffness;
+  core::Matrix66& c = out.stiffness;
   c(2, 2) = rg * area;
   c(2, 3) = c(3, 2) = rg * sy;
   c(2, 4) = c(4, 2) = -rg * sx;

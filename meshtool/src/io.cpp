@@ -22,12 +22,6 @@ using core::Mesh;
 using core::Panel;
 using core::Vec3;
 
-std::string Extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  if (!e.empty() && e[0] == '.') e.erase(0, 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 namespace {
 
@@ -159,7 +153,7 @@ void ValidatePly(const std::string& path) {
 }  // namespace
 
 Mesh ReadWithAssimp(const std::string& path, MeshFileInfo* info) {
-  const std::string ext = Extension(path);
+  const std::string ext = core::FileExtension(path);
   if (!std::filesystem::exists(path)) throw InputError("cannot open mesh file (it does not exist)", {path, 0, 0, -1});
   if (ext == "stl") ValidateStl(path);
   if (ext == "ply") ValidatePly(path);
@@ -210,7 +204,7 @@ Mesh ReadWithAssimp(const std::string& path, MeshFileInfo* info) {
 }
 
 Mesh ReadMesh(const std::string& path, MeshFileInfo* info) {
-  const std::string ext = Extension(path);
+  const std::string ext = core::FileExtension(path);
   if (ext == "gdf") return ReadGdf(path, info);
   if (ext == "dat") return ReadNemoh(path, info);
   if (ext == "pnl") return ReadHamsPnl(path, info);
@@ -219,7 +213,7 @@ Mesh ReadMesh(const std::string& path, MeshFileInfo* info) {
 }
 
 void WriteMesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
-  const std::string ext = Extension(path);
+  const std::string ext = core::FileExtension(path);
   for (const auto& f : options.fields)
     if (f.values.size() != mesh.num_panels())
       throw InputError("field '" + f.name + "' has " + std::to_string(f.values.size()) + " values for " +

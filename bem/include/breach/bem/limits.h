@@ -16,32 +16,27 @@
 // reference point. The mesh is the wetted surface (normals into the fluid), below z_fs.
 #pragma once
 
-#include <Eigen/Core>
-#include <limits>
-#include <string>
+#include <optional>
 
+#include "breach/bem/solver.h"
+#include "breach/bem/symmetry.h"
+#include "breach/core/dof.h"
 #include "breach/core/mesh.h"
 
 namespace breach::bem {
 
 enum class FrequencyLimit { kInfiniteFluid, kZero, kInfinite };
 
-struct LimitOptions {
-  double rho_kg_m3 = 1025.0;
-  core::Vec3 reference_point_m = core::Vec3::Zero();
-  double free_surface_z_m = 0.0;
-  double far_ratio = 4.0;  // panel integrals exact within this many panel diameters, monopole beyond
-  // Water depth below the free surface (infinity: deep water). Finite depth adds the images in the
-  // rigid bottom z = z_fs - h and their images in turn (docs/theory/bem.md, "frequency limits").
-  double depth_m = std::numeric_limits<double>::infinity();
-  // Exploit the planes of symmetry x = 0 and y = 0 when the mesh has them (panel by panel): one
-  // system per symmetry class, each of a half or a quarter of the panels.
-  bool use_symmetry = true;
-};
-
-// Throws InputError for an empty mesh or a panel above the free surface; NumericalError for a
-// singular system. symmetry (optional): the planes used, "x = 0, y = 0", "y = 0", "x = 0" or "none".
-Eigen::Matrix<double, 6, 6> AddedMassLimit(const core::Mesh& wetted, FrequencyLimit limit, const LimitOptions& options,
-                                           std::string* symmetry = nullptr);
+// From `options`: rho_kg_m3, reference_point_m, far_ratio (panel integrals exact within this many
+// panel diameters, monopole beyond), depth_m (finite depth adds the images in the rigid bottom
+// z = -h and their images in turn, docs/theory/bem.md "frequency limits") and use_symmetry. The
+// free surface is z = 0. `symmetry`: the planes to split the problem by (one system per symmetry
+// class, each of a half or a quarter of the panels), from DetectSymmetry; detected on the mesh
+// when not given.
+// Throws InputError for options that fail Validate(), an empty mesh, a panel above the free
+// surface or below the sea bed, a mesh not mirrored in the given planes; NumericalError for a
+// singular system.
+core::Matrix66 AddedMassLimit(const core::Mesh& wetted, FrequencyLimit limit, const BemOptions& options,
+                              std::optional<SymmetryPlanes> symmetry = std::nullopt);
 
 }  // namespace breach::bem

@@ -25,17 +25,19 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "breach/bem/green_finite.h"
 #include "breach/bem/rankine.h"
+#include "breach/bem/symmetry.h"
+#include "breach/bem/wave.h"
+#include "breach/core/dof.h"
 #include "breach/core/mesh.h"
 
 namespace breach::bem {
 
 using Complex = std::complex<double>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Matrix6Xcd = Eigen::Matrix<Complex, 6, Eigen::Dynamic>;
 
 // The unknown of the integral equation. kPotential (the default): phi per panel from Green's
 // identity, second order on smooth bodies, with irregular-frequency removal and symmetry.
@@ -44,6 +46,8 @@ using Matrix6Xcd = Eigen::Matrix<Complex, 6, Eigen::Dynamic>;
 // the scheme of the source codes (Hess & Smith; NEMOH, HydroStar, Capytaine): first order, for
 // comparisons with them on their meshes; no lid (its irregular frequencies stay) and no symmetry.
 enum class Formulation { kPotential, kSource };
+// "potential" or "source" (the result files' and the command line's word).
+const char* FormulationName(Formulation formulation);
 
 struct BemOptions {
   double rho_kg_m3 = 1025.0;
@@ -64,15 +68,21 @@ struct BemOptions {
   // set; then it is solved as meshed and mesh_note() says where the gaps are and how wide.
   bool accept_gaps = false;
   Formulation formulation = Formulation::kPotential;
+
+  // Throws InputError naming the field and the violated bound: rho and g positive and finite, at
+  // least one heading and every heading finite, depth positive (infinity: deep water), far_ratio
+  // at least 1, the reference point finite.
+  void Validate() const;
+  bool finite_depth() const { return std::isfinite(depth_m); }
 };
 
 struct FrequencyResult {
   double omega_rad_s = 0.0;
   double wavenumber_per_m = 0.0;  // k0: omega^2/g in deep water, k tanh(kh) = omega^2/g in finite depth
-  Matrix6d added_mass = Matrix6d::Zero();  // kg, kg m, kg m^2
-  Matrix6d damping = Matrix6d::Zero();     // kg/s, kg m/s, kg m^2/s
-  Matrix6Xcd froude_krylov, diffraction, haskind;  // 6 x headings, N/m and N m/m; X = FK + diffraction part
-  Matrix6Xcd excitation;                           // froude_krylov + diffraction
+  core::Matrix66 added_mass = core::Matrix66::Zero();  // kg, kg m, kg m^2
+  core::Matrix66 damping = core::Matrix66::Zero();     // kg/s, kg m/s, kg m^2/s
+  core::Matrix6Xcd froude_krylov, diffraction, haskind;  // 6 x headings, N/m and N m/m; X = FK + diffraction part
+  core::Matrix6Xcd excitation;                           // froude_krylov + diffraction
   double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
   // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
@@ -86,11 +96,14 @@ std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings, Formul
 
 class BemSolver {
  public:
-  // Throws InputError for an empty mesh, a panel above z = 0 or touching it with its centroid,
-  // a zero-area panel, no heading, a depth <= 0 or a panel below the sea bed. `lid` (may be empty): panels on the interior waterplane z = 0
-  // for irregular-frequency removal (extended integral equation, docs/theory/bem.md); never a real
-  // free surface (a flooded compartment's or a moonpool's).
-  BemSolver(const core::Mesh& wetted, BemOptions options, const core::Mesh& lid = core::Mesh{});
+  // Throws InputError for options that fail Validate(), an empty mesh, a panel above z = 0 or
+  // touching it with its centroid, a zero-area panel or a panel below the sea bed. `lid` (may be
+  // empty): panels on the interior waterplane z = 0 for irregular-frequency removal (extended
+  // integral equation, docs/theory/bem.md); never a real free surface (a flooded compartment's or
+  // a moonpool's). `symmetry`: the planes to split the problem by, from DetectSymmetry on this
+  // mesh and lid (detected here when not given; InputError if the mesh is not mirrored in them).
+  BemSolver(const core::Mesh& wetted, BemOptions options, const core::Mesh& lid = core::Mesh{},
+            std::optional<SymmetryPlanes> symmetry = std::nullopt);
 
   // omega > 0. Throws NumericalError (with omega and a hint) if the system is singular or
   // ill-conditioned (rcond below 1e-10).
@@ -109,8 +122,8 @@ class BemSolver {
   void CheckFieldPoints(const std::vector<core::Vec3>& points) const;
 
   std::size_t num_panels() const { return panels_.size(); }
-  // The planes of symmetry in use: "none", "y = 0", "x = 0" or "x = 0, y = 0".
-  std::string symmetry() const;
+  // The planes of symmetry in use.
+  SymmetryPlanes symmetry() const { return {sym_.mirror_x, sym_.mirror_y}; }
   std::size_t num_lid_panels() const { return lid_.size(); }
   // Empty, or a remark on the mesh worth telling the user (components that abut or overlap
   // without shared edges: accepted, unlike a hole).
@@ -142,7 +155,7 @@ class BemSolver {
   };
   // The finite-depth table covering the body, the lid and `extra` points (empty in deep water).
   std::unique_ptr<FiniteDepthGreen> MakeTable(double nu, const std::vector<core::Vec3>& extra) const;
-  bool finite_depth() const { return std::isfinite(options_.depth_m); }
+  bool finite_depth() const { return options_.finite_depth(); }
   // Influence of panel k (with its images and the wave term) at x: dipole and source integrals.
   // px: the depth profile of x when known (finite depth).
   void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source,
@@ -156,11 +169,9 @@ class BemSolver {
   void RankinePair(const core::Vec3& xa, std::size_t kb, const core::Vec3& xb, std::size_t ka, double& dip_ab, double& src_ab, double& dip_ba,
                    double& src_ba) const;
   // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
-  void BoundaryData(double omega, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
+  void BoundaryData(const WaveCondition& wave, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
   // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.
   Complex LidInfluence(const core::Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px = nullptr) const;
-  // The incident wavenumber k0 at omega.
-  double IncidentWavenumber(double omega) const;
 
   // Symmetry group {identity, mirror y, mirror x, both} (order 1, 2 or 4): for each panel of the
   // fundamental part (body then lid, indices into panels_ / lid_), its images under each element.
@@ -169,7 +180,8 @@ class BemSolver {
     bool mirror_y = false, mirror_x = false;
     std::vector<std::array<std::size_t, 4>> body, lid;
   };
-  void DetectSymmetry();
+  // The image tables of the planes given (InputError if a panel has no mirror image in them).
+  void BuildSymmetry(SymmetryPlanes planes);
   // The solution (body unknowns, then the lid's) for all right-hand sides, full or by symmetry.
   void SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
   void SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
@@ -182,10 +194,5 @@ class BemSolver {
   Symmetry sym_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
 };
-
-// Motion RAOs (per metre of wave amplitude) from the equation of motion
-//   [-omega^2 (M + A) + i omega (B + B_ext) + C + C_ext] xi = X   for every heading (column).
-Matrix6Xcd MotionRao(double omega_rad_s, const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping,
-                     const Matrix6d& stiffness, const Matrix6Xcd& excitation);
 
 }  // namespace breach::bem

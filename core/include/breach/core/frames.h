@@ -15,7 +15,9 @@ namespace breach::core {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// Rotation matrix earth_from_ship for the given attitude (radians): R = Rz(yaw) Ry(trim) Rx(heel).
+// Rotation earth_from_ship for the given attitude (radians): R = Rz(yaw) Ry(trim) Rx(heel), the one
+// attitude convention of breach (as a quaternion, and as a matrix).
+Eigen::Quaterniond AttitudeQuaternion(double heel_rad, double trim_rad, double yaw_rad);
 Mat3 RotationFromAttitude(double heel_rad, double trim_rad, double yaw_rad);
 
 // x_to = rotation * x_from + translation.

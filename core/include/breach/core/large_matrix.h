@@ -12,6 +12,10 @@
 
 namespace breach::core {
 
+// The memory the kernel reports available (MemAvailable in /proc/meminfo), bytes; 0 if unknown.
+std::size_t AvailableMemoryBytes();
+
+
 class LargeComplexMatrix {
  public:
   LargeComplexMatrix() = default;

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ class Mesh {
   // Axis-aligned bounding box of the vertices used by panels.
   void BoundingBox(Vec3* lo, Vec3* hi) const;
 };
+
+// FNV-1a over the meshes' panel counts, vertex coordinates (bytes) and panel indices, as 16 hex
+// digits: the geometry a stored result belongs to (checkpoints). Equal meshes, equal hashes.
+std::string GeometryHash(std::initializer_list<const Mesh*> meshes);
 
 // Surface integrals of a mesh, exact for its panels. A warped quad's surface is taken as the four
 // triangles joining its edges to its vertex mean (symmetric; equal to the flat quad when planar).

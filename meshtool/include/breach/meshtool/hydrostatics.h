@@ -18,11 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "breach/core/dof.h"
+#include "breach/core/frames.h"
 #include "breach/core/mesh.h"
 
 namespace breach::meshtool {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 // Where the calm waterplane lies relative to the ship.
 struct FloatingPosition {
@@ -85,7 +86,7 @@ struct Hydrostatics {
   // with Sx, Sy, Ixx' = int x'^2 dA, Iyy' = int y'^2 dA, Ixy' = int x'y' dA about the reference
   // point, and C43 = C34, C53 = C35, C54 = C45 (C64, C65 = 0 as in WAMIT). Without a mass,
   // m = rho V and G = the reference point are not assumed: the gravity terms are left out.
-  Matrix6 stiffness = Matrix6::Zero();
+  core::Matrix66 stiffness = core::Matrix66::Zero();
   // Net vertical force (buoyancy - weight, N) and the moments of buoyancy and weight about the
   // centre of gravity (N m, earth-aligned x' and y'), when the mass is given.
   double residual_force_n = 0.0;
@@ -104,7 +105,8 @@ struct Hydrostatics {
 Hydrostatics ComputeHydrostatics(const core::Mesh& hull, const FloatingPosition& position,
                                  const HydrostaticsOptions& options);
 
-// Rotation earth_from_ship (without translation) of a floating position: Ry(trim) Rx(heel) Rz(-axis).
+// Rotation earth_from_ship (without translation) of a floating position:
+// core::RotationFromAttitude(heel, trim, 0) Rz(-heel_axis), i.e. Ry(trim) Rx(heel) Rz(-heel_axis).
 core::Mat3 AttitudeRotation(const FloatingPosition& position);
 
 // The wetted surface at a floating position, for the panel method: in the earth-aligned frame

@@ -55,7 +55,4 @@ struct WriteOptions {
 // unwritable path, and for fields whose length is not the panel count.
 void WriteMesh(const std::string& path, const core::Mesh& mesh, const WriteOptions& options = {});
 
-// Lower-case extension without the dot ("gdf").
-std::string Extension(const std::string& path);
-
 }  // namespace breach::meshtool

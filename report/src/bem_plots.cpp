@@ -1,4 +1,4 @@
-#include "bem_plots.h"
+#include "breach/report/bem_plots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,21 +6,21 @@
 #include <filesystem>
 #include <numeric>
 
+#include "breach/core/dof.h"
 #include "breach/core/units.h"
 #include "breach/meshtool/render.h"
 #include "breach/report/plot.h"
 
-namespace breach::app {
+namespace breach::report {
 namespace {
 
-const report::Rgb kPalette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}};
-const char* kDof[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const Rgb kPalette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}};
 
 // One panel: three DOFs (first = 0 translations, 3 rotations) of value(result index, dof).
 template <typename F>
 meshtool::Image Panel(const std::string& title, const std::string& y_label, const std::vector<double>& omega, const std::vector<std::size_t>& order,
-                      int first, F value, const std::string& symbol, const bem::Matrix6d* limit) {
-  report::PlotSpec spec;
+                      int first, F value, const std::string& symbol, const core::Matrix66* limit) {
+  PlotSpec spec;
   spec.title = title;
   spec.x_label = "omega (rad/s)";
   spec.y_label = y_label;
@@ -28,9 +28,9 @@ meshtool::Image Panel(const std::string& title, const std::string& y_label, cons
   spec.height_px = 560;
   spec.y_from_zero = true;
   for (int d = first; d < first + 3; ++d) {
-    report::Series s;
-    s.label = symbol + std::to_string(d + 1) + std::to_string(d + 1) + " " + kDof[d];
-    if (symbol.empty()) s.label = kDof[d];
+    Series s;
+    s.label = symbol + std::to_string(d + 1) + std::to_string(d + 1) + " " + std::string(core::kDofNames[static_cast<std::size_t>(d)]);
+    if (symbol.empty()) s.label = std::string(core::kDofNames[static_cast<std::size_t>(d)]);
     s.colour = kPalette[d - first];
     s.markers = order.size() < 30;
     for (std::size_t i : order) {
@@ -39,7 +39,7 @@ meshtool::Image Panel(const std::string& title, const std::string& y_label, cons
     }
     spec.series.push_back(s);
     if (limit) {
-      report::Series inf;
+      Series inf;
       inf.label = s.label.substr(0, 3) + "(inf)";
       inf.colour = s.colour;
       inf.dashed = true;
@@ -49,23 +49,29 @@ meshtool::Image Panel(const std::string& title, const std::string& y_label, cons
       spec.series.push_back(inf);
     }
   }
-  return report::RenderPlot(spec);
+  return RenderPlot(spec);
 }
 
 }  // namespace
 
-std::string PlotBem(const std::string& path, const std::string& title, const std::vector<bem::FrequencyResult>& results,
-                    const std::vector<bem::Matrix6Xcd>& raos, const bem::Matrix6d& a_inf, double heading_rad) {
+std::string PlotBemSweep(const std::string& path, const std::string& title, const bem::SweepResult& sweep, double heading_rad) {
+  std::vector<const bem::FrequencyResult*> results;
+  std::vector<const core::Matrix6Xcd*> raos;
+  for (const auto& f : sweep.frequencies) {
+    results.push_back(&f.result);
+    if (f.rao) raos.push_back(&*f.rao);
+  }
+  const core::Matrix66& a_inf = sweep.limits.infinite;
   std::vector<double> omega;
-  for (const auto& r : results) omega.push_back(r.omega_rad_s);
+  for (const auto* r : results) omega.push_back(r->omega_rad_s);
   std::vector<std::size_t> order(results.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return omega[a] < omega[b]; });
   char heading[64];
   std::snprintf(heading, sizeof heading, "heading %.0f deg", core::RadToDeg(heading_rad));
-  auto a = [&](std::size_t i, int d) { return results[i].added_mass(d, d); };
-  auto b = [&](std::size_t i, int d) { return results[i].damping(d, d); };
-  auto x = [&](std::size_t i, int d) { return std::abs(results[i].excitation(d, 0)); };
+  auto a = [&](std::size_t i, int d) { return results[i]->added_mass(d, d); };
+  auto b = [&](std::size_t i, int d) { return results[i]->damping(d, d); };
+  auto x = [&](std::size_t i, int d) { return std::abs(results[i]->excitation(d, 0)); };
   const std::vector<meshtool::Image> tiles = {
       Panel(title + ": added mass, translations", "kg", omega, order, 0, a, "A", &a_inf),
       Panel(title + ": added mass, rotations", "kg m^2", omega, order, 3, a, "A", &a_inf),
@@ -73,13 +79,13 @@ std::string PlotBem(const std::string& path, const std::string& title, const std
       Panel(title + ": damping, rotations", "kg m^2/s", omega, order, 3, b, "B", nullptr),
       Panel(title + ": exciting force, " + heading, "|X| (N/m)", omega, order, 0, x, "", nullptr),
       Panel(title + ": exciting moment, " + heading, "|X| (N m/m)", omega, order, 3, x, "", nullptr)};
-  meshtool::WritePng(path, report::ComposeGrid(tiles, 2));
+  meshtool::WritePng(path, ComposeGrid(tiles, 2));
   if (raos.empty()) return {};
   const std::filesystem::path p(path);
   const std::string rao_path = (p.parent_path() / (p.stem().string() + "-rao.png")).string();
-  auto t = [&](std::size_t i, int d) { return std::abs(raos[i](d, 0)); };
-  auto r = [&](std::size_t i, int d) { return core::RadToDeg(std::abs(raos[i](d, 0))); };
-  meshtool::WritePng(rao_path, report::ComposeGrid({Panel(title + ": motion RAO, translations, " + heading, "m/m", omega,
+  auto t = [&](std::size_t i, int d) { return std::abs((*raos[i])(d, 0)); };
+  auto r = [&](std::size_t i, int d) { return core::RadToDeg(std::abs((*raos[i])(d, 0))); };
+  meshtool::WritePng(rao_path, ComposeGrid({Panel(title + ": motion RAO, translations, " + heading, "m/m", omega,
                                                           order, 0, t, "", nullptr),
                                                     Panel(title + ": motion RAO, rotations, " + heading, "deg/m", omega,
                                                           order, 3, r, "", nullptr)},
@@ -87,4 +93,4 @@ std::string PlotBem(const std::string& path, const std::string& title, const std
   return rao_path;
 }
 
-}  // namespace breach::app
+}  // namespace breach::report

@@ -1,4 +1,4 @@
-#include "bem_checkpoint.h"
+#include "breach/database/bem_checkpoint.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,8 +7,9 @@
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
+#include "breach/core/mesh.h"
 
-namespace breach::app {
+namespace breach::database {
 namespace {
 
 constexpr const char* kFormat = "breach bem checkpoint 1";
@@ -17,16 +18,16 @@ using Json = nlohmann::json;
 using bem::Complex;
 
 // Doubles are written as JSON numbers, which round-trip exactly (shortest representation).
-Json ToJson(const bem::Matrix6d& m) {
+Json ToJson(const core::Matrix66& m) {
   Json j = Json::array();
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) j.push_back(m(r, c));
   return j;
 }
 
-bem::Matrix6d Matrix6(const Json& j) {
+core::Matrix66 Matrix6(const Json& j) {
   if (!j.is_array() || j.size() != 36) throw std::invalid_argument("a 6x6 matrix needs 36 numbers");
-  bem::Matrix6d m;
+  core::Matrix66 m;
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) m(r, c) = j.at(static_cast<std::size_t>(6 * r + c)).get<double>();
   return m;
@@ -55,13 +56,13 @@ Eigen::MatrixXcd ComplexMatrix(const Json& j) {
   return m;
 }
 
-bem::Matrix6Xcd Matrix6X(const Json& j) {
+core::Matrix6Xcd Matrix6X(const Json& j) {
   const Eigen::MatrixXcd m = ComplexMatrix(j);
   if (m.rows() != 6) throw std::invalid_argument("a force matrix needs 6 rows");
   return m;
 }
 
-Json ToJson(const BemFrequencyRecord& rec) {
+Json ToJson(const bem::FrequencyRecord& rec) {
   const bem::FrequencyResult& r = rec.result;
   Json j = {{"omega_rad_s", r.omega_rad_s},
             {"wavenumber_per_m", r.wavenumber_per_m},
@@ -83,8 +84,8 @@ Json ToJson(const BemFrequencyRecord& rec) {
   return j;
 }
 
-BemFrequencyRecord Record(const Json& j) {
-  BemFrequencyRecord rec;
+bem::FrequencyRecord Record(const Json& j) {
+  bem::FrequencyRecord rec;
   bem::FrequencyResult& r = rec.result;
   r.omega_rad_s = j.at("omega_rad_s").get<double>();
   r.wavenumber_per_m = j.at("wavenumber_per_m").get<double>();
@@ -102,13 +103,37 @@ BemFrequencyRecord Record(const Json& j) {
   if (j.contains("rao")) rec.rao = Matrix6X(j.at("rao"));
   if (j.contains("field")) {
     const Json& f = j.at("field");
-    rec.field = BemFieldResult{ComplexMatrix(f.at("pressure_fixed")), ComplexMatrix(f.at("pressure_free")), ComplexMatrix(f.at("elevation_fixed")),
+    rec.field = bem::FieldResult{ComplexMatrix(f.at("pressure_fixed")), ComplexMatrix(f.at("pressure_free")), ComplexMatrix(f.at("elevation_fixed")),
                                ComplexMatrix(f.at("elevation_free"))};
   }
   return rec;
 }
 
 }  // namespace
+
+Json SweepKey(const bem::Sweep& sweep, const std::string& program) {
+  const bem::SweepSpec& spec = sweep.spec();
+  const bem::BemOptions& o = spec.options;
+  const core::Vec3& reference = o.reference_point_m;
+  Json key;
+  key["program"] = program;
+  key["geometry"] = core::GeometryHash({&sweep.wetted(), &sweep.lid()});
+  key["panels"] = sweep.num_panels();
+  key["lid_panels"] = sweep.num_lid_panels();
+  key["rho_kg_m3"] = o.rho_kg_m3;
+  key["g_m_s2"] = o.gravity_m_s2;
+  key["depth_m"] = o.finite_depth() ? Json(o.depth_m) : Json();
+  key["reference_point_m"] = {reference.x(), reference.y(), reference.z()};
+  key["headings_rad"] = o.headings_rad;
+  Json fp = Json::array();
+  for (const auto& p : spec.field_points_m) fp.push_back({p.x(), p.y(), p.z()});
+  key["field_points_m"] = fp;
+  key["symmetry_planes"] = sweep.symmetry().Name();
+  key["formulation"] = bem::FormulationName(o.formulation);
+  key["mass_matrix"] = spec.mass ? Json(std::vector<double>(spec.mass->data(), spec.mass->data() + 36)) : Json();
+  key["hydrostatic_stiffness"] = spec.stiffness ? Json(std::vector<double>(spec.stiffness->data(), spec.stiffness->data() + 36)) : Json();
+  return key;
+}
 
 BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart) : path_(std::move(path)), key_(std::move(key)) {
   std::error_code ec;
@@ -145,7 +170,7 @@ BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart) : path_(s
   }
   try {
     if (j.contains("added_mass_zero_frequency"))
-      limits_.emplace(Matrix6(j.at("added_mass_zero_frequency")), Matrix6(j.at("added_mass_infinite_frequency")));
+      limits_ = bem::FrequencyLimits{Matrix6(j.at("added_mass_zero_frequency")), Matrix6(j.at("added_mass_infinite_frequency"))};
     for (const Json& f : j.at("frequencies")) done_.push_back(Record(f));
   } catch (const std::exception& e) {
     throw core::InputError("a damaged checkpoint (" + std::string(e.what()) + ")" + remedy, {path_});
@@ -153,27 +178,29 @@ BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart) : path_(s
   loaded_ = done_.size();
 }
 
-void BemCheckpoint::SetLimits(const bem::Matrix6d& zero, const bem::Matrix6d& infinite) {
-  limits_.emplace(zero, infinite);
+void BemCheckpoint::OnLimits(const bem::FrequencyLimits& limits, bool stored, double) {
+  if (stored) return;
+  limits_ = limits;
   Save();
 }
 
-const BemFrequencyRecord* BemCheckpoint::Find(double omega) const {
+const bem::FrequencyRecord* BemCheckpoint::Find(double omega) const {
   for (const auto& r : done_)
     if (r.result.omega_rad_s == omega) return &r;
   return nullptr;
 }
 
-void BemCheckpoint::Add(BemFrequencyRecord record) {
-  done_.push_back(std::move(record));
+void BemCheckpoint::OnFrequency(const bem::FrequencyRecord& record, bool stored, std::size_t, std::size_t) {
+  if (stored) return;
+  done_.push_back(record);
   Save();
 }
 
 void BemCheckpoint::Save() const {
   Json j = {{"format", kFormat}, {"run", key_}};
   if (limits_) {
-    j["added_mass_zero_frequency"] = ToJson(limits_->first);
-    j["added_mass_infinite_frequency"] = ToJson(limits_->second);
+    j["added_mass_zero_frequency"] = ToJson(limits_->zero);
+    j["added_mass_infinite_frequency"] = ToJson(limits_->infinite);
   }
   Json f = Json::array();
   for (const auto& r : done_) f.push_back(ToJson(r));
@@ -181,9 +208,9 @@ void BemCheckpoint::Save() const {
   core::WriteFileAtomically(path_, [&](std::ostream& os) { os << j.dump() << "\n"; });
 }
 
-void BemCheckpoint::Remove() {
+void BemCheckpoint::OnFinished(const bem::SweepResult&) {
   std::error_code ec;
   std::filesystem::remove(path_, ec);
 }
 
-}  // namespace breach::app
+}  // namespace breach::database

@@ -1,0 +1,47 @@
+// Pieces of `breach bem` that are not the pipeline: the request's checks and its progress lines.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+#include "breach/bem/sweep.h"
+#include "breach/core/progress.h"
+#include "commands.h"
+
+namespace breach::app {
+
+// InputError for options that do not fit together (formulation and lid, output and picture
+// extensions, --time-limit without -o or negative).
+void CheckBemRequest(const BemRequest& a);
+
+// Progress lines on stderr, and the stop of --time-limit (after the first frequency past it).
+class BemProgress : public bem::SweepObserver {
+ public:
+  BemProgress(bool quiet, std::optional<double> limit_s, std::size_t panels) : quiet_(quiet), limit_s_(limit_s), panels_(panels) {}
+  void OnLimitsStarted() override {
+    if (!quiet_) std::fprintf(stderr, "bem: added mass at zero and infinite frequency (two real systems of %zu unknowns)...\n", panels_);
+  }
+  void OnLimits(const bem::FrequencyLimits&, bool stored, double s) override {
+    if (!quiet_ && !stored) std::fprintf(stderr, "bem: added mass at zero and infinite frequency in %.1f s\n", s);
+  }
+  void OnFrequency(const bem::FrequencyRecord&, bool stored, std::size_t solved, std::size_t to_solve) override {
+    if (!line_) line_.emplace("bem: frequency", to_solve, quiet_);
+    if (!stored) line_->Update(solved);
+  }
+  bool StopRequested() const override {
+    return limit_s_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= *limit_s_;
+  }
+  void OnFinished(const bem::SweepResult&) override {
+    if (line_) line_->Finish();
+  }
+
+ private:
+  bool quiet_;
+  std::optional<double> limit_s_;
+  std::size_t panels_;
+  std::optional<core::Progress> line_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace breach::app

@@ -1,0 +1,73 @@
+# breach mesh ... and case files: exit statuses, JSON, bad input.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+
+# Missing file: exit 2, the message names the file.
+expect_status(2 ${BREACH} mesh check ${WORK}/missing.gdf)
+string(FIND "${last_err}" "missing.gdf" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "the error does not name the file: ${last_err}")
+endif()
+
+# generate --json prints exactly one JSON object.
+expect_status(0 ${BREACH} mesh generate box --length 10 --beam 4 --height 3 --draft 1 --panel-size 1 -o ${WORK}/box.gdf --json)
+string(JSON panels GET "${last_out}" panels)
+if(NOT panels EQUAL 164)
+  message(FATAL_ERROR "box panels: ${panels}\n${last_out}")
+endif()
+
+# check --json on a good mesh: exit 0 and passed = true.
+expect_status(0 ${BREACH} mesh check ${WORK}/box.gdf --json)
+string(JSON passed GET "${last_out}" passed)
+if(NOT passed)
+  message(FATAL_ERROR "box check did not pass: ${last_out}")
+endif()
+
+# An inward mesh fails the check (exit 1), repair makes it pass (exit 0).
+expect_status(0 ${BREACH} mesh transform ${WORK}/box.gdf --scale 1 --heel 0 -o ${WORK}/box2.gdf)
+
+expect_status(0 ${BREACH} mesh convert ${WORK}/box.gdf ${WORK}/box.dat)
+# --refine 2 splits every panel in four twice; out-of-range levels are bad input.
+expect_status(0 ${BREACH} mesh convert ${WORK}/box.gdf ${WORK}/box-fine.gdf --refine 2 --json)
+string(JSON panels GET "${last_out}" panels)
+if(NOT panels EQUAL 2624)
+  message(FATAL_ERROR "refined box panels: ${panels}\n${last_out}")
+endif()
+expect_status(2 ${BREACH} mesh convert ${WORK}/box.gdf ${WORK}/box-fine.gdf --refine 9)
+# Flip every panel by writing the NEMOH connectivity backwards.
+file(STRINGS ${WORK}/box.dat lines)
+set(flipped "")
+set(in_panels OFF)
+foreach(line IN LISTS lines)
+  if(in_panels AND NOT line STREQUAL "0 0 0 0")
+    separate_arguments(v UNIX_COMMAND "${line}")
+    list(GET v 0 a)
+    list(GET v 1 b)
+    list(GET v 2 c)
+    list(GET v 3 d)
+    string(APPEND flipped "${a} ${d} ${c} ${b}\n")
+  else()
+    string(APPEND flipped "${line}\n")
+  endif()
+  if(line STREQUAL "0 0. 0. 0.")
+    set(in_panels ON)
+  endif()
+endforeach()
+file(WRITE ${WORK}/inward.dat "${flipped}")
+expect_status(1 ${BREACH} mesh check ${WORK}/inward.dat)
+expect_status(0 ${BREACH} mesh repair ${WORK}/inward.dat -o ${WORK}/fixed.dat --json)
+string(JSON flipped_out GET "${last_out}" flipped_outward)
+if(NOT flipped_out EQUAL 164)
+  message(FATAL_ERROR "repair flipped ${flipped_out} panels: ${last_out}")
+endif()
+
+# A case file with an unknown key: exit 2, message with line and key path.
+file(WRITE ${WORK}/bad.toml "[ship]\nmesh = \"box.gdf\"\nmass_kg = 1000.0\ncog_m = [0, 0, 0]\ncolour = \"red\"\n")
+expect_status(2 ${BREACH} run ${WORK}/bad.toml)
+string(FIND "${last_err}" "bad.toml:5:1: unknown key 'ship.colour'" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "unexpected message: ${last_err}")
+endif()
+
+# Unknown subcommand option: exit 2.
+expect_status(2 ${BREACH} mesh check --no-such-option ${WORK}/box.gdf)
+
