@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "bem_support.h"
 #include "breach/bem/sweep.h"
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
@@ -14,59 +15,42 @@
 #include "breach/hrm/auto_lid.h"
 #include "breach/meshtool/io.h"
 #include "breach/report/bem_plots.h"
-#include "bem_support.h"
 #include "commands.h"
-#include "stability.h"
 
 namespace breach::app {
 namespace {
 
 using core::InputError;
 
-int RunBem(const BemRequest& a, const FloatingBody* prepared = nullptr) {
+int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr) {
   CheckBemRequest(a);
   const bool source = a.formulation == "source";
   const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;  // the source formulation has no lid
   const bool lid_file = lid_mode != "auto" && lid_mode != "none";
-  bem::SweepSpec spec;
-  spec.omega_rad_s = a.omega_rad_s;
-  spec.field_points_m = a.field_points_m;
-  spec.options.headings_rad.clear();
-  for (double d : a.headings_deg) spec.options.headings_rad.push_back(core::DegToRad(d));
-  spec.options.use_symmetry = !a.no_symmetry;
-  spec.options.accept_gaps = a.accept_gaps;
-  spec.options.formulation = source ? bem::Formulation::kSource : bem::Formulation::kPotential;
   const bool is_case = core::FileExtension(a.input) == "toml";
-  const FloatingBody body = prepared ? *prepared : is_case ? FloatingBodyOfCase(a.input) : FloatingBodyOfMesh(a.input);
-  spec.options.rho_kg_m3 = body.rho_kg_m3;
-  spec.options.gravity_m_s2 = body.g_m_s2;
-  spec.options.reference_point_m = body.reference_point_m;
-  if (a.depth_m) spec.options.depth_m = *a.depth_m;
-  else if (body.depth_m) spec.options.depth_m = *body.depth_m;
-  spec.mass = body.mass;
-  spec.stiffness = body.stiffness;
-  spec.Validate();
+  const loading::FloatingBody body = prepared  ? *prepared
+                                     : is_case ? loading::BodyOfCase(a.input)
+                                               : loading::BodyOfMesh(a.input);
+  const bem::SweepSpec spec = SweepSpecOf(a, body);
   const meshtool::WettedSurface& wet = body.wet;
-  if (wet.mesh.num_panels() == 0) throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
+  if (wet.mesh.num_panels() == 0)
+    throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
   if (lid_file && is_case)
-    throw InputError("--lid " + lid_mode + ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid auto builds the lid");
+    throw InputError("--lid " + lid_mode +
+                     ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid "
+                     "auto builds the lid");
   const core::Mesh lid_given = lid_file ? meshtool::ReadMesh(lid_mode) : core::Mesh{};
   // The symmetry, once: of the body and a supplied lid; the automatic lid is built to keep it.
   const bem::SymmetryPlanes planes = bem::DetectSymmetry(wet.mesh, lid_given, spec.options);
   const core::Mesh lid = lid_mode == "auto" ? hrm::AutoLid(wet, planes.x0, planes.y0) : lid_given;
 
-  const std::size_t n = wet.mesh.num_panels() + lid.num_panels(), nh = spec.options.headings_rad.size(), nw = spec.omega_rad_s.size();
-  const double gib = 1024.0 * 1024.0 * 1024.0, need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, nh, spec.options.formulation)) / gib,
-               avail_gb = static_cast<double>(core::AvailableMemoryBytes()) / gib;
-  std::fprintf(stderr, "bem: %zu body panels + %zu lid panels, %zu frequenc%s, %zu heading%s; memory estimate %.2f GiB (available %.1f GiB)\n",
-               wet.mesh.num_panels(), lid.num_panels(), nw, nw == 1 ? "y" : "ies", nh, nh == 1 ? "" : "s", need_gb, avail_gb);
-  if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
-    throw InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " + std::to_string(avail_gb) + " GiB are available: coarsen the mesh");
-
+  CheckMemory(spec, wet.mesh.num_panels(), lid.num_panels());
   const bem::Sweep sweep(wet.mesh, lid, spec, planes);
   if (!sweep.solver().mesh_note().empty()) std::fprintf(stderr, "bem: note: %s\n", sweep.solver().mesh_note().c_str());
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", planes.Name().c_str(),
-               planes.any() ? "" : source ? " (the source formulation solves the whole body)" : " (the wetted surface or the lid is not mirrored panel by panel)");
+               planes.any() ? ""
+               : source     ? " (the source formulation solves the whole body)"
+                            : " (the wetted surface or the lid is not mirrored panel by panel)");
   const database::BemRunInfo info{a.input, BREACH_VERSION};
   BemProgress progress(a.quiet, a.time_limit_s, wet.mesh.num_panels());
   std::vector<bem::SweepObserver*> observers{&progress};
@@ -74,34 +58,42 @@ int RunBem(const BemRequest& a, const FloatingBody* prepared = nullptr) {
   std::optional<database::BemCheckpoint> checkpoint;
   if (!a.output.empty()) {
     writer.emplace(a.output, sweep, info);
-    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart);
-    observers.insert(observers.end(), {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
+    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION),
+                       a.restart);
+    observers.insert(observers.end(),
+                     {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
     if (checkpoint->loaded_frequencies() > 0 || checkpoint->has_limits())
-      std::fprintf(stderr, "bem: resuming from %s (%zu frequenc%s finished%s)\n", checkpoint->path().c_str(), checkpoint->loaded_frequencies(),
-                   checkpoint->loaded_frequencies() == 1 ? "y" : "ies", checkpoint->has_limits() ? ", frequency limits" : "");
+      std::fprintf(stderr, "bem: resuming from %s (%zu frequenc%s finished%s)\n", checkpoint->path().c_str(),
+                   checkpoint->loaded_frequencies(), checkpoint->loaded_frequencies() == 1 ? "y" : "ies",
+                   checkpoint->has_limits() ? ", frequency limits" : "");
   }
   const bem::SweepResult result = sweep.Run(observers);
   if (!result.complete) {
     const std::size_t done = result.frequencies.size();
-    std::fprintf(stderr, "bem: stopped by --time-limit %g s with %zu of %zu frequencies solved; %s holds them: rerun the same command to continue\n",
-                 *a.time_limit_s, done, nw, checkpoint->path().c_str());
+    std::fprintf(stderr,
+                 "bem: stopped by --time-limit %g s with %zu of %zu frequencies solved; %s holds them: rerun the same "
+                 "command to continue\n",
+                 *a.time_limit_s, done, spec.omega_rad_s.size(), checkpoint->path().c_str());
     return kExitIncomplete;
   }
   if (!a.plot.empty()) {
     const std::filesystem::path in(a.input);  // the title: the input's name (a case's folder for case.toml)
     std::string title = in.stem().string();
-    if (title == "case" && in.has_parent_path()) title = std::filesystem::absolute(in).parent_path().filename().string();
+    if (title == "case" && in.has_parent_path())
+      title = std::filesystem::absolute(in).parent_path().filename().string();
     const std::string rao_png = report::PlotBemSweep(a.plot, title, result, spec.options.headings_rad.front());
     std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
   }
-  if (a.json) PrintJson(database::BemResultJson(sweep, result, info));
-  else if (a.table) PrintBemTable(a.input, sweep, result);
+  if (a.json)
+    PrintJson(database::BemResultJson(sweep, result, info));
+  else if (a.table)
+    PrintBemTable(a.input, sweep, result);
   return kExitOk;
 }
 
 }  // namespace
 
-void RunBemSweep(const BemRequest& request, const FloatingBody* body) { RunBem(request, body); }
+void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body) { RunBem(request, body); }
 
 void AddBemCommand(CLI::App& app, Runner* run) {
   struct Text {
@@ -109,27 +101,39 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   };
   auto args = std::make_shared<BemRequest>();
   auto text = std::make_shared<Text>();
-  auto* c = app.add_subcommand("bem", "Radiation and diffraction (infinite or finite depth): added mass, damping, excitation, RAOs");
-  c->add_option("input", args->input, "Case file (.toml: equilibrium, mass, RAOs) or mesh (wetted surface or closed hull, waterplane z = 0)")->required();
+  auto* c = app.add_subcommand(
+      "bem", "Radiation and diffraction (infinite or finite depth): added mass, damping, excitation, RAOs");
+  c->add_option("input", args->input,
+                "Case file (.toml: equilibrium, mass, RAOs) or mesh (wetted surface or closed hull, waterplane z = 0)")
+      ->required();
   c->add_option("--omega", text->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
   c->add_option("--heading", text->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
-  c->add_option("--depth", args->depth_m, "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
+  c->add_option("--depth", args->depth_m,
+                "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
   c->add_option("--lid", args->lid,
-                "Irregular-frequency removal: auto (lid on the waterplane; the default), none (the default with --formulation source) or a mesh file of lid panels on z = 0 (with a mesh input)");
+                "Irregular-frequency removal: auto (lid on the waterplane; the default), none (the default with "
+                "--formulation source) or a mesh file of lid panels on z = 0 (with a mesh input)");
   c->add_flag("--accept-gaps", args->accept_gaps,
-              "Solve a wetted surface with gaps below the waterline as meshed (some peer codes' meshes have them where members meet) instead of refusing it");
+              "Solve a wetted surface with gaps below the waterline as meshed (some peer codes' meshes have them where "
+              "members meet) instead of refusing it");
   c->add_option("--formulation", args->formulation,
-                "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, first order, as NEMOH/HydroStar: for comparisons on their meshes)");
+                "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, "
+                "first order, as NEMOH/HydroStar: for comparisons on their meshes)");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");
   c->add_option("--plot", args->plot,
-                "Picture of the coefficients against frequency (.png: added mass, damping, exciting force); for a case also the RAOs (<stem>-rao.png)");
-  c->add_option("--field", text->field, "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
+                "Picture of the coefficients against frequency (.png: added mass, damping, exciting force); for a case "
+                "also the RAOs (<stem>-rao.png)");
+  c->add_option(
+      "--field", text->field,
+      "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
   c->add_flag("--no-symmetry", args->no_symmetry, "Solve the whole body even if it has planes of symmetry (a check)");
-  c->add_flag("--restart", args->restart, "Discard the checkpoint (OUTPUT.checkpoint) of an earlier, unfinished run instead of resuming it");
+  c->add_flag("--restart", args->restart,
+              "Discard the checkpoint (OUTPUT.checkpoint) of an earlier, unfinished run instead of resuming it");
   c->add_option("--time-limit", args->time_limit_s,
-                "Stop after the first frequency that ends past this many seconds (needs -o; exit status 5); the same command resumes");
+                "Stop after the first frequency that ends past this many seconds (needs -o; exit status 5); the same "
+                "command resumes");
   c->callback([args, text, run]() {
     *run = [args, text]() {
       args->omega_rad_s = ParseList(text->omega, "--omega");

@@ -1,29 +1,75 @@
 #include "bem_support.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
+#include "breach/core/large_matrix.h"
+#include "breach/core/units.h"
 
 namespace breach::app {
 
 void CheckBemRequest(const BemRequest& a) {
   using core::InputError;
   const bool source = a.formulation == "source";
-  if (!source && a.formulation != "potential") throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
+  if (!source && a.formulation != "potential")
+    throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
   const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;  // the source formulation has no lid
   const bool lid_file = lid_mode != "auto" && lid_mode != "none";
   if (lid_file && !std::filesystem::exists(lid_mode))
-    throw InputError("--lid: expected auto, none or a mesh file of lid panels, found '" + lid_mode + "' (no such file)");
+    throw InputError("--lid: expected auto, none or a mesh file of lid panels, found '" + lid_mode +
+                     "' (no such file)");
   if (source && lid_mode == "auto")
-    throw InputError("--lid auto: the source formulation has no irregular-frequency removal; use --lid none or the potential formulation");
+    throw InputError(
+        "--lid auto: the source formulation has no irregular-frequency removal; use --lid none or the potential "
+        "formulation");
   const std::string out_ext = core::FileExtension(a.output);
   if (!a.output.empty() && out_ext != "json" && out_ext != "h5")
     throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
-  if (!a.plot.empty() && core::FileExtension(a.plot) != "png") throw InputError("--plot: the picture must end in .png, found '" + a.plot + "'", {a.plot, 0, 0, -1});
+  if (!a.plot.empty() && core::FileExtension(a.plot) != "png")
+    throw InputError("--plot: the picture must end in .png, found '" + a.plot + "'", {a.plot, 0, 0, -1});
   if (a.time_limit_s && a.output.empty())
-    throw InputError("--time-limit: needs -o (the finished frequencies are kept in the checkpoint next to the result file)");
-  if (a.time_limit_s && !(*a.time_limit_s >= 0.0)) throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(*a.time_limit_s));
+    throw InputError(
+        "--time-limit: needs -o (the finished frequencies are kept in the checkpoint next to the result file)");
+  if (a.time_limit_s && !(*a.time_limit_s >= 0.0))
+    throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(*a.time_limit_s));
+}
+
+bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& body) {
+  bem::SweepSpec spec;
+  spec.omega_rad_s = a.omega_rad_s;
+  spec.field_points_m = a.field_points_m;
+  spec.options.headings_rad.clear();
+  for (double d : a.headings_deg) spec.options.headings_rad.push_back(core::DegToRad(d));
+  spec.options.use_symmetry = !a.no_symmetry;
+  spec.options.accept_gaps = a.accept_gaps;
+  spec.options.formulation = a.formulation == "source" ? bem::Formulation::kSource : bem::Formulation::kPotential;
+  spec.options.rho_kg_m3 = body.rho_kg_m3;
+  spec.options.gravity_m_s2 = body.g_m_s2;
+  spec.options.reference_point_m = body.reference_point_m;
+  if (a.depth_m)
+    spec.options.depth_m = *a.depth_m;
+  else if (body.depth_m)
+    spec.options.depth_m = *body.depth_m;
+  spec.mass = body.mass;
+  spec.stiffness = body.stiffness;
+  spec.Validate();
+  return spec;
+}
+
+void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_t lid_panels) {
+  const std::size_t n = body_panels + lid_panels, nh = spec.options.headings_rad.size(), nw = spec.omega_rad_s.size();
+  const double gib = 1024.0 * 1024.0 * 1024.0,
+               need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, nh, spec.options.formulation)) / gib,
+               avail_gb = static_cast<double>(core::AvailableMemoryBytes()) / gib;
+  std::fprintf(stderr,
+               "bem: %zu body panels + %zu lid panels, %zu frequenc%s, %zu heading%s; memory estimate %.2f GiB "
+               "(available %.1f GiB)\n",
+               body_panels, lid_panels, nw, nw == 1 ? "y" : "ies", nh, nh == 1 ? "" : "s", need_gb, avail_gb);
+  if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
+    throw core::InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " +
+                           std::to_string(avail_gb) + " GiB are available: coarsen the mesh");
 }
 
 }  // namespace breach::app

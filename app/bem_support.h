@@ -1,4 +1,5 @@
-// Pieces of `breach bem` that are not the pipeline: the request's checks and its progress lines.
+// Pieces of `breach bem` that are not the pipeline: the request's checks, its options, the memory
+// estimate and the progress lines.
 #pragma once
 
 #include <chrono>
@@ -14,13 +15,22 @@ namespace breach::app {
 // InputError for options that do not fit together (formulation and lid, output and picture
 // extensions, --time-limit without -o or negative).
 void CheckBemRequest(const BemRequest& a);
+// The sweep's options from the request and the body (its environment, reference point, mass and
+// stiffness); the request's depth before the case's. Validated.
+bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& body);
+// Prints the problem's size and memory estimate on stderr; InputError if it exceeds 90 % of the
+// memory available.
+void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_t lid_panels);
 
 // Progress lines on stderr, and the stop of --time-limit (after the first frequency past it).
 class BemProgress : public bem::SweepObserver {
  public:
-  BemProgress(bool quiet, std::optional<double> limit_s, std::size_t panels) : quiet_(quiet), limit_s_(limit_s), panels_(panels) {}
+  BemProgress(bool quiet, std::optional<double> limit_s, std::size_t panels)
+      : quiet_(quiet), limit_s_(limit_s), panels_(panels) {}
   void OnLimitsStarted() override {
-    if (!quiet_) std::fprintf(stderr, "bem: added mass at zero and infinite frequency (two real systems of %zu unknowns)...\n", panels_);
+    if (!quiet_)
+      std::fprintf(stderr, "bem: added mass at zero and infinite frequency (two real systems of %zu unknowns)...\n",
+                   panels_);
   }
   void OnLimits(const bem::FrequencyLimits&, bool stored, double s) override {
     if (!quiet_ && !stored) std::fprintf(stderr, "bem: added mass at zero and infinite frequency in %.1f s\n", s);

@@ -10,6 +10,7 @@
 #include "breach/bem/sweep.h"
 #include "breach/core/case_file.h"
 #include "breach/core/mesh.h"
+#include "breach/loading/condition.h"
 #include "breach/meshtool/check.h"
 
 namespace breach::app {
@@ -25,8 +26,11 @@ inline constexpr int kExitInternal = 4;    // a bug: please report it
 inline constexpr int kExitIncomplete = 5;  // stopped early on request (bem --time-limit); rerun to continue
 
 void AddMeshCommands(CLI::App& app, Runner* run);
+void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, generate, convert
+void AddMeshRenderCommand(CLI::App& mesh, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
-void AddStabilityCommands(CLI::App& app, Runner* run);
+void AddStabilityCommands(CLI::App& app, Runner* run);  // hydrostatics, and gz (AddGzCommand)
+void AddGzCommand(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
 
@@ -40,9 +44,8 @@ struct BemRequest {
   bool json = false, quiet = false, no_symmetry = false, restart = false, accept_gaps = false;
   bool table = true;  // print the summary table on stdout
 };
-struct FloatingBody;
 // `body`: the case's hull already at its equilibrium (breach run), else prepared from `input`.
-void RunBemSweep(const BemRequest& request, const FloatingBody* body = nullptr);
+void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body = nullptr);
 // The summary table of a sweep on stdout (A11, A33, A55, B11, B33, B55 per frequency).
 void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result);
 
@@ -51,13 +54,11 @@ std::vector<double> ParseList(const std::string& text, const std::string& option
 // "x,y,z/x,y,z/..." (empty text: no point); InputError naming the option.
 std::vector<core::Vec3> ParsePoints(const std::string& text, const std::string& option);
 
-// Loads a mesh file, or the mesh of a case file (*.toml) with its scale applied.
-core::Mesh LoadMeshOrCase(const std::string& path, std::optional<core::Case>* case_out = nullptr);
 // The bundled damaged ro-ro case.
 std::string DefaultCasePath();
 
-nlohmann::json ToJson(const meshtool::CheckReport& report);
-void PrintCheckReport(const meshtool::CheckReport& report, const std::string& name);
+// Panels, vertices, area, enclosed volume and bounding box of a mesh.
+nlohmann::json MeshSummaryJson(const core::Mesh& mesh);
 // Prints one JSON object on stdout.
 void PrintJson(const nlohmann::json& j);
 

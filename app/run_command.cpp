@@ -1,20 +1,20 @@
 // `breach run [CASE]`: the main job on a case (by default the bundled damaged ro-ro).
 // Check, render and export the hull; hydrostatics, equilibrium and the intact GZ curve; the damaged
 // condition (Hull Reshaped Method); with a [bem] section, the intact hull's panel-method sweep.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
-#include "breach/core/units.h"
+#include "breach/hrm/damage.h"
+#include "breach/loading/damage.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/io.h"
-#include "breach/meshtool/render.h"
+#include "breach/report/run.h"
+#include "breach/report/stability.h"
 #include "commands.h"
-#include "damage.h"
-#include "stability.h"
-#include "breach/hrm/damage.h"
 
 namespace breach::app {
 namespace {
@@ -28,148 +28,77 @@ struct RunArgs {
 int Run(const RunArgs& a) {
   namespace fs = std::filesystem;
   const std::string case_path = a.case_path.empty() ? DefaultCasePath() : a.case_path;
-  if (core::FileExtension(case_path) != "toml") throw core::InputError("breach run expects a case file (.toml)", {case_path, 0, 0, -1});
+  if (core::FileExtension(case_path) != "toml")
+    throw core::InputError("breach run expects a case file (.toml)", {case_path, 0, 0, -1});
   // The case and its hull, read once (validated for hydrostatics and the loading condition).
-  const StabilitySetup st = LoadStability(case_path);
-  const std::optional<core::Case>& cs = st.case_file;
-  const core::Mesh& hull = st.hull;
-  const std::string out_dir = a.out_dir.empty() ? ("breach-out/" + cs->ship.name) : a.out_dir;
+  const loading::LoadingCondition st = loading::LoadCondition(case_path);
+  const core::Case& cs = *st.case_file;
+  const std::string out_dir = a.out_dir.empty() ? ("breach-out/" + cs.ship.name) : a.out_dir;
   fs::create_directories(out_dir);
+  auto file = [&](const std::string& name) { return (fs::path(out_dir) / name).string(); };
   std::fprintf(stderr, "breach run: case %s, output in %s\n", case_path.c_str(), out_dir.c_str());
+  report::RunSummary summary;
+  summary.case_path = case_path;
+  summary.condition = &st;
 
-  // 1. Check the hull.
+  // 1. Check the hull (panels per wavelength at the case's highest frequency); pictures, ParaView.
   meshtool::CheckOptions check_options;
-  check_options.g_m_s2 = cs->environment.g_m_s2;
-  if (cs->bem && !cs->bem->omega_rad_s.empty())
-    check_options.omega_max_rad_s = *std::max_element(cs->bem->omega_rad_s.begin(), cs->bem->omega_rad_s.end());
-  const auto check = meshtool::CheckMesh(hull, check_options);
+  check_options.g_m_s2 = cs.environment.g_m_s2;
+  if (cs.bem && !cs.bem->omega_rad_s.empty())
+    check_options.omega_max_rad_s = *std::max_element(cs.bem->omega_rad_s.begin(), cs.bem->omega_rad_s.end());
+  const auto check = meshtool::CheckMesh(st.hull, check_options);
+  summary.check = &check;
+  summary.pictures = report::RenderViews(st.hull, {"iso", "starboard", "bow", "bottom"}, cs.ship.draft_m,
+                                         !st.hull.tags.empty(), out_dir, "hull-");
+  summary.paraview = file("hull.vtp");
+  meshtool::WriteMesh(summary.paraview, st.hull);
 
-  // 2. Pictures and a ParaView file.
-  std::vector<std::string> pictures;
-  for (const char* view : {"iso", "starboard", "bow", "bottom"}) {
-    meshtool::RenderOptions o;
-    meshtool::SetNamedView(view, &o);
-    o.waterplane_z = cs->ship.draft_m;
-    o.colour_by_tag = !hull.tags.empty();
-    const std::string png = (fs::path(out_dir) / (std::string("hull-") + view + ".png")).string();
-    meshtool::WritePng(png, meshtool::RenderMesh(hull, o).image);
-    pictures.push_back(png);
-  }
-  const std::string vtp = (fs::path(out_dir) / "hull.vtp").string();
-  meshtool::WriteMesh(vtp, hull);
+  // 2. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
+  const loading::IntactCondition intact = loading::AnalyseIntact(st);
+  summary.intact = &intact;
+  summary.gz_table = file("gz-intact.csv");
+  report::WriteGzCsv(summary.gz_table, intact.gz);
 
-  // 3. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
-  meshtool::FloatingPosition design;
-  design.z_m = st.draft_guess_m;
-  const auto hs_design = meshtool::ComputeHydrostatics(st.hull, design, st.options);
-  meshtool::FloatingPosition start = design;
-  start.heel_rad = core::DegToRad(cs->ship.heel_deg);
-  start.trim_rad = core::DegToRad(cs->ship.trim_deg);
-  const auto eq = meshtool::SolveEquilibrium(st.hull, st.options, start);
-  meshtool::GzOptions gz_options;
-  for (int d = -10; d <= 80; ++d) gz_options.heel_rad.push_back(core::DegToRad(d));
-  gz_options.downflooding_points_m = st.downflooding_points;
-  const auto gz = meshtool::ComputeGzCurve(st.hull, st.options, gz_options);
-  const std::string gz_csv = (fs::path(out_dir) / "gz-intact.csv").string();
-  WriteGzCsv(gz_csv, gz);
-
-  // 4. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings:
-  // lost-buoyancy and added-weight equilibria, damaged GZ, survival factor, the reshaped hull.
-  std::optional<DamagedCondition> damage;
-  std::string damaged_vtp;
-  if (!cs->compartments.empty() && !cs->openings.empty()) {
-    damage = AnalyseDamage(*cs, st);
+  // 3. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings.
+  std::optional<loading::DamagedCondition> damage;
+  if (!cs.compartments.empty() && !cs.openings.empty()) {
+    damage = loading::AnalyseDamage(st);
+    summary.damage = &*damage;
     const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
-    damaged_vtp = (fs::path(out_dir) / "hull-damaged.vtp").string();
-    meshtool::WriteMesh(damaged_vtp, reshaped);
-    WriteGzCsv((fs::path(out_dir) / "gz-damaged.csv").string(), damage->gz);
-    for (const char* view : {"iso", "starboard"}) {
-      meshtool::RenderOptions o;
-      meshtool::SetNamedView(view, &o);
-      o.waterplane_z = damage->lost_buoyancy.position.z_m;
-      o.colour_by_tag = true;
-      const std::string png = (fs::path(out_dir) / (std::string("hull-damaged-") + view + ".png")).string();
-      meshtool::WritePng(png, meshtool::RenderMesh(reshaped, o).image);
-      pictures.push_back(png);
-    }
+    summary.damaged_paraview = file("hull-damaged.vtp");
+    meshtool::WriteMesh(summary.damaged_paraview, reshaped);
+    report::WriteGzCsv(file("gz-damaged.csv"), damage->gz);
+    const auto views = report::RenderViews(reshaped, {"iso", "starboard"}, damage->lost_buoyancy.position.z_m, true,
+                                           out_dir, "hull-damaged-");
+    summary.pictures.insert(summary.pictures.end(), views.begin(), views.end());
   }
-  const std::string gz_png = (fs::path(out_dir) / "gz.png").string();
+  const std::string gz_png = file("gz.png");
   if (damage)
-    PlotGz(gz_png, {{"intact", &gz}, {"damaged", &damage->gz}}, cs->ship.name + ": intact and damaged");
+    report::PlotGz(gz_png, {{"intact", &intact.gz}, {"damaged", &damage->gz}}, cs.ship.name + ": intact and damaged");
   else
-    PlotGz(gz_png, {{"intact", &gz}}, cs->ship.name + " (intact)");
-  pictures.push_back(gz_png);
+    report::PlotGz(gz_png, {{"intact", &intact.gz}}, cs.ship.name + " (intact)");
+  summary.pictures.push_back(gz_png);
 
-  // 5. The intact hull's hydrodynamic coefficients and RAOs at its equilibrium ([bem]).
-  std::string bem_h5;
-  if (cs->bem && !cs->bem->omega_rad_s.empty()) {
+  // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
+  if (cs.bem && !cs.bem->omega_rad_s.empty()) {
     BemRequest sweep;
     sweep.input = case_path;
-    sweep.omega_rad_s = cs->bem->omega_rad_s;
-    if (!cs->bem->headings_deg.empty()) sweep.headings_deg = cs->bem->headings_deg;
-    sweep.lid = cs->bem->lid;
-    bem_h5 = (fs::path(out_dir) / "bem.h5").string();
-    sweep.output = bem_h5;
-    sweep.plot = (fs::path(out_dir) / "bem.png").string();
+    sweep.omega_rad_s = cs.bem->omega_rad_s;
+    if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
+    sweep.lid = cs.bem->lid;
+    sweep.output = summary.bem = file("bem.h5");
+    sweep.plot = file("bem.png");
     sweep.table = false;
-    const FloatingBody body = FloatingBodyAt(st, eq);  // the equilibrium reported above
+    const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
     RunBemSweep(sweep, &body);
-    pictures.push_back(sweep.plot);
-    pictures.push_back((fs::path(out_dir) / "bem-rao.png").string());
+    summary.pictures.push_back(sweep.plot);
+    summary.pictures.push_back(file("bem-rao.png"));
   }
 
-  // 6. Report.
-  core::Vec3 lo, hi;
-  hull.BoundingBox(&lo, &hi);
-  nlohmann::json j;
-  j["case"] = case_path;
-  j["ship"] = {{"name", cs->ship.name},
-               {"mesh", cs->ship.mesh_path},
-               {"length_m", hi.x() - lo.x()},
-               {"beam_m", hi.y() - lo.y()},
-               {"height_m", hi.z() - lo.z()},
-               {"draft_m", cs->ship.draft_m ? nlohmann::json(*cs->ship.draft_m) : nlohmann::json()},
-               {"cog_m", {cs->ship.cog_m.x(), cs->ship.cog_m.y(), cs->ship.cog_m.z()}}};
-  j["mesh_check"] = ToJson(check);
-  j["outputs"]["pictures"] = pictures;
-  j["outputs"]["paraview"] = vtp;
-  j["hydrostatics_design_draft"] = HydrostaticsJson(hs_design);
-  j["equilibrium"] = {{"z_at_pivot_m", eq.position.z_m},
-                      {"heel_deg", core::RadToDeg(eq.position.heel_rad)},
-                      {"trim_deg", core::RadToDeg(eq.position.trim_rad)},
-                      {"iterations", eq.iterations},
-                      {"residual_force_rel", eq.residual_force_rel},
-                      {"residual_moment_rel", eq.residual_moment_rel},
-                      {"hydrostatics", HydrostaticsJson(eq.hydrostatics)}};
-  j["gz_intact"] = GzJson(gz);
-  j["outputs"]["gz_table"] = gz_csv;
-  if (damage) {
-    j["damaged"] = DamageJson(*damage);
-    j["outputs"]["damaged_paraview"] = damaged_vtp;
-  }
-  if (!bem_h5.empty()) j["outputs"]["bem"] = bem_h5;
-  j["compartments"] = cs->compartments.size();
-  j["openings"] = cs->openings.size();
-  if (a.json) {
-    PrintJson(j);
-  } else {
-    std::printf("breach run: %s\n", cs->ship.name.c_str());
-    std::printf("  hull %s: %.2f x %.2f x %.2f m (length x beam x height)\n", cs->ship.mesh_path.c_str(), hi.x() - lo.x(),
-                hi.y() - lo.y(), hi.z() - lo.z());
-    PrintCheckReport(check, cs->ship.mesh_path);
-    std::printf("hydrostatics at the design draft %.3f m (even keel):\n", st.draft_guess_m);
-    PrintHydrostatics(hs_design);
-    std::printf("free-floating equilibrium: z %.4f m, heel %.4f deg, trim %.4f deg (%d iterations, residuals %.1e / %.1e)\n",
-                eq.position.z_m, core::RadToDeg(eq.position.heel_rad), core::RadToDeg(eq.position.trim_rad), eq.iterations,
-                eq.residual_force_rel, eq.residual_moment_rel);
-    PrintGz(gz);
-    if (damage) PrintDamage(*damage);
-    std::printf("  %zu compartment(s), %zu opening(s) declared (used by the damage analysis)\n", cs->compartments.size(),
-                cs->openings.size());
-    for (const auto& p : pictures) std::printf("  picture: %s\n", p.c_str());
-    std::printf("  ParaView: %s\n", vtp.c_str());
-    if (!bem_h5.empty()) std::printf("  BEM results (HDF5, docs/formats.md): %s\n", bem_h5.c_str());
-  }
+  if (a.json)
+    PrintJson(report::RunJson(summary));
+  else
+    report::PrintRun(summary);
   return check.passed() ? kExitOk : kExitCheckFailed;
 }
 

@@ -4,7 +4,7 @@ target_link_libraries(bench_mesh_import PRIVATE breach_meshtool breach_core brea
 add_executable(bench_hydrostatics bench_hydrostatics.cpp)
 target_link_libraries(bench_hydrostatics PRIVATE breach_meshtool breach_core breach_build_flags)
 add_executable(bench_hrm bench_hrm.cpp)
-target_link_libraries(bench_hrm PRIVATE breach_hrm breach_meshtool breach_core breach_build_flags)
+target_link_libraries(bench_hrm PRIVATE breach_loading breach_hrm breach_meshtool breach_core breach_build_flags)
 set(BLA_VENDOR OpenBLAS)
 find_package(LAPACK REQUIRED)
 add_executable(bench_bem bench_bem.cpp)

@@ -5,6 +5,7 @@
 #include "bench_util.h"
 #include "breach/core/case_file.h"
 #include "breach/hrm/damage.h"
+#include "breach/loading/damage.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/generate.h"
 
@@ -18,7 +19,7 @@ int main() {
       "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 85.0\n",
       "bench.toml");
   const double t0 = bench::Seconds();
-  const auto model = hrm::BuildDamageModel(c, hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(c), hull);
   const double t1 = bench::Seconds();
   const auto reshaped = hrm::ReshapeHull(hull, model);
   const double t2 = bench::Seconds();

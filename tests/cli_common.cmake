@@ -16,3 +16,11 @@ function(expect_status expected)
   set(last_out "${out}" PARENT_SCOPE)
   set(last_err "${err}" PARENT_SCOPE)
 endfunction()
+
+# Fails unless `needle` occurs in `text` (a message names what it must say).
+function(expect_text text needle)
+  string(FIND "${text}" "${needle}" pos)
+  if(pos EQUAL -1)
+    message(FATAL_ERROR "expected '${needle}' in: ${text}")
+  endif()
+endfunction()

@@ -3,10 +3,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 # Missing file: exit 2, the message names the file.
 expect_status(2 ${BREACH} mesh check ${WORK}/missing.gdf)
-string(FIND "${last_err}" "missing.gdf" pos)
-if(pos EQUAL -1)
-  message(FATAL_ERROR "the error does not name the file: ${last_err}")
-endif()
+expect_text("${last_err}" "missing.gdf")
 
 # generate --json prints exactly one JSON object.
 expect_status(0 ${BREACH} mesh generate box --length 10 --beam 4 --height 3 --draft 1 --panel-size 1 -o ${WORK}/box.gdf --json)
@@ -63,10 +60,7 @@ endif()
 # A case file with an unknown key: exit 2, message with line and key path.
 file(WRITE ${WORK}/bad.toml "[ship]\nmesh = \"box.gdf\"\nmass_kg = 1000.0\ncog_m = [0, 0, 0]\ncolour = \"red\"\n")
 expect_status(2 ${BREACH} run ${WORK}/bad.toml)
-string(FIND "${last_err}" "bad.toml:5:1: unknown key 'ship.colour'" pos)
-if(pos EQUAL -1)
-  message(FATAL_ERROR "unexpected message: ${last_err}")
-endif()
+expect_text("${last_err}" "bad.toml:5:1: unknown key 'ship.colour'")
 
 # Unknown subcommand option: exit 2.
 expect_status(2 ${BREACH} mesh check --no-such-option ${WORK}/box.gdf)

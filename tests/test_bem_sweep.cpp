@@ -37,19 +37,23 @@ struct Recorder : bem::SweepObserver {
   bool stop = false;
   std::size_t limits = 0, stored = 0, solved = 0, finished = 0;
   void OnLimits(const bem::FrequencyLimits&, bool s, double) override { limits += s ? 0 : 1; }
-  void OnFrequency(const bem::FrequencyRecord&, bool s, std::size_t, std::size_t) override { (s ? stored : solved) += 1; }
+  void OnFrequency(const bem::FrequencyRecord&, bool s, std::size_t, std::size_t) override {
+    (s ? stored : solved) += 1;
+  }
   bool StopRequested() const override { return stop; }
   void OnFinished(const bem::SweepResult&) override { ++finished; }
 };
 
 bool Same(const bem::FrequencyRecord& a, const bem::FrequencyRecord& b) {
-  return a.result.added_mass == b.result.added_mass && a.result.damping == b.result.damping && a.result.excitation == b.result.excitation &&
-         a.result.haskind == b.result.haskind && *a.rao == *b.rao && a.field->p_free == b.field->p_free && a.field->eta_fixed == b.field->eta_fixed;
+  return a.result.added_mass == b.result.added_mass && a.result.damping == b.result.damping &&
+         a.result.excitation == b.result.excitation && a.result.haskind == b.result.haskind && *a.rao == *b.rao &&
+         a.field->p_free == b.field->p_free && a.field->eta_fixed == b.field->eta_fixed;
 }
 
 }  // namespace
 
-TEST_CASE("Sweep: each frequency is the solver's, the RAO the equation of motion's, the limits AddedMassLimit's", "[unit][bem]") {
+TEST_CASE("Sweep: each frequency is the solver's, the RAO the equation of motion's, the limits AddedMassLimit's",
+          "[unit][bem]") {
   const auto hull = meshtool::GenerateHemisphere(1.0, 6, 24, false);
   const bem::Sweep sweep(hull, core::Mesh{}, Spec());
   CHECK(sweep.symmetry().Name() == "x = 0, y = 0");
@@ -66,8 +70,10 @@ TEST_CASE("Sweep: each frequency is the solver's, the RAO the equation of motion
   for (const auto& f : r.frequencies) {
     const bem::FrequencyResult direct = sweep.solver().Solve(f.result.omega_rad_s);
     // Equal to round-off (the threaded assembly sums in no fixed order; two solves differ there).
-    CHECK((f.result.added_mass - direct.added_mass).cwiseAbs().maxCoeff() < 1e-12 * direct.added_mass.cwiseAbs().maxCoeff());
-    CHECK((f.result.excitation - direct.excitation).cwiseAbs().maxCoeff() < 1e-12 * direct.excitation.cwiseAbs().maxCoeff());
+    CHECK((f.result.added_mass - direct.added_mass).cwiseAbs().maxCoeff() <
+          1e-12 * direct.added_mass.cwiseAbs().maxCoeff());
+    CHECK((f.result.excitation - direct.excitation).cwiseAbs().maxCoeff() <
+          1e-12 * direct.excitation.cwiseAbs().maxCoeff());
     // The RAO solves the equation of motion: its residual is round-off.
     const std::complex<double> i(0.0, 1.0);
     const double w = f.result.omega_rad_s;
@@ -150,7 +156,9 @@ TEST_CASE("Options validate themselves and name the field and the bound", "[unit
   core::Mesh shifted = meshtool::GenerateHemisphere(1.0, 4, 16, false);
   for (auto& v : shifted.vertices) v.x() += 2.0;
   const bem::SymmetryPlanes both{true, true};
-  CHECK_THROWS_WITH(bem::BemSolver(shifted, bem::BemOptions{}, core::Mesh{}, both), Catch::Contains("not mirrored in the plane x = 0"));
-  CHECK_THROWS_WITH(bem::AddedMassLimit(shifted, bem::FrequencyLimit::kZero, bem::BemOptions{}, both), Catch::Contains("not mirrored in the plane x = 0"));
+  CHECK_THROWS_WITH(bem::BemSolver(shifted, bem::BemOptions{}, core::Mesh{}, both),
+                    Catch::Contains("not mirrored in the plane x = 0"));
+  CHECK_THROWS_WITH(bem::AddedMassLimit(shifted, bem::FrequencyLimit::kZero, bem::BemOptions{}, both),
+                    Catch::Contains("not mirrored in the plane x = 0"));
   CHECK(bem::DetectSymmetry(shifted, core::Mesh{}, bem::BemOptions{}).Name() == "y = 0");
 }

@@ -26,7 +26,8 @@ TEST_CASE("Attitude: meshtool's floating position rotates as core::RotationFromA
                                   .toRotationMatrix();
         CHECK((r - expected).cwiseAbs().maxCoeff() < 1e-15);
         // And core's matrix is Rz Ry Rx as matrices, to round-off.
-        const Mat3 rz_ry_rx = Eigen::AngleAxisd(trim, Vec3::UnitY()).toRotationMatrix() * Eigen::AngleAxisd(heel, Vec3::UnitX()).toRotationMatrix();
+        const Mat3 rz_ry_rx = Eigen::AngleAxisd(trim, Vec3::UnitY()).toRotationMatrix() *
+                              Eigen::AngleAxisd(heel, Vec3::UnitX()).toRotationMatrix();
         CHECK((breach::core::RotationFromAttitude(heel, trim, 0.0) - rz_ry_rx).cwiseAbs().maxCoeff() < 1e-15);
       }
   // Signs (docs/conventions.md): positive heel puts starboard (-y) down, positive trim the bow

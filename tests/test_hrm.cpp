@@ -8,6 +8,7 @@
 #include "breach/core/units.h"
 #include "breach/hrm/damage.h"
 #include "breach/hrm/lid.h"
+#include "breach/loading/damage.h"
 #include "breach/meshtool/check.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/io.h"
@@ -55,7 +56,7 @@ const char* kCentral =
 
 TEST_CASE("Box barge, central full-breadth compartment: draft and GM exact", "[verification][hrm]") {
   const auto hull = Barge();
-  const auto model = hrm::BuildDamageModel(CaseWith(kCentral), hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(kCentral)), hull);
   REQUIRE(model.compartments.size() == 1);
   CHECK(model.compartments[0].flooded);
   CHECK(Rel(model.compartments[0].volume_m3, 10.0 * kB * kD) < 1e-12);
@@ -78,7 +79,7 @@ TEST_CASE("Off-centre side compartment: lost buoyancy = added weight, and the ha
   const auto c = CaseWith(
       "[[compartment]]\nname = \"wing\"\nbox = { x_m = [45.0, 55.0], y_m = [-10.0, -8.0], z_m = [0.0, 12.0] }\npermeability = 0.95\n"
       "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n");
-  const auto model = hrm::BuildDamageModel(c, hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(c), hull);
   auto o = Intact();
   o.lost_spaces = hrm::LostSpaces(model);
   const auto lb = meshtool::SolveEquilibrium(hull, o, Start());
@@ -111,7 +112,7 @@ TEST_CASE("The reshaped hull is closed, outward and has the right volume", "[ver
   const auto c = CaseWith(
       "[[compartment]]\nname = \"wing\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\npermeability = 0.95\n"
       "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n");
-  const auto model = hrm::BuildDamageModel(c, hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(c), hull);
   const auto reshaped = hrm::ReshapeHull(hull, model);
   const auto report = meshtool::CheckMesh(reshaped);
   CHECK(report.passed());
@@ -123,9 +124,9 @@ TEST_CASE("The reshaped hull is closed, outward and has the right volume", "[ver
   for (auto t : reshaped.tags) walls += t == hrm::kTagCompartmentWall;
   CHECK(walls > 0);
   // With plating (the default 0.02 m), the shell stays except at the opening: a smaller hole.
-  const auto plated = hrm::BuildDamageModel(CaseWith(
+  const auto plated = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(
       "[[compartment]]\nname = \"wing\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
-      "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n", 0.02), hull);
+      "[[opening]]\nname = \"damage\"\nsolas_position_x_m = 50.0\n", 0.02)), hull);
   const auto plated_mesh = hrm::ReshapeHull(hull, plated);
   CHECK(meshtool::CheckMesh(plated_mesh).passed());
   CHECK(Rel(plated.compartments[0].volume_m3, 20.0 * 5.98 * 7.98) < 1e-12);
@@ -133,13 +134,13 @@ TEST_CASE("The reshaped hull is closed, outward and has the right volume", "[ver
 
 TEST_CASE("Two connected adjacent compartments equal one compartment of their union", "[verification][hrm]") {
   const auto hull = Barge();
-  const auto two = hrm::BuildDamageModel(CaseWith(
+  const auto two = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(
       "[[compartment]]\nname = \"a\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\nconnected_to = [\"b\"]\n"
       "[[compartment]]\nname = \"b\"\nbox = { x_m = [50.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
-      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n"), hull);
-  const auto one = hrm::BuildDamageModel(CaseWith(
+      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n")), hull);
+  const auto one = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(
       "[[compartment]]\nname = \"ab\"\nbox = { x_m = [40.0, 60.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"
-      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n"), hull);
+      "[[opening]]\nname = \"damage\"\npolygon_m = [[44.0, -10.0, 1.0], [46.0, -10.0, 1.0], [46.0, -10.0, 3.0]]\n")), hull);
   REQUIRE(two.compartments[1].flooded);  // flooded through the connection
   auto o2 = Intact(), o1 = Intact();
   o2.lost_spaces = hrm::LostSpaces(two);
@@ -156,10 +157,10 @@ TEST_CASE("Two connected adjacent compartments equal one compartment of their un
 
 TEST_CASE("Reshaping is deterministic: identical bytes", "[unit][hrm]") {
   const auto hull = Barge();
-  const auto model = hrm::BuildDamageModel(CaseWith(kCentral, 0.02), hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(kCentral, 0.02)), hull);
   test::TempDir tmp;
   meshtool::WriteMesh(tmp.File("a.gdf"), hrm::ReshapeHull(hull, model));
-  meshtool::WriteMesh(tmp.File("b.gdf"), hrm::ReshapeHull(hull, hrm::BuildDamageModel(CaseWith(kCentral, 0.02), hull)));
+  meshtool::WriteMesh(tmp.File("b.gdf"), hrm::ReshapeHull(hull, hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(kCentral, 0.02)), hull)));
   CHECK(test::ReadText(tmp.File("a.gdf")) == test::ReadText(tmp.File("b.gdf")));
 }
 
@@ -187,7 +188,7 @@ TEST_CASE("Damage bad input names the item", "[unit][hrm]") {
   const auto hull = Barge();
   auto err = [&](const std::string& extra) {
     try {
-      hrm::BuildDamageModel(CaseWith(extra), hull);
+      hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(extra)), hull);
     } catch (const core::InputError& e) {
       return std::string(e.what());
     }
@@ -210,7 +211,7 @@ TEST_CASE("Damage bad input names the item", "[unit][hrm]") {
   auto bad = Barge();
   bad.Append(meshtool::GenerateBox({40, -12, 2}, {60, -5, 6}, 1, 1, 1));
   try {
-    hrm::BuildDamageModel(CaseWith("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n"), bad);
+    hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith("[[compartment]]\nname = \"c\"\nbox = { x_m = [40.0, 50.0], y_m = [-10.0, -4.0], z_m = [0.0, 8.0] }\n")), bad);
     FAIL("no error for a self-intersecting hull");
   } catch (const core::InputError& e) {
     CHECK_THAT(std::string(e.what()), Contains("intersects itself") || Contains("not"));
@@ -220,7 +221,7 @@ TEST_CASE("Damage bad input names the item", "[unit][hrm]") {
 TEST_CASE("Waterplane lid and flooded free surface of a plated box", "[verification][hrm]") {
   const auto hull = Barge();
   const double t = 0.02;
-  const auto model = hrm::BuildDamageModel(CaseWith(kCentral, t), hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(CaseWith(kCentral, t)), hull);
   auto o = Intact();
   o.lost_spaces = hrm::LostSpaces(model);
   const auto eq = meshtool::SolveEquilibrium(hull, o, Start());
@@ -252,9 +253,9 @@ TEST_CASE("Compartments from mesh files, deck openings as down-flooding points",
                                         "[[opening]]\nname = \"hatch\"\nkind = \"deck\"\npolygon_m = [[50.0, -6.0, 12.0], [51.0, -6.0, 12.0], [51.0, -5.0, 12.0]]\n"
                                         "connects = [\"wing\"]\n",
                                  tmp.File("case.toml"));
-  const auto model = hrm::BuildDamageModel(c, hull);
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(c), hull);
   CHECK(Rel(model.compartments[0].volume_m3, 20.0 * 5.0 * 7.0) < 1e-12);
   CHECK_FALSE(model.compartments[0].flooded);  // a deck opening does not flood by itself
   const auto out = core::ParseCase(base + "[[compartment]]\nname = \"bad\"\nmesh = \"outside.gdf\"\n", tmp.File("case.toml"));
-  CHECK_THROWS_WITH(hrm::BuildDamageModel(out, hull), Contains("compartment 'bad'") && Contains("outside the hull"));
+  CHECK_THROWS_WITH(hrm::BuildDamageModel(loading::DamageSpecOf(out), hull), Contains("compartment 'bad'") && Contains("outside the hull"));
 }

@@ -2,6 +2,7 @@
 // sphere), an independent 2-D polygon solution, WAMIT's test01 output and Capytaine's composite body.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -450,4 +451,27 @@ TEST_CASE("Wetted surface for the panel method: the hydrostatics' own clip, wate
   double length = 0.0;
   for (const auto& e : wet.waterline) length += (e[1] - e[0]).norm();
   CHECK(length == Approx(hs.waterline_length_m).epsilon(1e-12));
+}
+
+TEST_CASE("Hydrostatics and GZ options validate themselves and name the field", "[unit][hydrostatics]") {
+  using Catch::Matchers::Contains;
+  auto o = BoxOptions();
+  o.rho_kg_m3 = -1.0;
+  CHECK_THROWS_WITH(o.Validate(), Contains("rho_kg_m3 must be positive"));
+  o = BoxOptions();
+  o.mass_kg = 0.0;
+  CHECK_THROWS_WITH(o.Validate(), Contains("mass_kg must be positive"));
+  o = BoxOptions();
+  o.cog_m.z() = std::nan("");
+  CHECK_THROWS_WITH(meshtool::ComputeHydrostatics(Box(1), meshtool::FloatingPosition{}, o), Contains("cog_m"));
+  o = BoxOptions();
+  const core::Mesh space = Box(1);
+  o.lost_spaces.push_back({&space, 1.5});
+  CHECK_THROWS_WITH(o.Validate(), Contains("lost_spaces[0]") && Contains("(0, 1]"));
+  meshtool::GzOptions g;
+  g.heel_rad = {0.0, DegToRad(10), DegToRad(-190)};
+  CHECK_THROWS_WITH(g.Validate(), Contains("heel_rad[2]") && Contains("beyond 180"));
+  g.heel_rad = {0.0};
+  g.heel_axis_rad = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(g.Validate(), Contains("heel_axis_rad"));
 }

@@ -93,8 +93,9 @@ struct Dispersion {
   double nu, h, k0, c0;  // c0: residue of f(k) = (k + nu) / D(k) at k0
   double q;              // e^{-2 k0 h}
   double m0_denominator;  // (k0^2 - nu^2) h + nu
-  Dispersion(double nu_, double h_) : nu(nu_), h(h_) {
-    k0 = FiniteDepthWavenumber(nu, h);
+  // k0_given > 0: the root of k0 tanh(k0 h) = nu already solved by the caller (WaveCondition).
+  Dispersion(double nu_, double h_, double k0_given = 0.0) : nu(nu_), h(h_) {
+    k0 = k0_given > 0.0 ? k0_given : FiniteDepthWavenumber(nu, h);
     q = std::exp(-2.0 * k0 * h);
     const double dprime = 1.0 - q + 2.0 * h * (k0 + nu) * q;
     c0 = (k0 + nu) / dprime;
@@ -296,7 +297,7 @@ FiniteDepthWavePart FiniteDepthWaveIntegral(double nu, double h, double r, doubl
   return out;
 }
 
-FiniteDepthGreen::FiniteDepthGreen(double nu, double depth, double r_max, double z_min, bool john_beyond_depth)
+FiniteDepthGreen::FiniteDepthGreen(double nu, double depth, double r_max, double z_min, bool john_beyond_depth, double k0_per_m)
     : nu_(nu), depth_(depth), r_john_(std::numeric_limits<double>::infinity()) {
   CheckArguments(nu, depth);
   if (!(r_max >= 0.0) || !std::isfinite(r_max)) throw core::InputError("bem: finite-depth table needs a horizontal range >= 0");
@@ -305,7 +306,7 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth, double r_max, double
   z_min = std::max(z_min, -depth);
   z_min_ = z_min;
   r_max_ = r_max;
-  const Dispersion d(nu, depth);
+  const Dispersion d(nu, depth, k0_per_m);
   k0_ = d.k0;
   residue_scale_ = 2.0 * d.k0 * d.k0 / ((1.0 + d.q) * (1.0 + d.q) * d.m0_denominator);
   // Node spacing: the tables vary on the scale of the first evanescent mode (h / pi) and, while

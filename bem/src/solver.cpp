@@ -15,6 +15,7 @@
 #include <Eigen/LU>
 
 #include "mirror.h"
+#include "solver_internal.h"
 #include "breach/bem/green_deep.h"
 #include "breach/bem/quadrature.h"
 #include "breach/core/error.h"
@@ -25,107 +26,32 @@ namespace breach::bem {
 
 using core::Vec3;
 
-namespace {
+namespace detail {
 
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Incident potential (per metre of amplitude) and its gradient at x; depth h (infinity: deep water),
-// k the wavenumber k0. The depth profile cosh k(z + h) / cosh kh and its tanh written without overflow.
-void Incident(double omega, double k, double g, double depth, double heading, const Vec3& x, Complex& phi, Eigen::Vector3cd& grad) {
-  const double c = std::cos(heading), s = std::sin(heading);
-  const Complex i(0.0, 1.0);
-  double profile = std::exp(k * x.z()), slope = 1.0;
-  if (std::isfinite(depth)) {
-    const double a = std::exp(-2.0 * k * (x.z() + depth)), b = std::exp(-2.0 * k * depth);
-    profile *= (1.0 + a) / (1.0 + b);
-    slope = (1.0 - a) / (1.0 + a);
-  }
-  phi = i * g / omega * profile * std::exp(-i * k * (x.x() * c + x.y() * s));
-  grad = Eigen::Vector3cd(-i * k * c * phi, -i * k * s * phi, k * slope * phi);
+double FactorAndSolve(core::LargeComplexMatrix& a, Eigen::MatrixXcd& b, double omega, double& factor_s, double& solve_s) {
+  const auto t_lu = std::chrono::steady_clock::now();
+  const auto ln = static_cast<lapack_int>(a.rows());
+  const double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', ln, ln, a.data(), ln);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(a.rows()));
+  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, ln, ln, a.data(), ln, ipiv.data());
+  double rcond = 0.0;
+  if (info == 0) LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', ln, a.data(), ln, anorm, &rcond);
+  factor_s += Seconds(t_lu);
+  if (info != 0 || !(rcond > 1e-10))
+    throw core::NumericalError("bem: the influence matrix at omega = " + std::to_string(omega) + " rad/s is singular or ill-conditioned (rcond " +
+                               std::to_string(rcond) + "); an irregular frequency (try the lid) or a bad mesh (breach mesh check)");
+  const auto t_solve = std::chrono::steady_clock::now();
+  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(b.cols()), a.data(), ln, ipiv.data(), b.data(), ln);
+  if (info != 0) throw core::NumericalError("bem: the LU solve failed at omega = " + std::to_string(omega) + " rad/s (info " + std::to_string(info) + ")");
+  solve_s += Seconds(t_solve);
+  return rcond;
 }
 
-// Distance from x to the triangle (a, b, c): the nearest point is inside it, on an edge or a corner.
-double DistanceToTriangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, n = ab.cross(ac);
-  const double n2 = n.squaredNorm();
-  if (n2 > 0.0) {
-    // Barycentric coordinates of the projection of x on the plane.
-    const Vec3 ax = x - a;
-    const double v = ax.cross(ac).dot(n) / n2, w = ab.cross(ax).dot(n) / n2;
-    if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) return std::abs(ax.dot(n)) / std::sqrt(n2);
-  }
-  auto segment = [&](const Vec3& p, const Vec3& q) {
-    const Vec3 d = q - p;
-    const double l2 = d.squaredNorm();
-    const double t = l2 > 0.0 ? std::clamp((x - p).dot(d) / l2, 0.0, 1.0) : 0.0;
-    return (p + t * d - x).norm();
-  };
-  return std::min({segment(a, b), segment(b, c), segment(c, a)});
-}
-
-// Distance from x to a flat panel (a quad as its two triangles).
-double DistanceToPanel(const Vec3& x, const FlatPanel& q) {
-  const double d = DistanceToTriangle(x, q.corner[0], q.corner[1], q.corner[2]);
-  return q.n == 4 ? std::min(d, DistanceToTriangle(x, q.corner[0], q.corner[2], q.corner[3])) : d;
-}
-
-// The boundary edges of the wetted surface below the waterline (an edge used by one panel only,
-// the waterline's excepted) that no other panel covers: a hole, as opposed to the seam of two
-// components that abut or overlap without sharing vertices (a T-junction, a brace ending on a
-// column's wall), whose free edges lie on the other component's panels. An edge counts as covered
-// when its midpoint lies within a tenth of its length of another panel; a hole's nearest other
-// panel is half an edge away or more. Returns the uncovered edges: owner panel, midpoint, and the
-// distance from the midpoint to the nearest panel that does not touch the edge (the gap's width).
-struct FreeEdge {
-  std::size_t panel;
-  Vec3 midpoint;
-  double gap;
-};
-std::vector<FreeEdge> UncoveredBoundaryEdges(const core::Mesh& mesh, const std::vector<FlatPanel>& panels) {
-  std::map<std::pair<std::int32_t, std::int32_t>, std::pair<int, std::size_t>> edges;  // undirected edge -> use count, owner
-  for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
-    const auto& p = mesh.panels[i];
-    for (int k = 0; k < p.size(); ++k) {
-      const std::int32_t a = p.v[static_cast<std::size_t>(k)], b = p.v[static_cast<std::size_t>((k + 1) % p.size())];
-      auto& e = edges[{std::min(a, b), std::max(a, b)}];
-      ++e.first;
-      e.second = i;
-    }
-  }
-  std::vector<FreeEdge> out;
-  for (const auto& [key, use] : edges) {
-    if (use.first != 1) continue;
-    const Vec3& a = mesh.vertices[static_cast<std::size_t>(key.first)];
-    const Vec3& b = mesh.vertices[static_cast<std::size_t>(key.second)];
-    const double length = (b - a).norm();
-    if (std::abs(a.z()) <= 1e-6 * (1.0 + length) && std::abs(b.z()) <= 1e-6 * (1.0 + length)) continue;  // the waterline
-    const Vec3 m = 0.5 * (a + b);
-    const double tol = 0.1 * length;
-    bool covered = false;
-    for (std::size_t j = 0; j < panels.size() && !covered; ++j) {
-      if (j == use.second) continue;
-      const FlatPanel& q = panels[j];
-      if ((q.centroid - m).norm() > q.diameter + tol) continue;
-      covered = DistanceToPanel(m, q) <= tol;
-    }
-    if (covered) continue;
-    // The gap: how far the nearest panel not touching the edge is.
-    double gap = 1e300;
-    for (std::size_t j = 0; j < panels.size(); ++j) {
-      const auto& pj = mesh.panels[j];
-      bool touches = false;
-      for (int k = 0; k < pj.size(); ++k) touches = touches || pj.v[static_cast<std::size_t>(k)] == key.first || pj.v[static_cast<std::size_t>(k)] == key.second;
-      if (touches) continue;
-      gap = std::min(gap, DistanceToPanel(m, panels[j]));
-    }
-    out.push_back({use.second, m, gap});
-  }
-  return out;
-}
-
-}  // namespace
+}  // namespace detail
 
 std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings, Formulation formulation) {
   // D (N x N complex, factorised in place), right-hand sides and solutions, one thread-local
@@ -149,17 +75,6 @@ void BemOptions::Validate() const {
   if (headings_rad.empty()) throw core::InputError("bem options: headings_rad is empty (give at least one heading)");
   for (double h : headings_rad)
     if (!std::isfinite(h)) fail("headings_rad", "finite", h);
-}
-
-WaveCondition WaveCondition::At(double omega, double g, double depth) {
-  if (!(omega > 0.0) || !std::isfinite(omega)) throw core::InputError("bem: omega must be positive and finite (rad/s), found " + std::to_string(omega));
-  if (!(g > 0.0)) throw core::InputError("bem: g must be positive, found " + std::to_string(g));
-  if (!(depth > 0.0)) throw core::InputError("bem: the water depth must be positive, found " + std::to_string(depth) + " m");
-  WaveCondition w;
-  w.omega_rad_s = omega;
-  w.nu_per_m = omega * omega / g;
-  w.k0_per_m = std::isfinite(depth) ? FiniteDepthWavenumber(w.nu_per_m, depth) : w.nu_per_m;
-  return w;
 }
 
 BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid, std::optional<SymmetryPlanes> symmetry)
@@ -232,7 +147,7 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
     const double tol = 1e-6 * area * extent;
     if (std::abs(v[0] - v[2]) > tol || std::abs(v[1] - v[2]) > tol) {
       const std::string volumes = "volume from x n_x, y n_y, z n_z: " + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + " m^3";
-      const auto holes = UncoveredBoundaryEdges(mesh, panels_);
+      const auto holes = detail::UncoveredBoundaryEdges(mesh, panels_);
       if (!holes.empty()) {
         double widest = 0.0;
         for (const auto& h : holes) widest = std::max(widest, h.gap);
@@ -303,7 +218,7 @@ void BemSolver::WaveTerm::EvaluateWith(const Vec3& x, const FiniteDepthGreen::Pr
   dw_dz = p.dw_dz;
 }
 
-std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(double nu, const std::vector<Vec3>& extra) const {
+std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(const WaveCondition& wave, const std::vector<Vec3>& extra) const {
   if (!finite_depth()) return nullptr;
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, zmin = 0.0;
   auto add = [&](const Vec3& p) {
@@ -320,7 +235,7 @@ std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(double nu, const std::vec
   for (const FlatPanel& p : lid_)
     for (int k = 0; k < p.n; ++k) add(p.corner[static_cast<std::size_t>(k)]);
   const double r_max = std::hypot(xmax - xmin, ymax - ymin);
-  return std::make_unique<FiniteDepthGreen>(nu, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m));
+  return std::make_unique<FiniteDepthGreen>(wave.nu_per_m, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m), true, wave.k0_per_m);
 }
 
 SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k) const {
@@ -442,7 +357,7 @@ void BemSolver::BoundaryData(const WaveCondition& wc, Eigen::MatrixXcd& vn, Eige
     for (Eigen::Index h = 0; h < nh; ++h) {
       Complex phi;
       Eigen::Vector3cd grad;
-      Incident(omega, k, g, options_.depth_m, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
+      detail::Incident(omega, k, g, options_.depth_m, options_.headings_rad[static_cast<std::size_t>(h)], p.centroid, phi, grad);
       const Complex dn = grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z();
       if (phi_inc) (*phi_inc)(i, h) = phi;
       if (dphi_inc) (*dphi_inc)(i, h) = dn;
@@ -451,29 +366,6 @@ void BemSolver::BoundaryData(const WaveCondition& wc, Eigen::MatrixXcd& vn, Eige
   }
 }
 
-namespace {
-
-// LU of a (factorised in place) and solution of a x = b (b overwritten); rcond < 1e-10 is an error.
-double FactorAndSolve(core::LargeComplexMatrix& a, Eigen::MatrixXcd& b, double omega, double& factor_s, double& solve_s) {
-  const auto t_lu = std::chrono::steady_clock::now();
-  const auto ln = static_cast<lapack_int>(a.rows());
-  const double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', ln, ln, a.data(), ln);
-  std::vector<lapack_int> ipiv(static_cast<std::size_t>(a.rows()));
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, ln, ln, a.data(), ln, ipiv.data());
-  double rcond = 0.0;
-  if (info == 0) LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', ln, a.data(), ln, anorm, &rcond);
-  factor_s += Seconds(t_lu);
-  if (info != 0 || !(rcond > 1e-10))
-    throw core::NumericalError("bem: the influence matrix at omega = " + std::to_string(omega) + " rad/s is singular or ill-conditioned (rcond " +
-                               std::to_string(rcond) + "); an irregular frequency (try the lid) or a bad mesh (breach mesh check)");
-  const auto t_solve = std::chrono::steady_clock::now();
-  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(b.cols()), a.data(), ln, ipiv.data(), b.data(), ln);
-  if (info != 0) throw core::NumericalError("bem: the LU solve failed at omega = " + std::to_string(omega) + " rad/s (info " + std::to_string(info) + ")");
-  solve_s += Seconds(t_solve);
-  return rcond;
-}
-
-}  // namespace
 
 void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& rhs, FrequencyResult& out) const {
   const auto t_start = std::chrono::steady_clock::now();
@@ -556,8 +448,8 @@ void BemSolver::SolveSystem(double omega, const WaveTerm& wave, const Eigen::Mat
 #pragma omp critical
     rhs += local;
   }
-  out.assembly_s = Seconds(t_start);
-  out.rcond = FactorAndSolve(dmat, rhs, omega, out.factor_s, out.solve_s);
+  out.assembly_s = detail::Seconds(t_start);
+  out.rcond = detail::FactorAndSolve(dmat, rhs, omega, out.factor_s, out.solve_s);
 }
 
 void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const {
@@ -584,196 +476,14 @@ void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::Mat
       s(i, k) = r.s + pk.area * w;
     }
   }
-  out.assembly_s = Seconds(t_start);
+  out.assembly_s = detail::Seconds(t_start);
   Eigen::MatrixXcd sigma = vn;
-  out.rcond = FactorAndSolve(m, sigma, omega, out.factor_s, out.solve_s);
+  out.rcond = detail::FactorAndSolve(m, sigma, omega, out.factor_s, out.solve_s);
   const auto t_phi = std::chrono::steady_clock::now();
   solution = s.map() * sigma;
-  out.solve_s += Seconds(t_phi);
+  out.solve_s += detail::Seconds(t_phi);
 }
 
-
-void BemSolver::BuildSymmetry(SymmetryPlanes planes) {
-  sym_ = Symmetry{};
-  if (!planes.any()) return;
-  if (options_.formulation == Formulation::kSource)
-    throw core::InputError("bem: the source formulation solves the whole body; it takes no planes of symmetry");
-  const double tol = detail::MirrorTolerance(panels_);
-  std::optional<std::vector<std::size_t>> by[2], bl[2];  // per axis: body, lid partners
-  const bool ok[2] = {planes.x0, planes.y0};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (!ok[axis]) continue;
-    by[axis] = detail::MirrorPartners(panels_, axis, tol);
-    bl[axis] = detail::MirrorPartners(lid_, axis, tol);
-    if (!by[axis] || !bl[axis])
-      throw core::InputError(std::string("bem: the ") + (by[axis] ? "lid" : "wetted surface") + " is not mirrored in the plane " +
-                             (axis == 0 ? "x = 0" : "y = 0") + " that the given symmetry names");
-  }
-  sym_.mirror_x = ok[0];
-  sym_.mirror_y = ok[1];
-  sym_.order = planes.order();
-  // Group elements: 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both. The fundamental part:
-  // y > 0 (if mirrored in y) and x > 0 (if mirrored in x).
-  auto fill = [&](const std::vector<FlatPanel>& panels, const std::optional<std::vector<std::size_t>>& px,
-                  const std::optional<std::vector<std::size_t>>& py, std::vector<std::array<std::size_t, 4>>& out) {
-    for (std::size_t i = 0; i < panels.size(); ++i) {
-      const Vec3& c = panels[i].centroid;
-      if ((ok[1] && c.y() < 0.0) || (ok[0] && c.x() < 0.0)) continue;
-      std::array<std::size_t, 4> img{i, i, i, i};
-      if (ok[1]) img[1] = (*py)[i];
-      if (ok[0]) img[2] = (*px)[i];
-      if (ok[0] && ok[1]) img[3] = (*px)[(*py)[i]];
-      out.push_back(img);
-    }
-  };
-  fill(panels_, by[0], by[1], sym_.body);
-  fill(lid_, bl[0], bl[1], sym_.lid);
-}
-
-void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const {
-  // Characters of the group (identity, mirror y, mirror x, both): one system per character c on
-  // the fundamental part F,
-  //   D^c_ik = sum_g chi_c(g) D_(i, g k),  S^c likewise,  vn^c_k = (1/|G|) sum_g chi_c(g) vn_(g k),
-  // and the potential phi_(g k) = sum_c chi_c(g) phi^c_k.
-  const auto t_start = std::chrono::steady_clock::now();
-  const std::vector<int> elements = detail::GroupElements(sym_.mirror_x, sym_.mirror_y);
-  const int order = sym_.order;
-  auto chi = [&](int c, int g) { return detail::Character(order, c, g); };
-  const auto nf = static_cast<Eigen::Index>(sym_.body.size());
-  const auto nfl = static_cast<Eigen::Index>(sym_.lid.size());
-  const Eigen::Index ntf = nf + nfl, m = vn.cols();
-  const auto n = static_cast<Eigen::Index>(panels_.size());
-  auto point = [&](Eigen::Index i) -> const Vec3& {
-    return i < nf ? panels_[sym_.body[static_cast<std::size_t>(i)][0]].centroid : lid_[sym_.lid[static_cast<std::size_t>(i - nf)][0]].centroid;
-  };
-  // Projected normal velocities per character.
-  std::vector<Eigen::MatrixXcd> vnc(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(nf, m));
-  for (int c = 0; c < order; ++c)
-    for (Eigen::Index k = 0; k < nf; ++k)
-      for (int e = 0; e < order; ++e)
-        vnc[static_cast<std::size_t>(c)].row(k) += chi(c, elements[static_cast<std::size_t>(e)]) / order *
-                                                   vn.row(static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(elements[static_cast<std::size_t>(e)])]));
-  std::vector<core::LargeComplexMatrix> dm;
-  for (int c = 0; c < order; ++c) dm.emplace_back(ntf, ntf);
-  std::vector<Eigen::MatrixXcd> rhs(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
-#pragma omp parallel
-  {
-    std::vector<Eigen::MatrixXcd> local(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
-    std::vector<Eigen::VectorXcd> src(static_cast<std::size_t>(order), Eigen::VectorXcd(ntf));
-    std::vector<std::vector<Complex>> src_row(static_cast<std::size_t>(order), std::vector<Complex>(static_cast<std::size_t>(nf)));
-#pragma omp for schedule(dynamic, 8)
-    for (Eigen::Index kc = 0; kc < ntf; ++kc) {
-      const bool body = kc < nf;
-      for (int c = 0; c < order; ++c) {
-        if (!body) dm[static_cast<std::size_t>(c)].map().col(kc).setZero();
-        else dm[static_cast<std::size_t>(c)].map().col(kc).tail(nfl).setZero();
-        src[static_cast<std::size_t>(c)].setZero();
-      }
-      if (body) {
-        // Body rows i <= kc: the wave term of (x_i, panel g kc) equals that of (x_kc, panel g i)
-        // (g an isometry of the horizontal plane, both points centroids), so one evaluation fills
-        // (i, kc) and (kc, i) of every character's matrix.
-        const auto ks = static_cast<std::size_t>(kc);
-        for (Eigen::Index i = 0; i <= kc; ++i) {
-          const auto is = static_cast<std::size_t>(i);
-          Complex d_ik[4], d_ki[4], s_ik[4], s_ki[4];
-          for (int e = 0; e < order; ++e) {
-            const int g = elements[static_cast<std::size_t>(e)];
-            const std::size_t pk = sym_.body[ks][static_cast<std::size_t>(g)], pi = sym_.body[is][static_cast<std::size_t>(g)];
-            const FlatPanel& qk = panels_[pk];
-            const FlatPanel& qi = panels_[pi];
-            const Vec3& xi = panels_[sym_.body[is][0]].centroid;
-            const Vec3& xk = panels_[sym_.body[ks][0]].centroid;
-            Complex w, dw_dr, dw_dzeta, dw_dz;
-            wave.EvaluatePanels(xi, sym_.body[is][0], qk.centroid, pk, w, dw_dr, dw_dzeta, dw_dz);
-            double rd, rs, rd2, rs2;
-            RankinePair(xi, pk, xk, pi, rd, rs, rd2, rs2);
-            const double dx = qk.centroid.x() - xi.x(), dy = qk.centroid.y() - xi.y();
-            const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
-            d_ik[e] = rd + qk.area * (dw_dr * ((dx * qk.normal.x() + dy * qk.normal.y()) * inv_r) + dw_dzeta * qk.normal.z());
-            s_ik[e] = rs + qk.area * w;
-            if (i != kc) {
-              rd = rd2;
-              rs = rs2;
-              const double ex = qi.centroid.x() - xk.x(), ey = qi.centroid.y() - xk.y();
-              d_ki[e] = rd + qi.area * (dw_dr * ((ex * qi.normal.x() + ey * qi.normal.y()) * inv_r) + dw_dz * qi.normal.z());
-              s_ki[e] = rs + qi.area * w;
-            }
-          }
-          for (int c = 0; c < order; ++c) {
-            Complex dsum = 0.0, ssum = 0.0, dsum2 = 0.0, ssum2 = 0.0;
-            for (int e = 0; e < order; ++e) {
-              const double x = chi(c, elements[static_cast<std::size_t>(e)]);
-              dsum += x * d_ik[e];
-              ssum += x * s_ik[e];
-              if (i != kc) {
-                dsum2 += x * d_ki[e];
-                ssum2 += x * s_ki[e];
-              }
-            }
-            dm[static_cast<std::size_t>(c)](i, kc) = (i == kc ? 2.0 * core::kPi : 0.0) - dsum;
-            src[static_cast<std::size_t>(c)][i] = ssum;
-            if (i != kc) {
-              dm[static_cast<std::size_t>(c)](kc, i) = -dsum2;
-              src_row[static_cast<std::size_t>(c)][is] = ssum2;
-            }
-          }
-        }
-        for (int e = 0; e < order; ++e) {
-          const int g = elements[static_cast<std::size_t>(e)];
-          const std::size_t image = sym_.body[ks][static_cast<std::size_t>(g)];
-          for (Eigen::Index i = nf; i < ntf; ++i) {
-            Complex dip, sr;
-            Influence(point(i), image, wave, dip, sr, wave.Surface());  // lid rows: points on z = 0
-            for (int c = 0; c < order; ++c) {
-              const double x = chi(c, g);
-              dm[static_cast<std::size_t>(c)](i, kc) -= x * dip;
-              src[static_cast<std::size_t>(c)][i] += x * sr;
-            }
-          }
-        }
-        // Column kc of S^c (rows 0..kc and the lid rows) and row kc (columns 0..kc-1).
-        for (int c = 0; c < order; ++c) {
-          auto& loc = local[static_cast<std::size_t>(c)];
-          const auto& sc = src[static_cast<std::size_t>(c)];
-          const auto& v = vnc[static_cast<std::size_t>(c)];
-          for (Eigen::Index j = 0; j < m; ++j) {
-            loc.col(j).head(kc + 1) -= sc.head(kc + 1) * v(kc, j);
-            loc.col(j).tail(nfl) -= sc.tail(nfl) * v(kc, j);
-            Complex acc = 0.0;
-            for (Eigen::Index i = 0; i < kc; ++i) acc += src_row[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)] * v(i, j);
-            loc(kc, j) -= acc;
-          }
-        }
-      } else {
-        for (int e = 0; e < order; ++e) {
-          const int g = elements[static_cast<std::size_t>(e)];
-          const std::size_t image = sym_.lid[static_cast<std::size_t>(kc - nf)][static_cast<std::size_t>(g)];
-          for (Eigen::Index i = 0; i < ntf; ++i) {
-            const Complex dip = LidInfluence(point(i), image, wave, i == kc && g == 0, i < nf ? wave.Body(sym_.body[static_cast<std::size_t>(i)][0]) : wave.Surface());
-            for (int c = 0; c < order; ++c) dm[static_cast<std::size_t>(c)](i, kc) -= chi(c, g) * dip;
-          }
-        }
-        for (int c = 0; c < order; ++c) dm[static_cast<std::size_t>(c)](kc, kc) += -4.0 * core::kPi;
-      }
-    }
-#pragma omp critical
-    for (int c = 0; c < order; ++c) rhs[static_cast<std::size_t>(c)] += local[static_cast<std::size_t>(c)];
-  }
-  out.assembly_s = Seconds(t_start);
-  out.rcond = 1.0;
-  for (int c = 0; c < order; ++c)
-    out.rcond = std::min(out.rcond, FactorAndSolve(dm[static_cast<std::size_t>(c)], rhs[static_cast<std::size_t>(c)], omega, out.factor_s, out.solve_s));
-  // Back to every panel (body rows, then the lid's, in the solver's order).
-  solution = Eigen::MatrixXcd::Zero(n + static_cast<Eigen::Index>(lid_.size()), m);
-  for (Eigen::Index k = 0; k < ntf; ++k)
-    for (int e = 0; e < order; ++e) {
-      const int g = elements[static_cast<std::size_t>(e)];
-      const auto row = k < nf ? static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(g)])
-                              : n + static_cast<Eigen::Index>(sym_.lid[static_cast<std::size_t>(k - nf)][static_cast<std::size_t>(g)]);
-      for (int c = 0; c < order; ++c) solution.row(row) += chi(c, g) * rhs[static_cast<std::size_t>(c)].row(k);
-    }
-}
 
 FrequencyResult BemSolver::Solve(double omega) const {
   if (!(omega > 0.0) || !std::isfinite(omega))
@@ -783,7 +493,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   const WaveCondition wc = WaveCondition::At(omega, options_.gravity_m_s2, options_.depth_m);
   const double nu = wc.nu_per_m, rho = options_.rho_kg_m3;
   const auto n = static_cast<Eigen::Index>(panels_.size());
-  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, {});
+  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(wc, {});
   WaveTerm wave{nu, table.get(), {}, {}, false};
   if (table) {
     for (const FlatPanel& p : panels_) wave.profile.push_back(table->DepthProfile(p.centroid.z()));
@@ -796,7 +506,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   FrequencyResult out;
   out.omega_rad_s = omega;
   out.wavenumber_per_m = wc.k0_per_m;
-  const double setup_s = Seconds(t_start);  // the finite-depth table and the boundary data
+  const double setup_s = detail::Seconds(t_start);  // the finite-depth table and the boundary data
   Eigen::MatrixXcd rhs;
   if (options_.formulation == Formulation::kSource) SolveSource(omega, wave, vn, rhs, out);
   else if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
@@ -817,64 +527,8 @@ FrequencyResult BemSolver::Solve(double omega) const {
   out.excitation = out.froude_krylov + out.diffraction;
   // Haskind: X_k = i omega rho sum (phi_I n_k - phi_k dphi_I/dn) A
   out.haskind = out.froude_krylov - iwr * phi.leftCols(6).transpose() * (dphi_inc.array().colwise() * area.array().cast<Complex>()).matrix();
-  out.solve_s += Seconds(t_solve);
+  out.solve_s += detail::Seconds(t_solve);
   if (options_.keep_potentials) out.potentials = rhs;  // body rows, then the lid's auxiliary unknowns
-  return out;
-}
-
-void BemSolver::CheckFieldPoints(const std::vector<Vec3>& points) const {
-  for (std::size_t pi = 0; pi < points.size(); ++pi) {
-    const Vec3& x = points[pi];
-    if (!(x.z() <= 1e-9)) throw core::InputError("bem: field point " + std::to_string(pi) + " lies above the free surface z = 0");
-    if (finite_depth() && x.z() < -options_.depth_m) throw core::InputError("bem: field point " + std::to_string(pi) + " lies below the sea bed");
-    // Inside the body, the body and its free-surface image (a closed surface) subtend a solid
-    // angle of 4 pi; in the fluid 0 (2 pi on the surface itself).
-    double solid = 0.0;
-    for (std::size_t k = 0; k < panels_.size(); ++k)
-      solid += SourceIntegral(panels_[k], x, options_.far_ratio).omega + SourceIntegral(images_[k], x, options_.far_ratio).omega;
-    if (std::abs(solid) > core::kPi)
-      throw core::InputError("bem: field point " + std::to_string(pi) + " (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                             std::to_string(x.z()) + ") m lies inside the body or on its surface (solid angle " + std::to_string(solid / core::kPi) + " pi)");
-  }
-}
-
-BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const std::vector<Vec3>& points) const {
-  const auto n = static_cast<Eigen::Index>(panels_.size());
-  const auto nh = static_cast<Eigen::Index>(options_.headings_rad.size());
-  const auto nl = static_cast<Eigen::Index>(lid_.size());
-  if (result.potentials.rows() != n + nl || result.potentials.cols() != 6 + nh)
-    throw core::InputError("bem: field points need a result solved with keep_potentials on the same mesh");
-  const double omega = result.omega_rad_s, g = options_.gravity_m_s2, k0 = result.wavenumber_per_m;
-  const double nu = omega * omega / g;
-  Eigen::MatrixXcd vn;
-  BoundaryData(WaveCondition{omega, nu, k0}, vn, nullptr, nullptr);
-  const auto np = static_cast<Eigen::Index>(points.size());
-  FieldPotentials out;
-  out.incident.resize(np, nh);
-  Eigen::MatrixXcd total(np, 6 + nh);
-  CheckFieldPoints(points);
-  const std::unique_ptr<FiniteDepthGreen> table = MakeTable(nu, points);
-  const WaveTerm wave{nu, table.get(), {}, {}, false};
-#pragma omp parallel for schedule(dynamic, 4)
-  for (Eigen::Index pi = 0; pi < np; ++pi) {
-    const Vec3& x = points[static_cast<std::size_t>(pi)];
-    Eigen::RowVectorXcd acc = Eigen::RowVectorXcd::Zero(6 + nh);
-    for (Eigen::Index kc = 0; kc < n; ++kc) {
-      Complex dip, src;
-      Influence(x, static_cast<std::size_t>(kc), wave, dip, src);
-      acc += dip * result.potentials.row(kc) - src * vn.row(kc);
-    }
-    for (Eigen::Index l = 0; l < nl; ++l) acc -= LidInfluence(x, static_cast<std::size_t>(l), wave, false) * result.potentials.row(n + l);
-    total.row(pi) = acc / (4.0 * core::kPi);
-    for (Eigen::Index h = 0; h < nh; ++h) {
-      Complex phi;
-      Eigen::Vector3cd grad;
-      Incident(omega, k0, g, options_.depth_m, options_.headings_rad[static_cast<std::size_t>(h)], x, phi, grad);
-      out.incident(pi, h) = phi;
-    }
-  }
-  out.radiation = total.leftCols(6);
-  out.scattered = total.rightCols(nh);
   return out;
 }
 

@@ -21,8 +21,10 @@ void SweepSpec::Validate() const {
                        "; the zero- and infinite-frequency added mass are always reported");
   for (const auto& p : field_points_m)
     if (!p.allFinite()) throw InputError("bem sweep: field_points_m holds a point that is not finite");
-  if (mass.has_value() != stiffness.has_value()) throw InputError("bem sweep: mass and stiffness come together (both or neither)");
-  if (mass && (!mass->allFinite() || !stiffness->allFinite())) throw InputError("bem sweep: the mass or stiffness matrix is not finite");
+  if (mass.has_value() != stiffness.has_value())
+    throw InputError("bem sweep: mass and stiffness come together (both or neither)");
+  if (mass && (!mass->allFinite() || !stiffness->allFinite()))
+    throw InputError("bem sweep: the mass or stiffness matrix is not finite");
 }
 
 namespace {
@@ -47,7 +49,8 @@ FrequencyRecord Sweep::SolveFrequency(double omega) const {
   FrequencyRecord rec;
   rec.result = solver_.Solve(omega);
   const FrequencyResult& r = rec.result;
-  if (spec_.mass) rec.rao = dynamics::MotionRao(r.omega_rad_s, *spec_.mass, r.added_mass, r.damping, *spec_.stiffness, r.excitation);
+  if (spec_.mass)
+    rec.rao = dynamics::MotionRao(r.omega_rad_s, *spec_.mass, r.added_mass, r.damping, *spec_.stiffness, r.excitation);
   if (!spec_.field_points_m.empty()) {
     const auto fp = solver_.Field(r, spec_.field_points_m);
     const Complex iw(0.0, r.omega_rad_s);

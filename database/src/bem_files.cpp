@@ -16,7 +16,8 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr const char* kConventions =
-    "SI; e^{+i omega t}; DOF surge, sway, heave, roll, pitch, yaw about reference_point_m (earth-aligned, waterplane z = 0); "
+    "SI; e^{+i omega t}; DOF surge, sway, heave, roll, pitch, yaw about reference_point_m (earth-aligned, waterplane z "
+    "= 0); "
     "excitation per metre of wave amplitude, complex [re, im]; heading from +x towards +y";
 
 Json Matrix(const core::Matrix66& m) {
@@ -81,7 +82,8 @@ Json FrequencyJson(const bem::FrequencyRecord& rec, bool stored, const std::vect
 
 // Arrays in C order: [frequency][row][column] and [frequency][dof][heading]; complex values as
 // separate re and im datasets (docs/formats.md).
-void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result, const BemRunInfo& info) {
+void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result,
+               const BemRunInfo& info) {
   const bem::SweepSpec& spec = sweep.spec();
   const bem::BemOptions& o = spec.options;
   const std::vector<core::Vec3>& field = spec.field_points_m;
@@ -114,7 +116,8 @@ void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::Swee
   h5.Dataset("added_mass_zero_frequency", {6, 6}, a0, mass_units);
   h5.Dataset("added_mass_infinite_frequency", {6, 6}, ai, mass_units);
   // One complex 6 x headings array per frequency, [frequency][dof][heading].
-  auto complex_set = [&](const std::string& name, const std::function<const core::Matrix6Xcd*(const bem::FrequencyRecord&)>& get,
+  auto complex_set = [&](const std::string& name,
+                         const std::function<const core::Matrix6Xcd*(const bem::FrequencyRecord&)>& get,
                          const std::string& units) {
     std::vector<double> re, im;
     std::uint64_t count = 0;
@@ -133,11 +136,16 @@ void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::Swee
     h5.Dataset(name + "/im", {count, 6, nh}, im, units);
   };
   const std::string force_units = "N/m, N m/m (per metre of wave amplitude)";
-  complex_set("excitation", [](const bem::FrequencyRecord& r) { return &r.result.excitation; }, force_units);
-  complex_set("froude_krylov", [](const bem::FrequencyRecord& r) { return &r.result.froude_krylov; }, force_units);
-  complex_set("diffraction", [](const bem::FrequencyRecord& r) { return &r.result.diffraction; }, force_units);
-  complex_set("haskind", [](const bem::FrequencyRecord& r) { return &r.result.haskind; }, force_units);
-  complex_set("rao", [](const bem::FrequencyRecord& r) { return r.rao ? &*r.rao : nullptr; }, "m/m, rad/m");
+  complex_set(
+      "excitation", [](const bem::FrequencyRecord& r) { return &r.result.excitation; }, force_units);
+  complex_set(
+      "froude_krylov", [](const bem::FrequencyRecord& r) { return &r.result.froude_krylov; }, force_units);
+  complex_set(
+      "diffraction", [](const bem::FrequencyRecord& r) { return &r.result.diffraction; }, force_units);
+  complex_set(
+      "haskind", [](const bem::FrequencyRecord& r) { return &r.result.haskind; }, force_units);
+  complex_set(
+      "rao", [](const bem::FrequencyRecord& r) { return r.rao ? &*r.rao : nullptr; }, "m/m, rad/m");
   if (spec.mass) {
     std::vector<double> mm;
     mat(*spec.mass, mm);
@@ -220,7 +228,8 @@ Json BemResultJson(const bem::Sweep& sweep, const bem::SweepResult& result, cons
   return j;
 }
 
-void WriteBemResult(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result, const BemRunInfo& info) {
+void WriteBemResult(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result,
+                    const BemRunInfo& info) {
   const std::string ext = core::FileExtension(path);
   if (ext == "json") {
     const Json j = BemResultJson(sweep, result, info);

@@ -17,11 +17,13 @@ core::Matrix66 RigidBodyMass(double m, const core::Vec3& c, const core::Vec3& k)
   return mm;
 }
 
-core::Matrix6Xcd MotionRao(double omega, const core::Matrix66& mass, const core::Matrix66& added_mass, const core::Matrix66& damping,
-                           const core::Matrix66& stiffness, const core::Matrix6Xcd& excitation) {
+core::Matrix6Xcd MotionRao(double omega, const core::Matrix66& mass, const core::Matrix66& added_mass,
+                           const core::Matrix66& damping, const core::Matrix66& stiffness,
+                           const core::Matrix6Xcd& excitation) {
   using Complex = std::complex<double>;
   const Complex i(0.0, 1.0);
-  const Eigen::Matrix<Complex, 6, 6> h = (-omega * omega * (mass + added_mass) + stiffness).cast<Complex>() + i * omega * damping.cast<Complex>();
+  const Eigen::Matrix<Complex, 6, 6> h =
+      (-omega * omega * (mass + added_mass) + stiffness).cast<Complex>() + i * omega * damping.cast<Complex>();
   Eigen::FullPivLU<Eigen::Matrix<Complex, 6, 6>> lu(h);
   core::Matrix6Xcd out(6, excitation.cols());
   for (Eigen::Index col = 0; col < excitation.cols(); ++col) out.col(col) = lu.solve(excitation.col(col));

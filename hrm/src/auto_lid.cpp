@@ -28,8 +28,10 @@ std::vector<Segment> ClipToHalf(const std::vector<Segment>& segs, int axis, doub
       const double t = a / (a - b);
       Vec3 c = s[0] + t * (s[1] - s[0]);
       c[axis] = 0.0;
-      if (a < 0.0) s[0] = c;
-      else s[1] = c;
+      if (a < 0.0)
+        s[0] = c;
+      else
+        s[1] = c;
     }
     if (a == 0.0 && b == 0.0) continue;  // along the plane: the closing segments replace it
     out.push_back(s);
@@ -58,7 +60,8 @@ core::Mesh AutoLid(const meshtool::WettedSurface& wet, bool mirror_x, bool mirro
   double seg = 0.0;
   for (const auto& sg : wet.waterline) seg += (sg[1] - sg[0]).norm();
   seg /= static_cast<double>(std::max<std::size_t>(1, wet.waterline.size()));
-  const double spacing = 2.0 * std::max(seg, std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, wet.mesh.num_panels()))));
+  const double spacing =
+      2.0 * std::max(seg, std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, wet.mesh.num_panels()))));
   const double tol = 1e-7 * std::max(extent, 1.0);
   std::vector<Segment> segs = wet.waterline;
   if (mirror_y) segs = ClipToHalf(segs, 1, tol);

@@ -61,17 +61,18 @@ bool BoxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3&
 
 }  // namespace
 
-DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
+DamageModel BuildDamageModel(const DamageSpec& c, const Mesh& hull) {
   DamageModel model;
   Vec3 lo, hi;
   hull.BoundingBox(&lo, &hi);
-  model.length_m = c.ship.length_m > 0 ? c.ship.length_m : hi.x() - lo.x();
-  model.beam_m = c.ship.beam_m > 0 ? c.ship.beam_m : hi.y() - lo.y();
+  model.length_m = c.length_m > 0 ? c.length_m : hi.x() - lo.x();
+  model.beam_m = c.beam_m > 0 ? c.beam_m : hi.y() - lo.y();
   const double tol = 1e-6 * (hi - lo).norm();
-  model.shell_thickness_m = c.ship.shell_thickness_m;
+  model.shell_thickness_m = c.shell_thickness_m;
   std::map<std::string, std::size_t> by_name;
-  for (const auto& spec : c.compartments) {
-    const std::string what = c.path + ":" + std::to_string(spec.line) + ": compartment '" + spec.name + "'";
+  for (std::size_t index = 0; index < c.compartments.size(); ++index) {
+    const core::CompartmentSpec& spec = c.compartments[index];
+    const std::string what = c.source + ":" + std::to_string(spec.line) + ": compartment '" + spec.name + "'";
     if (by_name.count(spec.name)) throw InputError(what + ": the name is used twice");
     if (!(spec.permeability > 0.0 && spec.permeability <= 1.0))
       throw InputError(what + ": permeability " + std::to_string(spec.permeability) + " is outside (0, 1]");
@@ -83,7 +84,9 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
     } else {
       // A closed mesh of the space (e.g. from the GA model): it must lie inside the hull (every
       // vertex inside or on it, checked with a small step towards the space's centroid).
-      comp.mesh = meshtool::ReadMesh(spec.mesh_path);
+      if (index >= c.compartment_meshes.size() || c.compartment_meshes[index].num_panels() == 0)
+        throw InputError(what + ": its mesh " + spec.mesh_path + " was not read (DamageSpec::compartment_meshes)");
+      comp.mesh = c.compartment_meshes[index];
       const auto rep = meshtool::CheckMesh(comp.mesh);
       if (!rep.passed() || rep.stats.boundary_edges > 0)
         throw InputError(what + ": its mesh " + spec.mesh_path + " is not a closed, outward surface (see 'breach mesh check')");
@@ -105,14 +108,14 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
     for (const auto& other : c.compartments[i].connected_to) {
       auto it = by_name.find(other);
       if (it == by_name.end())
-        throw InputError(c.path + ":" + std::to_string(c.compartments[i].line) + ": compartment '" + c.compartments[i].name +
+        throw InputError(c.source + ":" + std::to_string(c.compartments[i].line) + ": compartment '" + c.compartments[i].name +
                          "': connected_to names an unknown compartment '" + other + "'");
       model.compartments[i].connected.push_back(it->second);
       model.compartments[it->second].connected.push_back(i);
     }
 
   for (const auto& spec : c.openings) {
-    const std::string what = c.path + ":" + std::to_string(spec.line) + ": opening '" + spec.name + "'";
+    const std::string what = c.source + ":" + std::to_string(spec.line) + ": opening '" + spec.name + "'";
     Opening op;
     op.name = spec.name;
     op.kind = spec.kind;
@@ -133,7 +136,7 @@ DamageModel BuildDamageModel(const core::Case& c, const Mesh& hull) {
         op.box_lo = op.box_lo.cwiseMin(x);
         op.box_hi = op.box_hi.cwiseMax(x);
       }
-      const double deck = c.ship.depth_m > 0 ? c.ship.depth_m : hi.z();
+      const double deck = c.depth_m > 0 ? c.depth_m : hi.z();
       if (op.box_lo.z() > deck + tol)
         throw InputError(what + ": it lies above the deck (lowest point z = " + std::to_string(op.box_lo.z()) + " m, deck at " +
                          std::to_string(deck) + " m)");

@@ -329,4 +329,50 @@ core::Mesh Refine(const core::Mesh& mesh, int levels) {
   return out;
 }
 
+namespace {
+int Count(double extent, double h) { return std::max(1, static_cast<int>(std::ceil(extent / h - 1e-9))); }
+// Segments around an axis: a multiple of 4, so that the body keeps the planes x = 0 and y = 0
+// (the panel method then solves four systems of a quarter of the size).
+int CountAround(double circumference, double h) { return 4 * ((Count(circumference, h) + 3) / 4); }
+}  // namespace
+
+core::Mesh GenerateShape(const ShapeSpec& a) {
+  auto need = [&](double v, const char* name) {
+    if (!(v > 0)) throw core::InputError(std::string("mesh generate ") + a.shape + ": --" + name + " must be given and positive");
+    return v;
+  };
+  if (a.shape == "roro") {
+    RoroParticulars p;
+    if (a.length > 0) p.length_m = a.length;
+    if (a.beam > 0) p.beam_m = a.beam;
+    return GenerateRoro(p, a.panel_size > 0 ? a.panel_size : 3.0);
+  }
+  const double h = need(a.panel_size, "panel-size");
+  if (a.shape == "box") {
+    const double L = need(a.length, "length"), B = need(a.beam, "beam"), H = need(a.height, "height");
+    const double T = a.draft > 0 ? a.draft : 0.0;
+    return GenerateBox(Vec3(-L / 2, -B / 2, -T), Vec3(L / 2, B / 2, H - T), Count(L, h), Count(B, h), Count(H, h));
+  }
+  if (a.shape == "cylinder") {
+    const double R = need(a.radius, "radius"), H = need(a.height, "height");
+    const double T = a.draft > 0 ? a.draft : H;
+    return GenerateCylinder(R, -T, H - T, CountAround(2 * core::kPi * R, h), Count(H, h), Count(R, h),
+                                      !a.closed && std::abs(H - T) < 1e-12);
+  }
+  if (a.shape == "sphere") {
+    const double R = need(a.radius, "radius");
+    const Vec3 c = a.centre.size() == 3 ? Vec3(a.centre[0], a.centre[1], a.centre[2]) : Vec3::Zero();
+    return GenerateSphere(R, c, Count(core::kPi * R, h), CountAround(2 * core::kPi * R, h));
+  }
+  if (a.shape == "hemisphere") {
+    const double R = need(a.radius, "radius");
+    return GenerateHemisphere(R, Count(0.5 * core::kPi * R, h), CountAround(2 * core::kPi * R, h), a.closed, Count(R, h));
+  }
+  if (a.shape == "wigley") {
+    const double L = need(a.length, "length"), B = need(a.beam, "beam"), T = need(a.draft, "draft");
+    return GenerateWigley(L, B, T, Count(L, h), Count(T, h), a.closed);
+  }
+  throw core::InputError("unknown shape '" + a.shape + "': expected box, cylinder, sphere, hemisphere, wigley or roro");
+}
+
 }  // namespace breach::meshtool

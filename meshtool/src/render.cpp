@@ -303,4 +303,18 @@ void WritePng(const std::string& path, const Image& image) {
       true);
 }
 
+std::vector<double> PanelField(const core::Mesh& mesh, const std::string& name) {
+  std::vector<double> v(mesh.num_panels());
+  for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
+    const auto g = mesh.Geometry(i);
+    if (name == "area") v[i] = g.area;
+    else if (name == "normal_z") v[i] = g.normal.z();
+    else if (name == "z") v[i] = g.centroid.z();
+    else if (name == "tag") v[i] = mesh.tags.empty() ? 0.0 : mesh.tags[i];
+    else if (name == "diameter") v[i] = g.diameter;
+    else throw core::InputError("unknown field '" + name + "': expected area, normal_z, z, diameter or tag");
+  }
+  return v;
+}
+
 }  // namespace breach::meshtool

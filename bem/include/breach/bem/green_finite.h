@@ -51,8 +51,9 @@ FiniteDepthWavePart FiniteDepthWaveIntegral(double nu, double depth, double r, d
 class FiniteDepthGreen {
  public:
   // Throws InputError for nu <= 0, depth <= 0, r_max < 0 or z_min outside [-depth, 0).
-  // john_beyond_depth = false keeps the tables over the whole range (tests).
-  FiniteDepthGreen(double nu_per_m, double depth_m, double r_max_m, double z_min_m, bool john_beyond_depth = true);
+  // john_beyond_depth = false keeps the tables over the whole range (tests). k0_per_m: the
+  // incident wavenumber when the caller has solved it (WaveCondition), else 0 (solved here).
+  FiniteDepthGreen(double nu_per_m, double depth_m, double r_max_m, double z_min_m, bool john_beyond_depth = true, double k0_per_m = 0.0);
 
   // Points outside the covered range throw InputError.
   FiniteDepthWavePart Evaluate(double r, double z, double zeta) const;

@@ -154,7 +154,7 @@ class BemSolver {
     bool has_surface = false;
   };
   // The finite-depth table covering the body, the lid and `extra` points (empty in deep water).
-  std::unique_ptr<FiniteDepthGreen> MakeTable(double nu, const std::vector<core::Vec3>& extra) const;
+  std::unique_ptr<FiniteDepthGreen> MakeTable(const WaveCondition& wave, const std::vector<core::Vec3>& extra) const;
   bool finite_depth() const { return options_.finite_depth(); }
   // Influence of panel k (with its images and the wave term) at x: dipole and source integrals.
   // px: the depth profile of x when known (finite depth).

@@ -15,8 +15,8 @@ namespace breach::bem {
 
 // What a sweep solves besides the geometry.
 struct SweepSpec {
-  BemOptions options;                  // headings, depth, formulation, ... (validated)
-  std::vector<double> omega_rad_s;     // > 0, in the order results are reported
+  BemOptions options;                      // headings, depth, formulation, ... (validated)
+  std::vector<double> omega_rad_s;         // > 0, in the order results are reported
   std::vector<core::Vec3> field_points_m;  // earth-aligned, waterplane z = 0; may be empty
   // Both or neither: the body's rigid-body mass and hydrostatic stiffness about the reference
   // point, for the motion RAOs and the free body's field.
@@ -61,7 +61,8 @@ class SweepObserver {
   virtual void OnLimitsStarted() {}
   virtual void OnLimits(const FrequencyLimits& /*limits*/, bool /*stored*/, double /*seconds*/) {}
   // `solved`: how many of the frequencies to solve (not stored) are done, of `to_solve`.
-  virtual void OnFrequency(const FrequencyRecord& /*record*/, bool /*stored*/, std::size_t /*solved*/, std::size_t /*to_solve*/) {}
+  virtual void OnFrequency(const FrequencyRecord& /*record*/, bool /*stored*/, std::size_t /*solved*/,
+                           std::size_t /*to_solve*/) {}
   // Asked after each solved frequency: true stops the sweep there (SweepResult::complete false).
   virtual bool StopRequested() const { return false; }
   virtual void OnFinished(const SweepResult& /*result*/) {}
@@ -71,7 +72,8 @@ class Sweep {
  public:
   // The solver is built here (InputError for a bad mesh, lid or spec; field points checked).
   // `symmetry`: the planes to use, from DetectSymmetry (detected here when not given).
-  Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec, std::optional<SymmetryPlanes> symmetry = std::nullopt);
+  Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec,
+        std::optional<SymmetryPlanes> symmetry = std::nullopt);
 
   const BemSolver& solver() const { return solver_; }
   const core::Mesh& wetted() const { return wetted_; }

@@ -5,11 +5,10 @@
 // The file is removed when the sweep finishes (register the result writer before it).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "breach/bem/sweep.h"
 
@@ -34,7 +33,8 @@ class BemCheckpoint : public bem::SweepObserver {
   // The finished frequency equal to omega (bit for bit), or nullptr.
   const bem::FrequencyRecord* Find(double omega_rad_s) const override;
   void OnLimits(const bem::FrequencyLimits& limits, bool stored, double seconds) override;  // saves
-  void OnFrequency(const bem::FrequencyRecord& record, bool stored, std::size_t solved, std::size_t to_solve) override;  // saves
+  void OnFrequency(const bem::FrequencyRecord& record, bool stored, std::size_t solved,
+                   std::size_t to_solve) override;           // saves
   void OnFinished(const bem::SweepResult& result) override;  // removes the file
 
  private:

@@ -2,9 +2,8 @@
 // --json` prints and `-o F.json` writes) or an HDF5 file (`-o F.h5`), both written atomically.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "breach/bem/sweep.h"
 
@@ -23,7 +22,8 @@ struct BemRunInfo {
 nlohmann::json BemResultJson(const bem::Sweep& sweep, const bem::SweepResult& result, const BemRunInfo& info);
 
 // Writes `path` (.json or .h5) atomically; InputError naming the file for another extension.
-void WriteBemResult(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result, const BemRunInfo& info);
+void WriteBemResult(const std::string& path, const bem::Sweep& sweep, const bem::SweepResult& result,
+                    const BemRunInfo& info);
 
 // An observer that writes the result file when the sweep finishes (register it before the
 // checkpoint, which removes itself then).

@@ -52,10 +52,24 @@ struct DamageModel {
 // SOLAS II-1 standard damage extent for a ship of length L (m): 3 m + 3 % L, at most 11 m.
 double SolasDamageLength(double length_m);
 
-// Builds compartments and openings from a case. Throws InputError naming the item for: a
-// compartment outside the hull or not closed, a permeability outside (0, 1], an unknown name in
-// connected_to or connects, an opening that reaches no compartment, an opening above the deck.
-DamageModel BuildDamageModel(const core::Case& c, const core::Mesh& hull);
+// What a damage model is built from: a case's compartments and openings, the particulars they
+// use, and the meshes of the compartments given by mesh files (read by the caller, e.g.
+// loading::DamageSpecOf; hrm reads no files).
+struct DamageSpec {
+  std::string source;  // the case file, named in messages
+  double length_m = 0.0, beam_m = 0.0, depth_m = 0.0;  // 0: from the hull's extent (SOLAS damage, deck)
+  double shell_thickness_m = 0.02;
+  std::vector<core::CompartmentSpec> compartments;
+  std::vector<core::OpeningSpec> openings;
+  // Per compartment: its mesh when the entry gives mesh_path; empty for a box.
+  std::vector<core::Mesh> compartment_meshes;
+};
+
+// Builds compartments and openings. Throws InputError naming the item for: a compartment outside
+// the hull or not closed, a permeability outside (0, 1], an unknown name in connected_to or
+// connects, an opening that reaches no compartment, an opening above the deck, a compartment
+// given by a mesh file whose mesh is missing from the spec.
+DamageModel BuildDamageModel(const DamageSpec& spec, const core::Mesh& hull);
 
 // The lost-buoyancy spaces of the flooded compartments, for meshtool::HydrostaticsOptions.
 std::vector<meshtool::HydrostaticsOptions::LostSpace> LostSpaces(const DamageModel& model);

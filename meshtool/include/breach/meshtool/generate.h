@@ -2,6 +2,9 @@
 // Closed meshes are watertight; "open" variants end at the waterline z = 0 like WAMIT/NEMOH meshes.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "breach/core/mesh.h"
 
 namespace breach::meshtool {
@@ -49,6 +52,20 @@ struct RoroParticulars {
 };
 // panel_size_m: target panel edge (stations and girth spacing follow it).
 core::Mesh GenerateRoro(const RoroParticulars& p, double panel_size_m);
+
+// A named shape from its dimensions and a target panel edge (`breach mesh generate`): panel counts
+// are the dimensions over panel_size_m rounded up, those around an axis a multiple of 4 (the panel
+// method keeps the planes x = 0 and y = 0). box (length, beam, height; z = 0 at `draft`),
+// cylinder (radius, height, draft: open at z = 0 when draft = height unless closed), sphere (radius,
+// centre), hemisphere (radius, closed), wigley (length, beam, draft, closed), roro (length, beam;
+// default panel 3 m). InputError naming a missing dimension or an unknown shape.
+struct ShapeSpec {
+  std::string shape;
+  double length = 0, beam = 0, height = 0, radius = 0, draft = 0, panel_size = 0;  // m
+  std::vector<double> centre;                                                     // x, y, z (m)
+  bool closed = false;
+};
+core::Mesh GenerateShape(const ShapeSpec& spec);
 
 // Each panel split into four (quads at edge midpoints and the centroid, triangles at edge
 // midpoints), `levels` times; shared edges keep shared midpoints, panel tags carry over. The

@@ -57,6 +57,10 @@ struct HydrostaticsOptions {
     double permeability = 1.0;
   };
   std::vector<LostSpace> lost_spaces;
+  // Throws InputError naming the field and the violated bound: rho_kg_m3 and g_m_s2 positive and
+  // finite, mass_kg positive when given, the points finite, every lost space with a mesh and a
+  // permeability in (0, 1].
+  void Validate() const;
 };
 
 struct Hydrostatics {
@@ -185,6 +189,9 @@ struct GzOptions {
   double heel_axis_rad = 0.0;      // heel about this direction; GZ, KN and GM0 are then about it too
   // Points (ship frame) whose first immersion defines the down-flooding angle (deck edge, vents).
   std::vector<core::Vec3> downflooding_points_m;
+  // Throws InputError naming the field: every heel finite and within +-180 deg, the axis finite,
+  // every down-flooding point finite.
+  void Validate() const;
 };
 
 struct StabilityCriteria {

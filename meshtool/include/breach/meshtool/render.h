@@ -43,6 +43,10 @@ struct RenderResult {
 
 RenderResult RenderMesh(const core::Mesh& mesh, const RenderOptions& options);
 
+// A per-panel field by name (RenderOptions::field, written files): area, normal_z, z (centroid),
+// diameter or tag. InputError for another name.
+std::vector<double> PanelField(const core::Mesh& mesh, const std::string& name);
+
 // PNG file, written atomically.
 void WritePng(const std::string& path, const Image& image);
 

@@ -12,6 +12,7 @@ namespace breach::report {
 // magnitude at the first heading (heading_rad, for the title), translations and rotations apart
 // (3 x 2 panels). With RAOs, a second picture next to it, `<stem>-rao.png` (returned; empty
 // without RAOs).
-std::string PlotBemSweep(const std::string& path, const std::string& title, const bem::SweepResult& sweep, double heading_rad);
+std::string PlotBemSweep(const std::string& path, const std::string& title, const bem::SweepResult& sweep,
+                         double heading_rad);
 
 }  // namespace breach::report

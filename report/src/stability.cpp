@@ -1,76 +1,17 @@
-#include "stability.h"
+#include "breach/report/stability.h"
 
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 #include "breach/core/atomic_file.h"
-#include "breach/core/case_file.h"
-#include "breach/core/error.h"
 #include "breach/core/units.h"
-#include "breach/dynamics/rigid_body.h"
 #include "breach/meshtool/io.h"
 #include "breach/report/plot.h"
-#include "commands.h"
 
-namespace breach::app {
+namespace breach::report {
 
 using core::RadToDeg;
 using core::Vec3;
-
-StabilitySetup LoadStability(const std::string& path) {
-  StabilitySetup s;
-  std::optional<core::Case> cs;
-  s.hull = LoadMeshOrCase(path, &cs);
-  const std::string mesh_name = cs ? cs->ship.mesh_path : path;
-  s.info = meshtool::ValidateHullForHydrostatics(s.hull, mesh_name, cs && cs->ship.open_deck);
-  s.options.baseline_z_m = s.info.baseline_z_m;
-  s.options.open_edge_points_m = s.info.open_edge_points_m;
-  s.name = path;
-  if (cs) {
-    const auto& sh = cs->ship;
-    s.name = sh.name;
-    s.options.rho_kg_m3 = cs->environment.rho_kg_m3;
-    s.options.g_m_s2 = cs->environment.g_m_s2;
-    s.options.reference_point_m = sh.reference_point_m;
-    s.options.pivot_m = sh.reference_point_m;
-    s.options.mass_kg = sh.mass_kg ? *sh.mass_kg : *sh.displacement_m3 * cs->environment.rho_kg_m3;
-    s.options.cog_m = sh.cog_m;
-    s.draft_guess_m = sh.draft_m.value_or(s.info.kind == meshtool::HullKind::kWaterlineCut ? s.info.waterline_z_m : 0.0);
-    s.downflooding_points = sh.downflooding_points_m;
-    meshtool::ValidateLoadingCondition(s.hull, s.info, s.options, cs->path);
-    s.case_file = std::move(cs);
-  } else {
-    s.draft_guess_m = s.info.kind == meshtool::HullKind::kWaterlineCut ? s.info.waterline_z_m : 0.0;
-  }
-  return s;
-}
-
-FloatingBody FloatingBodyAt(const StabilitySetup& s, const meshtool::Equilibrium& eq) {
-  const core::Case& c = *s.case_file;
-  FloatingBody b;
-  b.wet = meshtool::ExtractWettedSurface(s.hull, eq.position, s.options);
-  b.reference_point_m = Vec3(0, 0, -b.wet.waterplane_z_earth_m);
-  b.rho_kg_m3 = c.environment.rho_kg_m3;
-  b.g_m_s2 = c.environment.g_m_s2;
-  b.depth_m = c.environment.water_depth_m;
-  b.stiffness = eq.hydrostatics.stiffness;
-  b.mass = dynamics::RigidBodyMass(*s.options.mass_kg, eq.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
-  return b;
-}
-
-FloatingBody FloatingBodyOfCase(const std::string& path) {
-  const StabilitySetup s = LoadStability(path);
-  meshtool::FloatingPosition start;
-  start.z_m = s.draft_guess_m;
-  return FloatingBodyAt(s, meshtool::SolveEquilibrium(s.hull, s.options, start));
-}
-
-FloatingBody FloatingBodyOfMesh(const std::string& path) {
-  FloatingBody b;
-  b.wet = meshtool::ExtractWettedSurface(LoadMeshOrCase(path), meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
-  return b;
-}
 
 namespace {
 nlohmann::json Vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -108,6 +49,8 @@ nlohmann::json HydrostaticsJson(const meshtool::Hydrostatics& hs) {
 }
 
 void PrintHydrostatics(const meshtool::Hydrostatics& hs) {
+  using core::Dof;
+  auto c = [&hs](Dof i, Dof j) { return core::At(hs.stiffness, i, j); };
   std::printf("  volume %.6g m^3, displacement %.6g t, wetted area %.6g m^2\n", hs.volume_m3, hs.displacement_kg / 1000.0,
               hs.wetted_area_m2);
   std::printf("  centre of buoyancy (%.4f, %.4f, %.4f) m; KB %.4f m\n", hs.centre_of_buoyancy_m.x(), hs.centre_of_buoyancy_m.y(),
@@ -118,8 +61,8 @@ void PrintHydrostatics(const meshtool::Hydrostatics& hs) {
   if (hs.gm_t_m) std::printf("  GM_T %.4f m, GM_L %.4f m\n", *hs.gm_t_m, *hs.gm_l_m);
   std::printf("  stiffness about the reference point: C33 %.6g N/m, C34 %.6g N, C35 %.6g N, C44 %.6g N m, C45 %.6g N m,\n"
               "    C46 %.6g N m, C55 %.6g N m, C56 %.6g N m\n",
-              hs.stiffness(2, 2), hs.stiffness(2, 3), hs.stiffness(2, 4), hs.stiffness(3, 3), hs.stiffness(3, 4), hs.stiffness(3, 5),
-              hs.stiffness(4, 4), hs.stiffness(4, 5));
+              c(Dof::kHeave, Dof::kHeave), c(Dof::kHeave, Dof::kRoll), c(Dof::kHeave, Dof::kPitch), c(Dof::kRoll, Dof::kRoll),
+              c(Dof::kRoll, Dof::kPitch), c(Dof::kRoll, Dof::kYaw), c(Dof::kPitch, Dof::kPitch), c(Dof::kPitch, Dof::kYaw));
 }
 
 nlohmann::json GzJson(const meshtool::GzCurve& curve) {
@@ -191,13 +134,13 @@ void WriteGzCsv(const std::string& path, const meshtool::GzCurve& curve) {
 
 void PlotGz(const std::string& path, const std::vector<std::pair<std::string, const meshtool::GzCurve*>>& curves,
             const std::string& title) {
-  report::PlotSpec spec;
+  PlotSpec spec;
   spec.title = "GZ curve: " + title;
   spec.x_label = "heel angle (deg)";
   spec.y_label = "GZ (m)";
-  const report::Rgb palette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}};
+  const Rgb palette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}};
   for (std::size_t k = 0; k < curves.size(); ++k) {
-    report::Series s;
+    Series s;
     s.label = curves[k].first;
     s.colour = palette[k % 3];
     for (const auto& p : curves[k].second->points)
@@ -209,7 +152,7 @@ void PlotGz(const std::string& path, const std::vector<std::pair<std::string, co
   }
   const auto& c = curves.front().second->criteria;
   // The GM0 slope: GZ = GM0 phi (phi in rad), drawn to 1 rad.
-  report::Series gm;
+  Series gm;
   gm.label = "GM0 slope (GM0 = " + std::to_string(c.gm0_m).substr(0, 5) + " m)";
   gm.colour = {0.4, 0.4, 0.4};
   gm.dashed = true;
@@ -234,7 +177,53 @@ void PlotGz(const std::string& path, const std::vector<std::pair<std::string, co
   std::snprintf(buf, sizeof buf, "areas 0-30 %.4f, 0-40 %.4f, 30-40 %.4f m rad", c.area_0_30_mrad, c.area_0_40_mrad, c.area_30_40_mrad);
   spec.notes.push_back(buf);
   spec.notes.push_back(std::string("IMO IS Code 2008 A 2.2: ") + (c.imo_pass ? "pass" : "FAIL"));
-  meshtool::WritePng(path, report::RenderPlot(spec));
+  meshtool::WritePng(path, RenderPlot(spec));
 }
 
-}  // namespace breach::app
+nlohmann::json DamageJson(const loading::DamagedCondition& d) {
+  nlohmann::json comps = nlohmann::json::array();
+  for (const auto& c : d.model.compartments)
+    comps.push_back({{"name", c.name}, {"volume_m3", c.volume_m3}, {"permeability", c.permeability}, {"flooded", c.flooded}});
+  const auto& lb = d.lost_buoyancy.position;
+  const auto& aw = d.added_weight.equilibrium.position;
+  return {{"compartments", comps},
+          {"lost_buoyancy", {{"z_m", lb.z_m}, {"heel_deg", RadToDeg(lb.heel_rad)}, {"trim_deg", RadToDeg(lb.trim_rad)},
+                             {"gm_t_m", d.lost_buoyancy.hydrostatics.gm_t_m.value_or(0.0)}}},
+          {"added_weight", {{"z_m", aw.z_m}, {"heel_deg", RadToDeg(aw.heel_rad)}, {"trim_deg", RadToDeg(aw.trim_rad)},
+                            {"floodwater_t", d.added_weight.floodwater_kg / 1000.0}, {"iterations", d.added_weight.iterations}}},
+          {"freeboard_deck_edge_m", d.freeboard_deck_edge_m},
+          {"freeboard_opening_m", d.freeboard_opening_m},
+          {"gz", GzJson(d.gz)},
+          {"solas_survival", {{"s", d.survival.s}, {"k", d.survival.k}, {"gz_max_m", d.survival.gz_max_m},
+                              {"range_deg", d.survival.range_deg}, {"equilibrium_heel_deg", d.survival.equilibrium_heel_deg}}}};
+}
+
+void PrintDamage(const loading::DamagedCondition& d) {
+  std::printf("damaged condition (Hull Reshaped Method, lost buoyancy):\n");
+  for (const auto& c : d.model.compartments)
+    std::printf("  compartment %-28s %9.1f m^3  mu %.2f  %s\n", c.name.c_str(), c.volume_m3, c.permeability, c.flooded ? "FLOODED" : "intact");
+  const auto& lb = d.lost_buoyancy.position;
+  const auto& aw = d.added_weight.equilibrium.position;
+  std::printf("  equilibrium, lost buoyancy: z %.4f m, heel %.4f deg, trim %.4f deg, GM_T %.4f m\n", lb.z_m, RadToDeg(lb.heel_rad),
+              RadToDeg(lb.trim_rad), d.lost_buoyancy.hydrostatics.gm_t_m.value_or(0.0));
+  std::printf("  equilibrium, added weight:  z %.4f m, heel %.4f deg, trim %.4f deg, floodwater %.1f t (%d iterations)\n", aw.z_m,
+              RadToDeg(aw.heel_rad), RadToDeg(aw.trim_rad), d.added_weight.floodwater_kg / 1000.0, d.added_weight.iterations);
+  std::printf("  residual freeboard: deck edge %.3f m, at the opening %.3f m\n", d.freeboard_deck_edge_m, d.freeboard_opening_m);
+  std::printf("  damaged GZ: GZmax %.4f m at %.2f deg\n", d.gz.criteria.gz_max_m, RadToDeg(d.gz.criteria.angle_gz_max_rad));
+  std::printf("  SOLAS II-1 Reg. 7-2 survival factor s = %.4f (K %.3f, GZmax %.3f m, range %.2f deg, heel %.2f deg)\n", d.survival.s,
+              d.survival.k, d.survival.gz_max_m, d.survival.range_deg, d.survival.equilibrium_heel_deg);
+}
+
+void WriteCentroidsCsv(const std::string& path, const core::Mesh& mesh) {
+  core::WriteFileAtomically(path, [&](std::ostream& os) {
+    os << "x_m,y_m,z_m\n";
+    char buf[128];
+    for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
+      const auto g = mesh.Geometry(i);
+      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g\n", g.centroid.x(), g.centroid.y(), g.centroid.z());
+      os << buf;
+    }
+  });
+}
+
+}  // namespace breach::report

@@ -1,0 +1,109 @@
+// `breach hydrostatics`: hydrostatics at a floating position, or the free-floating equilibrium.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/loading/condition.h"
+#include "breach/meshtool/hydrostatics.h"
+#include "breach/report/stability.h"
+#include "commands.h"
+
+namespace breach::app {
+namespace {
+
+using core::DegToRad;
+using core::InputError;
+using core::RadToDeg;
+using core::Vec3;
+
+struct HydroArgs {
+  std::string input;
+  std::optional<double> draft, heel_deg, trim_deg;
+  bool equilibrium = false, centroid_rule = false, json = false;
+};
+
+nlohmann::json Vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+int RunHydrostatics(const HydroArgs& a) {
+  loading::LoadingCondition s = loading::LoadCondition(a.input);
+  meshtool::HydrostaticsOptions o = s.options;
+  o.centroid_rule = a.centroid_rule;
+  nlohmann::json j;
+  j["input"] = a.input;
+  j["hull"] = s.info.kind == meshtool::HullKind::kClosed     ? "closed"
+              : s.info.kind == meshtool::HullKind::kOpenDeck ? "open at its deck (kept dry)"
+                                                             : "wetted surface cut at the waterline";
+  meshtool::FloatingPosition pos;
+  meshtool::Hydrostatics hs;
+  if (s.info.kind == meshtool::HullKind::kWaterlineCut) {
+    if (a.equilibrium || (a.heel_deg && *a.heel_deg != 0) || (a.trim_deg && *a.trim_deg != 0) ||
+        (a.draft && std::abs(*a.draft - s.info.waterline_z_m) > 1e-9))
+      throw InputError(
+          "this mesh is a wetted surface that ends at its waterline z = " + std::to_string(s.info.waterline_z_m) +
+              " m: it is valid only at that position (no other draft, heel, trim or equilibrium); give a closed hull "
+              "for those",
+          {a.input, 0, 0, -1});
+    pos.z_m = s.info.waterline_z_m;
+    hs = meshtool::ComputeHydrostatics(s.hull, pos, o);
+  } else if (a.equilibrium) {
+    if (!o.mass_kg)
+      throw InputError("--equilibrium needs the mass: give a case file with ship.mass_kg or ship.displacement_m3");
+    meshtool::FloatingPosition start;
+    start.z_m = a.draft.value_or(s.draft_guess_m);
+    start.heel_rad = DegToRad(a.heel_deg.value_or(0.0));
+    start.trim_rad = DegToRad(a.trim_deg.value_or(0.0));
+    const auto eq = meshtool::SolveEquilibrium(s.hull, o, start);
+    pos = eq.position;
+    hs = eq.hydrostatics;
+    j["equilibrium"] = {{"iterations", eq.iterations},
+                        {"residual_force_rel", eq.residual_force_rel},
+                        {"residual_moment_rel", eq.residual_moment_rel},
+                        {"residual_force_n", hs.residual_force_n},
+                        {"residual_moment_nm", Vec(hs.residual_moment_nm)}};
+  } else {
+    pos.z_m = a.draft.value_or(s.draft_guess_m);
+    pos.heel_rad = DegToRad(a.heel_deg.value_or(0.0));
+    pos.trim_rad = DegToRad(a.trim_deg.value_or(0.0));
+    hs = meshtool::ComputeHydrostatics(s.hull, pos, o);
+  }
+  j["position"] = {{"z_at_pivot_m", pos.z_m},
+                   {"heel_deg", RadToDeg(pos.heel_rad)},
+                   {"trim_deg", RadToDeg(pos.trim_rad)},
+                   {"pivot_m", Vec(o.pivot_m)}};
+  j["hydrostatics"] = report::HydrostaticsJson(hs);
+  if (a.json) {
+    PrintJson(j);
+  } else {
+    std::printf("hydrostatics: %s (%s)\n", a.input.c_str(), j["hull"].get<std::string>().c_str());
+    std::printf("  position: z = %.4f m at (x, y) = (%.3f, %.3f), heel %.4f deg, trim %.4f deg\n", pos.z_m,
+                o.pivot_m.x(), o.pivot_m.y(), RadToDeg(pos.heel_rad), RadToDeg(pos.trim_rad));
+    if (j.contains("equilibrium"))
+      std::printf("  equilibrium in %d iterations, residuals: force %.2e, moment %.2e (relative)\n",
+                  j["equilibrium"]["iterations"].get<int>(), j["equilibrium"]["residual_force_rel"].get<double>(),
+                  j["equilibrium"]["residual_moment_rel"].get<double>());
+    report::PrintHydrostatics(hs);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddStabilityCommands(CLI::App& app, Runner* run) {
+  auto h = std::make_shared<HydroArgs>();
+  CLI::App* c =
+      app.add_subcommand("hydrostatics", "Hydrostatics at a floating position, or the free-floating equilibrium");
+  c->add_option("input", h->input, "Case file (.toml) or hull mesh")->required();
+  c->add_option("--draft", h->draft, "Waterplane height z (m, ship frame) at the reference point's x, y");
+  c->add_option("--heel", h->heel_deg, "Heel, degrees (positive = starboard down)");
+  c->add_option("--trim", h->trim_deg, "Trim, degrees (positive = bow down)");
+  c->add_flag("--equilibrium", h->equilibrium, "Find sinkage, heel and trim for the case's mass and centre of gravity");
+  c->add_flag("--centroid-rule", h->centroid_rule, "One-point panel quadrature as WAMIT uses (for comparisons)");
+  c->add_flag("--json", h->json, "Print one JSON object on stdout");
+  c->callback([run, h] { *run = [h] { return RunHydrostatics(*h); }; });
+
+  AddGzCommand(app, run);
+}
+
+}  // namespace breach::app

@@ -1,0 +1,31 @@
+// Reports of hydrostatics, GZ curves and the damaged condition: the JSON objects the commands
+// print with --json, the text on stdout, the GZ table (CSV) and the GZ plot (PNG).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "breach/loading/damage.h"
+#include "breach/meshtool/hydrostatics.h"
+
+namespace breach::report {
+
+nlohmann::json HydrostaticsJson(const meshtool::Hydrostatics& hs);
+void PrintHydrostatics(const meshtool::Hydrostatics& hs);
+nlohmann::json GzJson(const meshtool::GzCurve& curve);
+void PrintGz(const meshtool::GzCurve& curve);
+// One row per heel: heel_deg, gz_m, kn_m, z_m, trim_deg, converged (1 or 0); written atomically.
+void WriteGzCsv(const std::string& path, const meshtool::GzCurve& curve);
+// One or more curves on one plot; the first one's criteria are shaded and annotated.
+void PlotGz(const std::string& path, const std::vector<std::pair<std::string, const meshtool::GzCurve*>>& curves,
+            const std::string& title);
+
+// x_m, y_m, z_m of every panel centroid of `mesh` (%.10g), written atomically.
+void WriteCentroidsCsv(const std::string& path, const core::Mesh& mesh);
+
+nlohmann::json DamageJson(const loading::DamagedCondition& d);
+void PrintDamage(const loading::DamagedCondition& d);
+
+}  // namespace breach::report

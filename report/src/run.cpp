@@ -1,0 +1,90 @@
+#include "breach/report/run.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "breach/core/units.h"
+#include "breach/meshtool/render.h"
+#include "breach/report/mesh_check.h"
+#include "breach/report/stability.h"
+
+namespace breach::report {
+
+std::vector<std::string> RenderViews(const core::Mesh& mesh, const std::vector<std::string>& views,
+                                     std::optional<double> waterplane_z, bool colour_by_tag, const std::string& folder,
+                                     const std::string& prefix) {
+  std::vector<std::string> out;
+  for (const auto& view : views) {
+    meshtool::RenderOptions o;
+    meshtool::SetNamedView(view, &o);
+    o.waterplane_z = waterplane_z;
+    o.colour_by_tag = colour_by_tag;
+    const std::string png = (std::filesystem::path(folder) / (prefix + view + ".png")).string();
+    meshtool::WritePng(png, meshtool::RenderMesh(mesh, o).image);
+    out.push_back(png);
+  }
+  return out;
+}
+
+nlohmann::json RunJson(const RunSummary& r) {
+  const core::Case& cs = *r.condition->case_file;
+  const meshtool::Equilibrium& eq = r.intact->equilibrium;
+  core::Vec3 lo, hi;
+  r.condition->hull.BoundingBox(&lo, &hi);
+  nlohmann::json j;
+  j["case"] = r.case_path;
+  j["ship"] = {{"name", cs.ship.name},
+               {"mesh", cs.ship.mesh_path},
+               {"length_m", hi.x() - lo.x()},
+               {"beam_m", hi.y() - lo.y()},
+               {"height_m", hi.z() - lo.z()},
+               {"draft_m", cs.ship.draft_m ? nlohmann::json(*cs.ship.draft_m) : nlohmann::json()},
+               {"cog_m", {cs.ship.cog_m.x(), cs.ship.cog_m.y(), cs.ship.cog_m.z()}}};
+  j["mesh_check"] = CheckJson(*r.check);
+  j["outputs"]["pictures"] = r.pictures;
+  j["outputs"]["paraview"] = r.paraview;
+  j["hydrostatics_design_draft"] = HydrostaticsJson(r.intact->design);
+  j["equilibrium"] = {{"z_at_pivot_m", eq.position.z_m},
+                      {"heel_deg", core::RadToDeg(eq.position.heel_rad)},
+                      {"trim_deg", core::RadToDeg(eq.position.trim_rad)},
+                      {"iterations", eq.iterations},
+                      {"residual_force_rel", eq.residual_force_rel},
+                      {"residual_moment_rel", eq.residual_moment_rel},
+                      {"hydrostatics", HydrostaticsJson(eq.hydrostatics)}};
+  j["gz_intact"] = GzJson(r.intact->gz);
+  j["outputs"]["gz_table"] = r.gz_table;
+  if (r.damage) {
+    j["damaged"] = DamageJson(*r.damage);
+    j["outputs"]["damaged_paraview"] = r.damaged_paraview;
+  }
+  if (!r.bem.empty()) j["outputs"]["bem"] = r.bem;
+  j["compartments"] = cs.compartments.size();
+  j["openings"] = cs.openings.size();
+  return j;
+}
+
+void PrintRun(const RunSummary& r) {
+  const core::Case& cs = *r.condition->case_file;
+  const meshtool::Equilibrium& eq = r.intact->equilibrium;
+  core::Vec3 lo, hi;
+  r.condition->hull.BoundingBox(&lo, &hi);
+  std::printf("breach run: %s\n", cs.ship.name.c_str());
+  std::printf("  hull %s: %.2f x %.2f x %.2f m (length x beam x height)\n", cs.ship.mesh_path.c_str(), hi.x() - lo.x(),
+              hi.y() - lo.y(), hi.z() - lo.z());
+  PrintCheckReport(*r.check, cs.ship.mesh_path);
+  std::printf("hydrostatics at the design draft %.3f m (even keel):\n", r.condition->draft_guess_m);
+  PrintHydrostatics(r.intact->design);
+  std::printf(
+      "free-floating equilibrium: z %.4f m, heel %.4f deg, trim %.4f deg (%d iterations, residuals %.1e / %.1e)\n",
+      eq.position.z_m, core::RadToDeg(eq.position.heel_rad), core::RadToDeg(eq.position.trim_rad), eq.iterations,
+      eq.residual_force_rel, eq.residual_moment_rel);
+  PrintGz(r.intact->gz);
+  if (r.damage) PrintDamage(*r.damage);
+  std::printf("  %zu compartment(s), %zu opening(s) declared (used by the damage analysis)\n", cs.compartments.size(),
+              cs.openings.size());
+  for (const auto& p : r.pictures) std::printf("  picture: %s\n", p.c_str());
+  std::printf("  ParaView: %s\n", r.paraview.c_str());
+  if (!r.bem.empty()) std::printf("  BEM results (HDF5, docs/formats.md): %s\n", r.bem.c_str());
+}
+
+}  // namespace breach::report
