@@ -24,9 +24,6 @@ using core::InputError;
 
 int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr) {
   CheckBemRequest(a);
-  const bool source = a.formulation == "source";
-  const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;  // the source formulation has no lid
-  const bool lid_file = lid_mode != "auto" && lid_mode != "none";
   const bool is_case = core::FileExtension(a.input) == "toml";
   const loading::FloatingBody body = prepared  ? *prepared
                                      : is_case ? loading::BodyOfCase(a.input)
@@ -35,22 +32,12 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
   const meshtool::WettedSurface& wet = body.wet;
   if (wet.mesh.num_panels() == 0)
     throw InputError("bem: no panel of '" + a.input + "' lies below the waterplane z = 0");
-  if (lid_file && is_case)
-    throw InputError("--lid " + lid_mode +
-                     ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid "
-                     "auto builds the lid");
-  const core::Mesh lid_given = lid_file ? meshtool::ReadMesh(lid_mode) : core::Mesh{};
-  // The symmetry, once: of the body and a supplied lid; the automatic lid is built to keep it.
-  const bem::SymmetryPlanes planes = bem::DetectSymmetry(wet.mesh, lid_given, spec.options);
-  const core::Mesh lid = lid_mode == "auto" ? hrm::AutoLid(wet, planes.x0, planes.y0) : lid_given;
-
+  const LidAndSymmetry lid_sym = LidOf(a, wet, spec, is_case);
+  const core::Mesh& lid = lid_sym.lid;
+  const bem::SymmetryPlanes planes = lid_sym.planes;
   CheckMemory(spec, wet.mesh.num_panels(), lid.num_panels());
   const bem::Sweep sweep(wet.mesh, lid, spec, planes);
-  if (!sweep.solver().mesh_note().empty()) std::fprintf(stderr, "bem: note: %s\n", sweep.solver().mesh_note().c_str());
-  std::fprintf(stderr, "bem: symmetry planes: %s%s\n", planes.Name().c_str(),
-               planes.any() ? ""
-               : source     ? " (the source formulation solves the whole body)"
-                            : " (the wetted surface or the lid is not mirrored panel by panel)");
+  TellSolver(sweep, a.formulation == "source");
   const database::BemRunInfo info{a.input, BREACH_VERSION};
   BemProgress progress(a.quiet, a.time_limit_s, wet.mesh.num_panels());
   std::vector<bem::SweepObserver*> observers{&progress};
@@ -62,10 +49,7 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
                        a.restart);
     observers.insert(observers.end(),
                      {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
-    if (checkpoint->loaded_frequencies() > 0 || checkpoint->has_limits())
-      std::fprintf(stderr, "bem: resuming from %s (%zu frequenc%s finished%s)\n", checkpoint->path().c_str(),
-                   checkpoint->loaded_frequencies(), checkpoint->loaded_frequencies() == 1 ? "y" : "ies",
-                   checkpoint->has_limits() ? ", frequency limits" : "");
+    TellResume(*checkpoint);
   }
   const bem::SweepResult result = sweep.Run(observers);
   if (!result.complete) {
@@ -77,11 +61,8 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
     return kExitIncomplete;
   }
   if (!a.plot.empty()) {
-    const std::filesystem::path in(a.input);  // the title: the input's name (a case's folder for case.toml)
-    std::string title = in.stem().string();
-    if (title == "case" && in.has_parent_path())
-      title = std::filesystem::absolute(in).parent_path().filename().string();
-    const std::string rao_png = report::PlotBemSweep(a.plot, title, result, spec.options.headings_rad.front());
+    const std::string rao_png =
+        report::PlotBemSweep(a.plot, PlotTitle(a.input), result, spec.options.headings_rad.front());
     std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
   }
   if (a.json)

@@ -7,11 +7,18 @@
 #include "breach/core/error.h"
 #include "breach/core/large_matrix.h"
 #include "breach/core/units.h"
+#include "breach/hrm/auto_lid.h"
+#include "breach/meshtool/io.h"
 
 namespace breach::app {
 
 void CheckBemRequest(const BemRequest& a) {
   using core::InputError;
+  // Told in the option's name before the case is loaded (SweepSpec::Validate checks it again).
+  for (double w : a.omega_rad_s)
+    if (!(w > 0))
+      throw InputError("--omega: frequencies must be positive (rad/s), found " + std::to_string(w) +
+                       "; the zero- and infinite-frequency added mass are always reported");
   const bool source = a.formulation == "source";
   if (!source && a.formulation != "potential")
     throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
@@ -70,6 +77,45 @@ void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_
   if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
     throw core::InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " +
                            std::to_string(avail_gb) + " GiB are available: coarsen the mesh");
+}
+
+LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, const bem::SweepSpec& spec,
+                     bool is_case) {
+  const std::string lid_mode = a.lid.empty() ? (a.formulation == "source" ? "none" : "auto") : a.lid;
+  const bool lid_file = lid_mode != "auto" && lid_mode != "none";
+  if (lid_file && is_case)
+    throw core::InputError(
+        "--lid " + lid_mode +
+        ": a supplied lid is for a mesh input; a case's hull is moved to its equilibrium, where --lid "
+        "auto builds the lid");
+  LidAndSymmetry out;
+  if (lid_file) out.lid = meshtool::ReadMesh(lid_mode);
+  out.planes = bem::DetectSymmetry(wet.mesh, out.lid, spec.options);
+  if (lid_mode == "auto") out.lid = hrm::AutoLid(wet, out.planes.x0, out.planes.y0);
+  return out;
+}
+
+void TellSolver(const bem::Sweep& sweep, bool source) {
+  if (!sweep.solver().mesh_note().empty()) std::fprintf(stderr, "bem: note: %s\n", sweep.solver().mesh_note().c_str());
+  const bem::SymmetryPlanes planes = sweep.symmetry();
+  std::fprintf(stderr, "bem: symmetry planes: %s%s\n", planes.Name().c_str(),
+               planes.any() ? ""
+               : source     ? " (the source formulation solves the whole body)"
+                            : " (the wetted surface or the lid is not mirrored panel by panel)");
+}
+
+void TellResume(const database::BemCheckpoint& checkpoint) {
+  if (checkpoint.loaded_frequencies() > 0 || checkpoint.has_limits())
+    std::fprintf(stderr, "bem: resuming from %s (%zu frequenc%s finished%s)\n", checkpoint.path().c_str(),
+                 checkpoint.loaded_frequencies(), checkpoint.loaded_frequencies() == 1 ? "y" : "ies",
+                 checkpoint.has_limits() ? ", frequency limits" : "");
+}
+
+std::string PlotTitle(const std::string& input) {
+  const std::filesystem::path in(input);
+  std::string title = in.stem().string();
+  if (title == "case" && in.has_parent_path()) title = std::filesystem::absolute(in).parent_path().filename().string();
+  return title;
 }
 
 }  // namespace breach::app

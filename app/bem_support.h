@@ -8,6 +8,8 @@
 
 #include "breach/bem/sweep.h"
 #include "breach/core/progress.h"
+#include "breach/database/bem_checkpoint.h"
+#include "breach/meshtool/hydrostatics.h"
 #include "commands.h"
 
 namespace breach::app {
@@ -21,6 +23,19 @@ bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& bod
 // Prints the problem's size and memory estimate on stderr; InputError if it exceeds 90 % of the
 // memory available.
 void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_t lid_panels);
+
+// The lid (--lid auto: built on the waterplane keeping the body's planes; FILE: read, for a mesh
+// input only; none) and the planes of symmetry of the body with it, detected once.
+struct LidAndSymmetry {
+  core::Mesh lid;
+  bem::SymmetryPlanes planes;
+};
+LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, const bem::SweepSpec& spec, bool is_case);
+// Notes on stderr: the mesh note and the planes in use; a resumed checkpoint.
+void TellSolver(const bem::Sweep& sweep, bool source);
+void TellResume(const database::BemCheckpoint& checkpoint);
+// The pictures' title: the input's name (a case's folder for case.toml).
+std::string PlotTitle(const std::string& input);
 
 // Progress lines on stderr, and the stop of --time-limit (after the first frequency past it).
 class BemProgress : public bem::SweepObserver {

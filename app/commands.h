@@ -26,7 +26,8 @@ inline constexpr int kExitInternal = 4;    // a bug: please report it
 inline constexpr int kExitIncomplete = 5;  // stopped early on request (bem --time-limit); rerun to continue
 
 void AddMeshCommands(CLI::App& app, Runner* run);
-void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, generate, convert
+void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, convert (and generate:)
+void AddMeshGenerateCommand(CLI::App& mesh, Runner* run);
 void AddMeshRenderCommand(CLI::App& mesh, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
 void AddStabilityCommands(CLI::App& app, Runner* run);  // hydrostatics, and gz (AddGzCommand)
