@@ -5,13 +5,13 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "breach/bem/sweep.h"
-#include "breach/core/case_file.h"
 #include "breach/core/mesh.h"
 #include "breach/loading/condition.h"
-#include "breach/meshtool/check.h"
 
 namespace breach::app {
 
@@ -26,11 +26,12 @@ inline constexpr int kExitInternal = 4;    // a bug: please report it
 inline constexpr int kExitIncomplete = 5;  // stopped early on request (bem --time-limit); rerun to continue
 
 void AddMeshCommands(CLI::App& app, Runner* run);
-void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, convert (and generate:)
+// The `mesh` subcommands, registered by AddMeshCommands (check, repair) on its `mesh` group.
+void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, convert; calls AddMeshGenerateCommand
 void AddMeshGenerateCommand(CLI::App& mesh, Runner* run);
 void AddMeshRenderCommand(CLI::App& mesh, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
-void AddStabilityCommands(CLI::App& app, Runner* run);  // hydrostatics, and gz (AddGzCommand)
+void AddStabilityCommands(CLI::App& app, Runner* run);  // hydrostatics; calls AddGzCommand
 void AddGzCommand(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
