@@ -12,6 +12,10 @@
 
 namespace breach::app {
 
+std::string LidMode(const BemRequest& a) {
+  return a.lid.empty() ? (a.formulation == "source" ? "none" : "auto") : a.lid;  // the source formulation has no lid
+}
+
 void CheckBemRequest(const BemRequest& a) {
   using core::InputError;
   // Told in the option's name before the case is loaded (SweepSpec::Validate checks it again).
@@ -22,7 +26,7 @@ void CheckBemRequest(const BemRequest& a) {
   const bool source = a.formulation == "source";
   if (!source && a.formulation != "potential")
     throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
-  const std::string lid_mode = a.lid.empty() ? (source ? "none" : "auto") : a.lid;  // the source formulation has no lid
+  const std::string lid_mode = LidMode(a);
   const bool lid_file = lid_mode != "auto" && lid_mode != "none";
   if (lid_file && !std::filesystem::exists(lid_mode))
     throw InputError("--lid: expected auto, none or a mesh file of lid panels, found '" + lid_mode +
@@ -81,7 +85,7 @@ void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_
 
 LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, const bem::SweepSpec& spec,
                      bool is_case) {
-  const std::string lid_mode = a.lid.empty() ? (a.formulation == "source" ? "none" : "auto") : a.lid;
+  const std::string lid_mode = LidMode(a);
   const bool lid_file = lid_mode != "auto" && lid_mode != "none";
   if (lid_file && is_case)
     throw core::InputError(

@@ -17,6 +17,8 @@ namespace breach::app {
 // InputError for options that do not fit together (formulation and lid, output and picture
 // extensions, --time-limit without -o or negative).
 void CheckBemRequest(const BemRequest& a);
+// --lid as given, or its default: auto, none for the source formulation (which has no lid).
+std::string LidMode(const BemRequest& a);
 // The sweep's options from the request and the body (its environment, reference point, mass and
 // stiffness); the request's depth before the case's. Validated.
 bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& body);

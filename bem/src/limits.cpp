@@ -102,7 +102,7 @@ core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, cons
   // (y > 0, x > 0 as mirrored), D^c_ik = sum_g chi_c(g) D_(i, g k), r^c_i = (1/|G|) sum_g chi_c(g)
   // r_(g i), and phi_(g k) = sum_c chi_c(g) phi^c_k (as the finite-frequency solver does). The
   // rows r_(g i) come from row i by S_(g i, k) = S_(i, g k).
-  const SymmetryPlanes planes = symmetry ? *symmetry : DetectSymmetry(mesh, core::Mesh{}, o);
+  const SymmetryPlanes planes = symmetry ? *symmetry : detail::DetectPlanes(panels, {}, o);
   std::optional<std::vector<std::size_t>> partner[2];
   const double tol = detail::MirrorTolerance(panels);
   for (int axis = 0; axis < 2; ++axis)

@@ -74,6 +74,15 @@ std::vector<FlatPanel> FlatPanels(const core::Mesh& mesh) {
   return out;
 }
 
+SymmetryPlanes DetectPlanes(const std::vector<FlatPanel>& body, const std::vector<FlatPanel>& lid, const BemOptions& options) {
+  if (!options.use_symmetry || options.formulation == Formulation::kSource) return {};
+  const double tol = MirrorTolerance(body);
+  bool ok[2];
+  for (int axis = 0; axis < 2; ++axis)
+    ok[axis] = MirrorPartners(body, axis, tol).has_value() && MirrorPartners(lid, axis, tol).has_value();
+  return {ok[0], ok[1]};
+}
+
 }  // namespace detail
 
 std::string SymmetryPlanes::Name() const {
@@ -85,12 +94,7 @@ std::string SymmetryPlanes::Name() const {
 
 SymmetryPlanes DetectSymmetry(const core::Mesh& wetted, const core::Mesh& lid, const BemOptions& options) {
   if (!options.use_symmetry || options.formulation == Formulation::kSource) return {};
-  const std::vector<FlatPanel> body = detail::FlatPanels(wetted), cover = detail::FlatPanels(lid);
-  const double tol = detail::MirrorTolerance(body);
-  bool ok[2];
-  for (int axis = 0; axis < 2; ++axis)
-    ok[axis] = detail::MirrorPartners(body, axis, tol).has_value() && detail::MirrorPartners(cover, axis, tol).has_value();
-  return {ok[0], ok[1]};
+  return detail::DetectPlanes(detail::FlatPanels(wetted), detail::FlatPanels(lid), options);
 }
 
 namespace detail {

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "breach/bem/rankine.h"
+#include "breach/bem/solver.h"
+#include "breach/bem/symmetry.h"
 #include "breach/core/mesh.h"
 
 namespace breach::bem::detail {
@@ -19,6 +21,11 @@ double MirrorTolerance(const std::vector<FlatPanel>& body);
 
 // The flat panels of a mesh (MakePanel of each).
 std::vector<FlatPanel> FlatPanels(const core::Mesh& mesh);
+
+// The planes x = 0, y = 0 in which every panel of `body` and of `lid` has a mirror image (none when
+// the options turn symmetry off or use the source formulation): DetectSymmetry on panels already
+// built.
+SymmetryPlanes DetectPlanes(const std::vector<FlatPanel>& body, const std::vector<FlatPanel>& lid, const BemOptions& options);
 
 // The group of the planes used: elements 0 identity, 1 mirror y (y -> -y), 2 mirror x, 3 both.
 std::vector<int> GroupElements(bool mirror_x, bool mirror_y);

@@ -179,7 +179,7 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
       generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
     }
   }
-  BuildSymmetry(symmetry ? *symmetry : DetectSymmetry(mesh, lid, options_));
+  BuildSymmetry(symmetry ? *symmetry : detail::DetectPlanes(panels_, lid_, options_));
 }
 
 void BemSolver::WaveTerm::Evaluate(const Vec3& x, const Vec3& q, Complex& w, Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const {

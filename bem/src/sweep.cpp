@@ -28,20 +28,16 @@ void SweepSpec::Validate() const {
 }
 
 namespace {
-const SweepSpec& Validated(const SweepSpec& spec) {
+// The spec as the sweep keeps it: validated, the panel potentials kept when there are field points.
+SweepSpec Prepared(SweepSpec spec) {
   spec.Validate();
+  spec.options.keep_potentials = !spec.field_points_m.empty();
   return spec;
-}
-BemOptions SolverOptions(const SweepSpec& spec) {
-  BemOptions o = Validated(spec).options;
-  o.keep_potentials = !spec.field_points_m.empty();
-  return o;
 }
 }  // namespace
 
 Sweep::Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec, std::optional<SymmetryPlanes> symmetry)
-    : wetted_(wetted), lid_(lid), spec_(std::move(spec)), solver_(wetted_, SolverOptions(spec_), lid_, symmetry) {
-  spec_.options.keep_potentials = !spec_.field_points_m.empty();
+    : wetted_(wetted), lid_(lid), spec_(Prepared(std::move(spec))), solver_(wetted_, spec_.options, lid_, symmetry) {
   solver_.CheckFieldPoints(spec_.field_points_m);
 }
 
