@@ -60,6 +60,7 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
                  *a.time_limit_s, done, spec.omega_rad_s.size(), checkpoint->path().c_str());
     return kExitIncomplete;
   }
+  TellSanity(result);
   if (!a.plot.empty()) {
     const std::string rao_png =
         report::PlotBemSweep(a.plot, PlotTitle(a.input), result, spec.options.headings_rad.front());

@@ -122,4 +122,22 @@ std::string PlotTitle(const std::string& input) {
   return title;
 }
 
+std::size_t TellSanity(const bem::SweepResult& result) {
+  std::size_t failed = 0;
+  constexpr std::size_t kShown = 4;
+  for (const auto& rec : result.frequencies) {
+    if (rec.sanity.ok()) continue;
+    if (++failed > kShown) continue;
+    std::string what;
+    for (const auto& f : rec.sanity.failures) what += (what.empty() ? "" : "; ") + f;
+    std::fprintf(stderr, "bem: warning: omega = %.4g rad/s fails its sanity checks: %s\n", rec.result.omega_rad_s, what.c_str());
+  }
+  if (failed > 0)
+    std::fprintf(stderr,
+                 "bem: warning: %zu of %zu frequencies fail their sanity checks%s (\"sanity\" in the result file): the mesh "
+                 "does not resolve this problem (check it with `breach mesh check`), or the frequency is irregular\n",
+                 failed, result.frequencies.size(), failed > kShown ? ", the first shown" : "");
+  return failed;
+}
+
 }  // namespace breach::app

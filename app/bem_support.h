@@ -36,6 +36,10 @@ LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, co
 // Notes on stderr: the mesh note and the planes in use; a resumed checkpoint.
 void TellSolver(const bem::Sweep& sweep, bool source);
 void TellResume(const database::BemCheckpoint& checkpoint);
+// A warning on stderr for each frequency whose result fails its sanity figures (bem/sanity.h),
+// even with --quiet: a result that breaks reciprocity or the energy balance is never printed
+// silently. Returns how many frequencies failed.
+std::size_t TellSanity(const bem::SweepResult& result);
 // The pictures' title: the input's name (a case's folder for case.toml).
 std::string PlotTitle(const std::string& input);
 

@@ -19,6 +19,7 @@ add_executable(breach_tests
   test_bem_nemoh.cpp
   test_bem_cylinder.cpp
   test_bem_sweep.cpp
+  test_bem_sanity.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)

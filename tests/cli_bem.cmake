@@ -130,3 +130,14 @@ foreach(bad "--omega;0" "--omega;1,-2" "--omega;1;--heading;" "--omega;1;--depth
   expect_status(2 ${BREACH} bem ${CYL} ${bad})
 endforeach()
 
+# Every result carries its sanity figures; a result that fails them is flagged on stderr (even
+# with --quiet) and in the file. A 3 x 12 hemisphere at kR = 1.8 does not resolve the flow.
+expect_status(0 ${BREACH} mesh generate hemisphere --radius 1 --panel-size 0.6 -o ${WORK}/hemi-coarse.gdf)
+expect_status(0 ${BREACH} bem ${WORK}/hemi-coarse.gdf --lid none --omega 0.5,4.2 --quiet --json)
+expect_text("${last_err}" "omega = 4.2 rad/s fails its sanity checks")
+expect_text("${last_err}" "1 of 2 frequencies fail")
+string(JSON ok0 GET "${last_out}" frequencies 0 sanity ok)
+string(JSON ok1 GET "${last_out}" frequencies 1 sanity ok)
+if(NOT ok0 OR ok1)
+  message(FATAL_ERROR "bem sanity flags: expected ok at 0.5 rad/s and not at 4.2 rad/s, found ${ok0}, ${ok1}")
+endif()

@@ -170,15 +170,19 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
     }
   }
   generalized_normals_.resize(static_cast<Eigen::Index>(panels_.size()), 6);
+  double r2_area = 0.0, total_area = 0.0;
   for (std::size_t i = 0; i < panels_.size(); ++i) {
     const FlatPanel& p = panels_[i];
     const Vec3 r = p.centroid - options_.reference_point_m;
+    r2_area += r.squaredNorm() * p.area;
+    total_area += p.area;
     const Vec3 rot = r.cross(p.normal);
     for (int k = 0; k < 3; ++k) {
       generalized_normals_(static_cast<Eigen::Index>(i), k) = p.normal[k];
       generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
     }
   }
+  length_scale_m_ = total_area > 0.0 && r2_area > 0.0 ? std::sqrt(r2_area / total_area) : 1.0;
   BuildSymmetry(symmetry ? *symmetry : detail::DetectPlanes(panels_, lid_, options_));
 }
 
@@ -484,6 +488,37 @@ void BemSolver::SolveSource(double omega, const WaveTerm& wave, const Eigen::Mat
   out.solve_s += detail::Seconds(t_phi);
 }
 
+void BemSolver::FarField(const WaveCondition& wc, const Eigen::MatrixXcd& phi_rad, FrequencyResult& out) const {
+  // Haskind's excitation X_k(b) = i omega rho integral (phi_I n_k - phi_k dphi_I/dn) dS on M
+  // headings b_m = 2 pi m / M; the trapezoidal rule on the circle converges spectrally once M
+  // exceeds twice k times the largest horizontal distance of the body from the origin (the
+  // highest Fourier order of X(b)).
+  const double omega = wc.omega_rad_s, k = wc.k0_per_m, g = options_.gravity_m_s2, rho = options_.rho_kg_m3;
+  const double h = options_.depth_m;
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  double reach = 0.0;
+  for (const FlatPanel& p : panels_) reach = std::max(reach, std::hypot(p.centroid.x(), p.centroid.y()));
+  const auto m = static_cast<Eigen::Index>(4 * (static_cast<long>(std::ceil(0.5 * k * reach)) + 12));
+  Eigen::MatrixXcd phi_i(n, m), dn_i(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& p = panels_[static_cast<std::size_t>(i)];
+    for (Eigen::Index b = 0; b < m; ++b) {
+      Complex phi;
+      Eigen::Vector3cd grad;
+      detail::Incident(omega, k, g, h, 2.0 * core::kPi * static_cast<double>(b) / static_cast<double>(m), p.centroid, phi, grad);
+      phi_i(i, b) = phi * p.area;
+      dn_i(i, b) = (grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z()) * p.area;
+    }
+  }
+  const Complex iwr(0.0, omega * rho);
+  const Eigen::MatrixXcd x = iwr * (generalized_normals_.transpose().cast<Complex>() * phi_i - phi_rad.transpose() * dn_i);  // 6 x M
+  // Group velocity c_g = (omega / 2k) (1 + 2kh / sinh 2kh); deep water omega / 2k.
+  const double two_kh = 2.0 * k * h;
+  const double cg = omega / (2.0 * k) * (1.0 + (std::isfinite(h) && two_kh < 700.0 ? two_kh / std::sinh(two_kh) : 0.0));
+  const double factor = k / (8.0 * core::kPi * rho * g * cg) * (2.0 * core::kPi / static_cast<double>(m));
+  out.damping_far_field = factor * (x * x.adjoint()).real();
+  for (int j = 0; j < 6; ++j) out.haskind_peak[j] = x.row(j).cwiseAbs().maxCoeff();
+}
 
 FrequencyResult BemSolver::Solve(double omega) const {
   if (!(omega > 0.0) || !std::isfinite(omega))
@@ -527,6 +562,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   out.excitation = out.froude_krylov + out.diffraction;
   // Haskind: X_k = i omega rho sum (phi_I n_k - phi_k dphi_I/dn) A
   out.haskind = out.froude_krylov - iwr * phi.leftCols(6).transpose() * (dphi_inc.array().colwise() * area.array().cast<Complex>()).matrix();
+  FarField(wc, phi.leftCols(6), out);
   out.solve_s += detail::Seconds(t_solve);
   if (options_.keep_potentials) out.potentials = rhs;  // body rows, then the lid's auxiliary unknowns
   return out;

@@ -45,6 +45,7 @@ FrequencyRecord Sweep::SolveFrequency(double omega) const {
   FrequencyRecord rec;
   rec.result = solver_.Solve(omega);
   const FrequencyResult& r = rec.result;
+  rec.sanity = JudgeResult(r, solver_.length_scale_m());
   if (spec_.mass)
     rec.rao = dynamics::MotionRao(r.omega_rad_s, *spec_.mass, r.added_mass, r.damping, *spec_.stiffness, r.excitation);
   if (!spec_.field_points_m.empty()) {
@@ -93,6 +94,7 @@ SweepResult Sweep::Run(std::span<SweepObserver* const> observers) const {
   for (double w : spec_.omega_rad_s) {
     const FrequencyRecord* stored = find(w);
     out.frequencies.push_back(stored ? *stored : SolveFrequency(w));
+    if (stored) out.frequencies.back().sanity = JudgeResult(out.frequencies.back().result, solver_.length_scale_m());
     out.from_store.push_back(stored != nullptr);
     if (!stored) ++solved;
     for (SweepObserver* o : observers) o->OnFrequency(out.frequencies.back(), stored != nullptr, solved, to_solve);

@@ -12,7 +12,7 @@
 namespace breach::database {
 namespace {
 
-constexpr const char* kFormat = "breach bem checkpoint 1";
+constexpr const char* kFormat = "breach bem checkpoint 2";
 
 using Json = nlohmann::json;
 using bem::Complex;
@@ -72,6 +72,8 @@ Json ToJson(const bem::FrequencyRecord& rec) {
             {"diffraction", ToJson(Eigen::MatrixXcd(r.diffraction))},
             {"haskind", ToJson(Eigen::MatrixXcd(r.haskind))},
             {"excitation", ToJson(Eigen::MatrixXcd(r.excitation))},
+            {"damping_far_field", ToJson(r.damping_far_field)},
+            {"haskind_peak", std::vector<double>(r.haskind_peak.data(), r.haskind_peak.data() + 6)},
             {"rcond", r.rcond},
             {"seconds", {r.assembly_s, r.factor_s, r.solve_s}}};
   if (rec.rao) j["rao"] = ToJson(Eigen::MatrixXcd(*rec.rao));
@@ -95,6 +97,10 @@ bem::FrequencyRecord Record(const Json& j) {
   r.diffraction = Matrix6X(j.at("diffraction"));
   r.haskind = Matrix6X(j.at("haskind"));
   r.excitation = Matrix6X(j.at("excitation"));
+  r.damping_far_field = Matrix6(j.at("damping_far_field"));
+  const auto peak = j.at("haskind_peak").get<std::vector<double>>();
+  if (peak.size() != 6) throw std::invalid_argument("haskind_peak needs 6 numbers");
+  for (int d = 0; d < 6; ++d) r.haskind_peak[d] = peak[static_cast<std::size_t>(d)];
   r.rcond = j.at("rcond").get<double>();
   const Json& s = j.at("seconds");
   r.assembly_s = s.at(0).get<double>();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "breach/core/atomic_file.h"
+#include "breach/core/dof.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/database/hdf5.h"
@@ -38,6 +39,19 @@ Json ComplexColumns(const core::Matrix6Xcd& m) {
     j.push_back(col);
   }
   return j;
+}
+
+Json SanityJson(const bem::SanityFigures& s) {
+  auto dof = [](int j) { return j < 0 ? Json() : Json(std::string(core::kDofNames[static_cast<std::size_t>(j)])); };
+  return {{"ok", s.ok()},
+          {"added_mass_asymmetry", s.added_mass_asymmetry},
+          {"damping_asymmetry", s.damping_asymmetry},
+          {"damping_min_eigenvalue", s.damping_min_eigenvalue},
+          {"energy_error", s.energy_error},
+          {"energy_dof", dof(s.energy_dof)},
+          {"haskind_error", s.haskind_error},
+          {"haskind_dof", dof(s.haskind_dof)},
+          {"failures", s.failures}};
 }
 
 Json FrequencyJson(const bem::FrequencyRecord& rec, bool stored, const std::vector<core::Vec3>& field) {
@@ -74,6 +88,8 @@ Json FrequencyJson(const bem::FrequencyRecord& rec, bool stored, const std::vect
     }
     f["field_points"] = pts;
   }
+  f["damping_far_field"] = Matrix(r.damping_far_field);
+  f["sanity"] = SanityJson(rec.sanity);
   f["rcond"] = r.rcond;
   f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};
   f["from_checkpoint"] = stored;
@@ -110,6 +126,25 @@ void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::Swee
   const char* mass_units = "kg, kg m, kg m^2 (by DOF pair)";
   h5.Dataset("added_mass", {nw, 6, 6}, am, mass_units);
   h5.Dataset("damping", {nw, 6, 6}, bd, "kg/s, kg m/s, kg m^2/s (by DOF pair)");
+  std::vector<double> bff;
+  for (const auto& r : recs) mat(r.result.damping_far_field, bff);
+  h5.Dataset("damping_far_field", {nw, 6, 6}, bff, "kg/s, kg m/s, kg m^2/s (by DOF pair)");
+  // The sanity figures per frequency (sanity.h); `ok` 1 where all hold.
+  std::vector<double> s_ok, s_as_a, s_as_b, s_eig, s_en, s_hk;
+  for (const auto& r : recs) {
+    s_ok.push_back(r.sanity.ok() ? 1.0 : 0.0);
+    s_as_a.push_back(r.sanity.added_mass_asymmetry);
+    s_as_b.push_back(r.sanity.damping_asymmetry);
+    s_eig.push_back(r.sanity.damping_min_eigenvalue);
+    s_en.push_back(r.sanity.energy_error);
+    s_hk.push_back(r.sanity.haskind_error);
+  }
+  h5.Dataset("sanity/ok", {nw}, s_ok, "1");
+  h5.Dataset("sanity/added_mass_asymmetry", {nw}, s_as_a, "1");
+  h5.Dataset("sanity/damping_asymmetry", {nw}, s_as_b, "1");
+  h5.Dataset("sanity/damping_min_eigenvalue", {nw}, s_eig, "1");
+  h5.Dataset("sanity/energy_error", {nw}, s_en, "1");
+  h5.Dataset("sanity/haskind_error", {nw}, s_hk, "1");
   std::vector<double> a0, ai;
   mat(result.limits.zero, a0);
   mat(result.limits.infinite, ai);

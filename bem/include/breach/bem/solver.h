@@ -83,6 +83,13 @@ struct FrequencyResult {
   core::Matrix66 damping = core::Matrix66::Zero();     // kg/s, kg m/s, kg m^2/s
   core::Matrix6Xcd froude_krylov, diffraction, haskind;  // 6 x headings, N/m and N m/m; X = FK + diffraction part
   core::Matrix6Xcd excitation;                           // froude_krylov + diffraction
+  // The damping from the energy radiated to infinity (Newman's relation), from the Haskind
+  // excitation over the whole circle of headings (equally spaced, enough to resolve k times the
+  // body's radius):  B_ij = k / (8 pi rho g c_g) Re integral_0^2pi X_i(b) conj(X_j(b)) db,
+  // c_g the group velocity; and each DOF's largest Haskind excitation over those headings.
+  // JudgeResult (sanity.h) compares them with `damping` and `excitation`.
+  core::Matrix66 damping_far_field = core::Matrix66::Zero();
+  Eigen::Matrix<double, 6, 1> haskind_peak = Eigen::Matrix<double, 6, 1>::Zero();
   double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
   // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
@@ -125,6 +132,9 @@ class BemSolver {
   // The planes of symmetry in use.
   SymmetryPlanes symmetry() const { return {sym_.mirror_x, sym_.mirror_y}; }
   std::size_t num_lid_panels() const { return lid_.size(); }
+  // The wetted surface's radius of gyration about the reference point, sqrt(integral |x - x_ref|^2
+  // dS / S): the length that brings rotations to the units of translations in JudgeResult.
+  double length_scale_m() const { return length_scale_m_; }
   // Empty, or a remark on the mesh worth telling the user (components that abut or overlap
   // without shared edges: accepted, unlike a hole).
   const std::string& mesh_note() const { return mesh_note_; }
@@ -170,6 +180,8 @@ class BemSolver {
                    double& src_ba) const;
   // Normal velocities of the 6 + headings problems; incident potential and dphi_I/dn (optional).
   void BoundaryData(const WaveCondition& wave, Eigen::MatrixXcd& vn, Eigen::MatrixXcd* phi_inc, Eigen::MatrixXcd* dphi_inc) const;
+  // damping_far_field and haskind_peak of `out` from the radiation potentials (body rows).
+  void FarField(const WaveCondition& wave, const Eigen::MatrixXcd& phi_rad, FrequencyResult& out) const;
   // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.
   Complex LidInfluence(const core::Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px = nullptr) const;
 
@@ -191,6 +203,7 @@ class BemSolver {
   BemOptions options_;
   std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
   std::string mesh_note_;
+  double length_scale_m_ = 1.0;
   Symmetry sym_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> generalized_normals_;  // n_j per panel
 };

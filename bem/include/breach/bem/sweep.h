@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "breach/bem/sanity.h"
 #include "breach/bem/solver.h"
 #include "breach/bem/symmetry.h"
 
@@ -37,6 +38,7 @@ struct FrequencyRecord {
   FrequencyResult result;  // without the panel potentials
   std::optional<core::Matrix6Xcd> rao;
   std::optional<FieldResult> field;
+  SanityFigures sanity;  // of `result`, against the default tolerances (JudgeResult)
 };
 
 struct FrequencyLimits {
