@@ -58,6 +58,7 @@ add_subdirectory(dynamics)
 add_subdirectory(loading)
 add_subdirectory(bem)
 add_subdirectory(database)
+add_subdirectory(runtime)
 add_subdirectory(app)
 
 if(BREACH_BUILD_TESTS)

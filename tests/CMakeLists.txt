@@ -20,10 +20,11 @@ add_executable(breach_tests
   test_bem_cylinder.cpp
   test_bem_sweep.cpp
   test_bem_sanity.cpp
+  test_sws.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)
-target_link_libraries(breach_tests PRIVATE breach_bem breach_database breach_dynamics breach_loading breach_hrm breach_report breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags
+target_link_libraries(breach_tests PRIVATE breach_runtime breach_bem breach_database breach_dynamics breach_loading breach_hrm breach_report breach_meshtool breach_core Catch2::Catch2 nlohmann_json::nlohmann_json breach_build_flags
   OpenMP::OpenMP_CXX PkgConfig::LAPACKE)
 target_compile_definitions(breach_tests PRIVATE
   BREACH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
