@@ -1,5 +1,6 @@
 // `breach bem CASE|MESH --omega LIST|RANGE ...`: parse, build the wetted surface and its lid, run
 // bem::Sweep with its observers (progress, checkpoint, result file), plot and print.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -36,6 +37,7 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
   const core::Mesh& lid = lid_sym.lid;
   const bem::SymmetryPlanes planes = lid_sym.planes;
   CheckMemory(spec, wet.mesh.num_panels(), lid.num_panels());
+  TellMeshJudgement(wet.mesh, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
   const bem::Sweep sweep(wet.mesh, lid, spec, planes);
   TellSolver(sweep, a.formulation == "source");
   const database::BemRunInfo info{a.input, BREACH_VERSION};

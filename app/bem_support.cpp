@@ -2,12 +2,14 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
 #include "breach/core/large_matrix.h"
 #include "breach/core/units.h"
 #include "breach/hrm/auto_lid.h"
+#include "breach/meshtool/check.h"
 #include "breach/meshtool/io.h"
 
 namespace breach::app {
@@ -138,6 +140,23 @@ std::size_t TellSanity(const bem::SweepResult& result) {
                  "does not resolve this problem (check it with `breach mesh check`), or the frequency is irregular\n",
                  failed, result.frequencies.size(), failed > kShown ? ", the first shown" : "");
   return failed;
+}
+
+void TellMeshJudgement(const core::Mesh& wetted, double omega_max, double g) {
+  meshtool::CheckOptions o;
+  o.omega_max_rad_s = omega_max;
+  o.g_m_s2 = g;
+  o.max_listed = 8;
+  const meshtool::CheckReport report = meshtool::CheckMesh(wetted, o);
+  for (const auto& f : report.findings) {
+    if (f.code != "panels_per_wavelength" && f.code != "aspect_ratio" && f.code != "neighbour_area_ratio" &&
+        f.code != "facing_surfaces")
+      continue;
+    std::string panels;
+    for (auto p : f.panels) panels += (panels.empty() ? "" : ", ") + std::to_string(p);
+    std::fprintf(stderr, "bem: warning: wetted surface: %s (panels %s%s)\n", f.message.c_str(), panels.c_str(),
+                 f.count > f.panels.size() ? ", ..." : "");
+  }
 }
 
 }  // namespace breach::app

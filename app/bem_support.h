@@ -36,6 +36,10 @@ LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, co
 // Notes on stderr: the mesh note and the planes in use; a resumed checkpoint.
 void TellSolver(const bem::Sweep& sweep, bool source);
 void TellResume(const database::BemCheckpoint& checkpoint);
+// The panel method's judgement of the wetted surface on stderr (even with --quiet): panels per
+// wavelength at the highest omega, slivers, abrupt size changes, facing surfaces closer than a
+// panel (meshtool::CheckMesh's warnings, with the first panel indices).
+void TellMeshJudgement(const core::Mesh& wetted, double omega_max_rad_s, double g_m_s2);
 // A warning on stderr for each frequency whose result fails its sanity figures (bem/sanity.h),
 // even with --quiet: a result that breaks reciprocity or the energy balance is never printed
 // silently. Returns how many frequencies failed.

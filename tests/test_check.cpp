@@ -177,3 +177,35 @@ TEST_CASE("repair leaves a hole it cannot fill reported", "[unit][check]") {
   meshtool::RepairMesh(m);
   CHECK_FALSE(CheckMesh(m).passed());
 }
+
+TEST_CASE("check: the panel method's view: slivers, abrupt size changes, facing thin skins", "[unit][check]") {
+  {  // a 1 m cube cut in 18 along x: side panels 1/18 x 1 m (aspect 18, below 20) next to
+     // 1 m^2 end panels (area ratio 18 > 16)
+    const auto r = CheckMesh(meshtool::GenerateBox({0, 0, 0}, {1, 1, 1}, 18, 1, 1));
+    CHECK(Find(r, "aspect_ratio") == nullptr);
+    const auto* f = Find(r, "neighbour_area_ratio");
+    REQUIRE(f != nullptr);
+    CHECK(f->count == 4 * 2);  // the four long faces' end panels, at both ends
+    CHECK(r.stats.neighbour_area_ratio_max == Approx(18.0));
+    CHECK(Find(r, "facing_surfaces") == nullptr);
+  }
+  {  // a 30 m x 1 m x 1 m bar in one panel per face: aspect 30
+    const auto r = CheckMesh(meshtool::GenerateBox({0, 0, 0}, {30, 1, 1}, 1, 1, 1));
+    const auto* f = Find(r, "aspect_ratio");
+    REQUIRE(f != nullptr);
+    CHECK(f->count == 4);
+  }
+  {  // a plate 2 m x 2 m, 1 cm thick, panels 0.5 m: its two skins face each other 1 cm apart
+    const auto r = CheckMesh(meshtool::GenerateBox({0, 0, 0}, {2, 2, 0.01}, 4, 4, 1));
+    const auto* f = Find(r, "facing_surfaces");
+    REQUIRE(f != nullptr);
+    CHECK(f->count == 2 * 16);  // every panel of both skins (edge panels touch only their rim)
+    CHECK(f->message.find("closest 0.01 m") != std::string::npos);
+    CHECK(r.passed());  // warnings only
+  }
+  {  // the same plate 2 m thick: the skins are farther apart than a panel
+    const auto r = CheckMesh(meshtool::GenerateBox({0, 0, 0}, {2, 2, 2}, 4, 4, 4));
+    CHECK(Find(r, "facing_surfaces") == nullptr);
+    CHECK(r.findings.empty());
+  }
+}

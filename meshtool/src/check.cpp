@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -118,6 +119,100 @@ std::string Fmt(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+
+// The panel method's view of a mesh: elongated panels, abrupt changes of panel size across an
+// edge, and opposite surfaces closer than a panel's size (a thin plate's two skins).
+void JudgeForPanelMethod(const Mesh& mesh, const std::vector<core::PanelGeometry>& geo, const detail::EdgeMap& em,
+                         const CheckOptions& o, MeshStatistics& st, std::vector<Finding>& out) {
+  const std::size_t n = mesh.num_panels();
+  {
+    FindingBuilder thin("aspect_ratio", Severity::kWarning, o.max_listed);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Panel& p = mesh.panels[i];
+      double emin = std::numeric_limits<double>::infinity(), emax = 0.0;
+      for (int k = 0; k < p.size(); ++k) {
+        const double e = (mesh.vertex(p, (k + 1) % p.size()) - mesh.vertex(p, k)).norm();
+        emin = std::min(emin, e);
+        emax = std::max(emax, e);
+      }
+      if (emin > 0.0 && emax / emin > o.max_aspect_ratio) thin.Panel(static_cast<std::int64_t>(i));
+    }
+    if (!thin.empty())
+      out.push_back(thin.Take(std::to_string(thin.count()) + " panels are longer than " + Fmt(o.max_aspect_ratio) +
+                              " times their shortest edge (largest aspect ratio " + Fmt(st.aspect_ratio_max) +
+                              "): the panel method's collocation loses accuracy on slivers"));
+  }
+  {
+    FindingBuilder jump("neighbour_area_ratio", Severity::kWarning, o.max_listed);
+    std::vector<std::uint8_t> listed(n, 0);
+    for (std::size_t e = 0; e < em.num_edges(); ++e) {
+      if (em.group_size(e) != 2) continue;
+      const auto a = static_cast<std::size_t>(em.use(e, 0).panel), b = static_cast<std::size_t>(em.use(e, 1).panel);
+      const double lo = std::min(geo[a].area, geo[b].area), hi = std::max(geo[a].area, geo[b].area);
+      if (!(lo > 0.0)) continue;
+      st.neighbour_area_ratio_max = std::max(st.neighbour_area_ratio_max, hi / lo);
+      if (hi / lo > o.max_neighbour_area_ratio) {
+        const std::size_t small = geo[a].area < geo[b].area ? a : b;
+        if (!listed[small]) {
+          listed[small] = 1;
+          jump.Panel(static_cast<std::int64_t>(small));
+        }
+      }
+    }
+    if (!jump.empty())
+      out.push_back(jump.Take(std::to_string(jump.count()) + " panels share an edge with a panel more than " +
+                              Fmt(o.max_neighbour_area_ratio) + " times larger (largest ratio " +
+                              Fmt(st.neighbour_area_ratio_max) + "; the smaller ones listed): grade the panel size"));
+  }
+  if (!o.check_facing_surfaces) return;
+  // Centroids hashed on a grid of the mean panel diameter; each panel looks within its own
+  // diameter for a panel facing it that shares no vertex with it.
+  double mean_d = 0.0;
+  for (const auto& g : geo) mean_d += g.diameter;
+  mean_d /= static_cast<double>(n);
+  if (!(mean_d > 0.0)) return;
+  auto cell_of = [&](const Vec3& c) {
+    return std::array<long, 3>{static_cast<long>(std::floor(c.x() / mean_d)), static_cast<long>(std::floor(c.y() / mean_d)),
+                               static_cast<long>(std::floor(c.z() / mean_d))};
+  };
+  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+  for (std::size_t i = 0; i < n; ++i)
+    if (geo[i].area > 0.0) grid[cell_of(geo[i].centroid)].push_back(i);
+  FindingBuilder facing("facing_surfaces", Severity::kWarning, o.max_listed);
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::PanelGeometry& gi = geo[i];
+    if (!(gi.area > 0.0)) continue;
+    const std::array<long, 3> c = cell_of(gi.centroid);
+    const long reach = static_cast<long>(std::ceil(gi.diameter / mean_d));
+    bool found = false;
+    for (long dx = -reach; dx <= reach && !found; ++dx)
+      for (long dy = -reach; dy <= reach && !found; ++dy)
+        for (long dz = -reach; dz <= reach && !found; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j == i || gi.normal.dot(geo[j].normal) > -0.5) continue;
+            const Vec3 d = geo[j].centroid - gi.centroid;
+            const double gap = std::abs(gi.normal.dot(d));
+            if (d.norm() >= gi.diameter || gap >= 0.25 * gi.diameter) continue;
+            bool shared = false;
+            for (int a = 0; a < mesh.panels[i].size() && !shared; ++a)
+              for (int b = 0; b < mesh.panels[j].size(); ++b) shared |= mesh.panels[i].v[a] == mesh.panels[j].v[b];
+            if (shared) continue;
+            found = true;
+            closest = std::min(closest, gap);
+            break;
+          }
+        }
+    if (found) facing.Panel(static_cast<std::int64_t>(i));
+  }
+  st.facing_panels = facing.count();
+  if (!facing.empty())
+    out.push_back(facing.Take(std::to_string(facing.count()) + " panels face another surface closer than their own size (closest " +
+                              Fmt(closest) + " m): the two skins of a thin plate or wall, which constant panels cannot resolve; "
+                              "model it as one surface or refine to panels smaller than the gap"));
 }
 
 }  // namespace
@@ -336,6 +431,7 @@ CheckReport CheckMesh(const Mesh& mesh, const CheckOptions& o) {
                              Fmt(o.min_panels_per_wavelength) + " wanted); the listed panels are too large"));
     }
   }
+  JudgeForPanelMethod(mesh, geo, em, o, st, out);
   return report;
 }
 

@@ -38,7 +38,9 @@ nlohmann::json CheckJson(const meshtool::CheckReport& r) {
                      {"open_at_waterline", s.open_at_waterline},
                      {"waterline_z_m", s.waterline_z},
                      {"components", s.components},
-                     {"panels_per_wavelength", s.panels_per_wavelength}};
+                     {"panels_per_wavelength", s.panels_per_wavelength},
+                     {"neighbour_area_ratio_max", s.neighbour_area_ratio_max},
+                     {"facing_panels", s.facing_panels}};
   j["findings"] = nlohmann::json::array();
   for (const auto& f : r.findings) {
     nlohmann::json e = {
@@ -59,7 +61,8 @@ void PrintCheckReport(const meshtool::CheckReport& r, const std::string& name) {
   std::printf("  area %.6g m^2, enclosed volume %.6g m^3\n", s.area, s.volume);
   std::printf("  panel area min/mean/max %.4g / %.4g / %.4g m^2, largest panel %.4g m\n", s.panel_area_min,
               s.panel_area_mean, s.panel_area_max, s.panel_size_max);
-  std::printf("  aspect ratio mean %.3g, max %.3g\n", s.aspect_ratio_mean, s.aspect_ratio_max);
+  std::printf("  aspect ratio mean %.3g, max %.3g; largest area ratio of neighbours %.3g\n", s.aspect_ratio_mean,
+              s.aspect_ratio_max, s.neighbour_area_ratio_max);
   if (s.panels_per_wavelength > 0) std::printf("  panels per wavelength at omega max: %.3g\n", s.panels_per_wavelength);
   for (const auto& f : r.findings) {
     std::printf("  [%s] %s: %s\n", SeverityName(f.severity), f.code.c_str(), f.message.c_str());

@@ -35,6 +35,14 @@ struct CheckOptions {
   double omega_max_rad_s = 0.0;
   double g_m_s2 = 9.80665;
   double min_panels_per_wavelength = 6.0;  // fewer is a warning
+  // For the panel method (warnings): a panel whose longest edge exceeds its shortest this many
+  // times; two panels sharing an edge whose areas differ this many times; two panels facing each
+  // other (normals more than 120 deg apart, no vertex shared) closer than the panel's size, as the
+  // two skins of a thin plate are (gap under a quarter of the panel size), which constant panels
+  // cannot resolve.
+  double max_aspect_ratio = 20.0;
+  double max_neighbour_area_ratio = 16.0;
+  bool check_facing_surfaces = true;
   std::size_t max_listed = 20;
 };
 
@@ -49,6 +57,8 @@ struct MeshStatistics {
   bool open_at_waterline = false;         // boundary lies in one horizontal plane
   double waterline_z = 0.0;
   double panels_per_wavelength = 0.0;     // at omega_max (0 when not asked)
+  double neighbour_area_ratio_max = 0.0;  // largest area ratio of two panels sharing an edge
+  std::size_t facing_panels = 0;          // panels with an opposite surface closer than their size
   std::size_t components = 0;
 };
 
