@@ -35,6 +35,7 @@ void AddStabilityCommands(CLI::App& app, Runner* run);  // hydrostatics; calls A
 void AddGzCommand(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
+void AddDecayCommands(CLI::App& app, Runner* run);  // decay fit, decay simulate
 
 // What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
 // .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.

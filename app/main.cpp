@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app::AddStabilityCommands(app, &run);
   app::AddHrmCommand(app, &run);
   app::AddBemCommand(app, &run);
+  app::AddDecayCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

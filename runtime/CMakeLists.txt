@@ -1,6 +1,8 @@
-# The time-domain runtime. Floodwater solvers first (shallow_water.h), standalone; the 6-DOF
-# equations of motion, flooding and TTC join here (issue 21). Depends on core only.
+# The time-domain runtime: the floodwater's shallow-water solver (shallow_water.h), one-DOF roll
+# and its decay identification (roll.h); the 6-DOF equations of motion, flooding and TTC join
+# here (issue 21). Depends on core only.
 find_package(OpenMP REQUIRED)
-add_library(breach_runtime src/shallow_water.cpp)
+find_package(Boost REQUIRED)  # header-only: Boost.Odeint (integrators)
+add_library(breach_runtime src/shallow_water.cpp src/roll.cpp)
 target_include_directories(breach_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(breach_runtime PUBLIC breach_core PRIVATE breach_build_flags OpenMP::OpenMP_CXX)
+target_link_libraries(breach_runtime PUBLIC breach_core PRIVATE breach_build_flags OpenMP::OpenMP_CXX Boost::headers)

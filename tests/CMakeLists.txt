@@ -21,6 +21,7 @@ add_executable(breach_tests
   test_bem_sweep.cpp
   test_bem_sanity.cpp
   test_sws.cpp
+  test_roll.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)
@@ -38,7 +39,7 @@ foreach(label unit verification regression slow)
 endforeach()
 
 # The command line as a user runs it, one script per topic (tests/cli_<topic>.cmake), label cli.
-foreach(topic mesh stability bem run)
+foreach(topic mesh stability bem run runtime)
   add_test(NAME cli.${topic}
     COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${topic}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_${topic}.cmake)

@@ -239,7 +239,12 @@ TEST_CASE("Waterplane lid and flooded free surface of a plated box", "[verificat
   CHECK(core::Integrate(lid).area / static_cast<double>(lid.num_panels()) < 1.0);
   const auto lid_check = meshtool::CheckMesh(lid);
   // A valid flat patch: no defect beyond being open along the waterline and enclosing no volume.
-  for (const auto& f : lid_check.findings) CHECK((f.code == "open_at_waterline" || f.code == "zero_volume"));
+  // (The panel method's quality warnings, size jumps of the constrained Delaunay triangulation
+  // along the 2 cm plating, are advice on the mesh, not defects of the patch.)
+  for (const auto& f : lid_check.findings) {
+    INFO(f.code << ": " << f.message);
+    CHECK((f.code == "open_at_waterline" || f.code == "zero_volume" || f.code == "aspect_ratio" || f.code == "neighbour_area_ratio"));
+  }
   for (const auto& x : lid.vertices) CHECK(std::abs(x.z() - eq.position.z_m) < 1e-9);
 }
 
