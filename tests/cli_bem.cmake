@@ -152,3 +152,11 @@ string(FIND "${last_err}" "wetted surface" pos)
 if(NOT pos EQUAL -1)
   message(FATAL_ERROR "bem at 0.5 rad/s on the barge: no mesh warning expected, found\n${last_err}")
 endif()
+# A generated hemisphere's waterline comes out at z = -3e-16 (cos(pi/2)): it is the waterline, and
+# the automatic lid is built on it (issue 16: "no waterline: the waterplane has no area to panel").
+expect_status(0 ${BREACH} mesh generate hemisphere --radius 5 --panel-size 0.8 -o ${WORK}/hemi5.gdf)
+expect_status(0 ${BREACH} bem ${WORK}/hemi5.gdf --omega 0.5 --quiet --json)
+string(JSON lid_panels GET "${last_out}" lid_panels)
+if(lid_panels LESS 10)
+  message(FATAL_ERROR "bem on the generated hemisphere: ${lid_panels} lid panels")
+endif()

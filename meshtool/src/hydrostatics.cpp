@@ -263,6 +263,13 @@ WettedSurface ExtractWettedSurface(const Mesh& hull, const FloatingPosition& pos
   double h = 0.0;
   std::vector<Vec3> xe = EarthVertices(hull, pos, o, h);
   for (auto& x : xe) x.z() -= h;
+  // Vertices within round-off of the waterplane lie on it (a generated or exported waterline at
+  // z = -3e-16 is the waterline): within 1e-9 of the hull's size.
+  double size = 0.0;
+  for (const auto& x : xe) size = std::max(size, x.cwiseAbs().maxCoeff());
+  const double snap = 1e-9 * std::max(size, 1.0);
+  for (auto& x : xe)
+    if (std::abs(x.z()) <= snap) x.z() = 0.0;
   out.waterplane_z_earth_m = h;
   std::vector<Point> poly;
   auto add = [&](std::initializer_list<Vec3> c) {

@@ -118,7 +118,9 @@ core::Mat3 AttitudeRotation(const FloatingPosition& position);
 // Panels wholly below are kept as they are; panels crossing the waterplane are clipped exactly as
 // the hydrostatics clip them (a warped quad as its four triangles, polygons of five corners fanned
 // into triangles); panels in the waterplane or above it, and slivers whose corners average less
-// than 1e-6 m below it, are dropped. `waterline` holds the cut edges (same frame).
+// than 1e-6 m below it, are dropped. Vertices within 1e-9 of the hull's size from the waterplane
+// are put on it (a waterline written at z = -3e-16 is the waterline). `waterline` holds the cut
+// edges (same frame).
 struct WettedSurface {
   core::Mesh mesh;
   std::vector<std::array<core::Vec3, 2>> waterline;
