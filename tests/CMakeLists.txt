@@ -22,6 +22,7 @@ add_executable(breach_tests
   test_bem_sanity.cpp
   test_sws.cpp
   test_roll.cpp
+  test_linear_motion.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)
