@@ -3,6 +3,6 @@
 # here (issue 21). Depends on core only.
 find_package(OpenMP REQUIRED)
 find_package(Boost REQUIRED)  # header-only: Boost.Odeint (integrators)
-add_library(breach_runtime src/shallow_water.cpp src/roll.cpp src/linear_motion.cpp)
+add_library(breach_runtime src/shallow_water.cpp src/roll.cpp src/linear_motion.cpp src/radiation.cpp)
 target_include_directories(breach_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(breach_runtime PUBLIC breach_core PRIVATE breach_build_flags OpenMP::OpenMP_CXX Boost::headers)

@@ -23,6 +23,7 @@ add_executable(breach_tests
   test_sws.cpp
   test_roll.cpp
   test_linear_motion.cpp
+  test_cummins.cpp
   analytic_cylinder.cpp
   source_method.cpp
   test_database.cpp)

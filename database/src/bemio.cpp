@@ -1,0 +1,77 @@
+#include "breach/database/bemio.h"
+
+#include <cmath>
+
+#include "breach/core/error.h"
+#include "breach/database/hdf5.h"
+
+namespace breach::database {
+namespace {
+
+// A dataset of exactly `count` values (any shape whose product is count).
+H5Array Read(const std::string& file, const std::string& path, std::size_t count, const std::string& expected) {
+  H5Array a = ReadDataset(file, path);
+  if (a.data.size() != count) {
+    std::string shape;
+    for (auto s : a.shape) shape += (shape.empty() ? "" : " x ") + std::to_string(s);
+    throw core::InputError("BEMIO dataset '" + path + "': expected " + expected + ", found " + (shape.empty() ? "a scalar" : shape),
+                           {file});
+  }
+  return a;
+}
+
+core::Matrix66 Matrix(const H5Array& a, std::size_t offset, std::size_t stride, double scale) {
+  core::Matrix66 m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m(i, j) = scale * a.data[(static_cast<std::size_t>(6 * i + j)) * stride + offset];
+  return m;
+}
+
+}  // namespace
+
+BemioBody ReadBemio(const std::string& path) {
+  BemioBody b;
+  b.file = path;
+  try {
+    b.code = ReadStringAttribute(path, "/bem_data", "code");
+  } catch (const core::InputError&) {
+    b.code = "unknown";  // stored as a dataset by most writers: not needed for the numbers
+  }
+  b.rho_kg_m3 = Read(path, "simulation_parameters/rho", 1, "one value").data[0];
+  b.g_m_s2 = Read(path, "simulation_parameters/g", 1, "one value").data[0];
+  if (!(b.rho_kg_m3 > 0.0) || !(b.g_m_s2 > 0.0))
+    throw core::InputError("BEMIO: rho and g must be positive, found " + std::to_string(b.rho_kg_m3) + " and " +
+                               std::to_string(b.g_m_s2),
+                           {path});
+  const H5Array w = ReadDataset(path, "simulation_parameters/w");
+  b.omega_rad_s = w.data;
+  for (std::size_t k = 1; k < b.omega_rad_s.size(); ++k)
+    if (!(b.omega_rad_s[k] > b.omega_rad_s[k - 1]))
+      throw core::InputError("BEMIO dataset 'simulation_parameters/w': the frequencies must ascend, found " +
+                                 std::to_string(b.omega_rad_s[k]) + " after " + std::to_string(b.omega_rad_s[k - 1]),
+                             {path});
+  const std::size_t nf = b.omega_rad_s.size();
+  if (nf < 2) throw core::InputError("BEMIO dataset 'simulation_parameters/w': at least two frequencies are needed", {path});
+  const std::string h = "body1/hydro_coeffs/";
+  const std::string per_f = "6 x 6 x " + std::to_string(nf) + " values (one body of six DOFs)";
+  const H5Array a = Read(path, h + "added_mass/all", 36 * nf, per_f);
+  const H5Array bd = Read(path, h + "radiation_damping/all", 36 * nf, per_f);
+  for (std::size_t f = 0; f < nf; ++f) {
+    b.added_mass.push_back(Matrix(a, f, nf, b.rho_kg_m3));
+    b.damping.push_back(Matrix(bd, f, nf, b.rho_kg_m3 * b.omega_rad_s[f]));
+  }
+  b.added_mass_infinite = Matrix(Read(path, h + "added_mass/inf_freq", 36, "6 x 6 values"), 0, 1, b.rho_kg_m3);
+  b.stiffness = Matrix(Read(path, h + "linear_restoring_stiffness", 36, "6 x 6 values"), 0, 1, b.rho_kg_m3 * b.g_m_s2);
+  try {
+    const H5Array t = ReadDataset(path, h + "radiation_damping/impulse_response_fun/t");
+    const H5Array k = Read(path, h + "radiation_damping/impulse_response_fun/K", 36 * t.data.size(), "6 x 6 x (IRF samples)");
+    b.irf_t_s = t.data;
+    for (std::size_t s = 0; s < t.data.size(); ++s) b.irf.push_back(Matrix(k, s, t.data.size(), b.rho_kg_m3));
+  } catch (const core::InputError&) {
+    b.irf_t_s.clear();  // optional: breach computes its own from the damping
+    b.irf.clear();
+  }
+  return b;
+}
+
+}  // namespace breach::database

@@ -1,0 +1,39 @@
+// Radiation in the time domain by Cummins' equation (docs/theory/runtime.md):
+//   (M + A_inf) x'' + integral_0^t K(t - s) x'(s) ds + C x = F(t),
+//   K_ij(t) = (2 / pi) integral_0^inf B_ij(w) cos(w t) dw,
+// the memory by direct convolution (the reference form; the state-space form is to come).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "breach/runtime/linear_motion.h"
+
+namespace breach::runtime {
+
+// K at the times t from B at ascending frequencies omega: B linear between them and zero beyond
+// the last (the integral of each piece of (B_a + s (w - w_a)) cos(w t) taken exactly, so large t
+// are as accurate as small ones), B(0) = 0 below the first. InputError for fewer than two
+// frequencies, frequencies that do not ascend, or a size mismatch.
+std::vector<core::Matrix66> ImpulseResponse(const std::vector<double>& omega_rad_s, const std::vector<core::Matrix66>& damping,
+                                            const std::vector<double>& t_s);
+
+struct CumminsModel {
+  core::Matrix66 mass = core::Matrix66::Zero();       // M + A_inf
+  core::Matrix66 stiffness = core::Matrix66::Zero();  // C
+  // K sampled at t = 0, dt, 2 dt, ... (beyond the last sample the memory is taken as zero).
+  std::vector<core::Matrix66> irf;
+  double dt_s = 0.0;
+  std::array<bool, 6> active{true, true, true, true, true, true};
+  std::function<Vector6(double)> force;  // F(t), N and N m; empty: no external force
+};
+
+// From x(0) = x0, x'(0) = v0 to t_end in steps of dt: Newmark's average-acceleration scheme
+// (second order, unconditionally stable for the linear system) with the memory integral by the
+// trapezoidal rule over the whole past, its newest term implicit. InputError for a mass block of
+// the free DOFs that is not positive definite or dt that is not positive; NumericalError naming
+// the time if the motion becomes non-finite.
+MotionSeries SimulateCummins(const CumminsModel& model, const Vector6& x0, const Vector6& v0, double t_end_s);
+
+}  // namespace breach::runtime

@@ -1,0 +1,129 @@
+#include "breach/runtime/radiation.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "breach/core/error.h"
+
+namespace breach::runtime {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// integral over [a, b] of (ya + (y - ya)/(b - a) (w - a)) cos(w t) dw, exactly.
+double Piece(double a, double b, double ya, double yb, double t) {
+  const double h = b - a;
+  if (std::abs(t) * h < 1e-4) {  // the trapezoid: relative error (t h)^2 < 1e-8 (exact at t = 0)
+    return 0.5 * h * (ya * std::cos(a * t) + yb * std::cos(b * t));
+  }
+  const double s = (yb - ya) / h;
+  // integral of cos = sin(w t)/t; of (w - a) cos = [(w - a) sin(w t)/t + cos(w t)/t^2]
+  const double sa = std::sin(a * t), sb = std::sin(b * t), ca = std::cos(a * t), cb = std::cos(b * t);
+  return ya * (sb - sa) / t + s * (h * sb / t + (cb - ca) / (t * t));
+}
+
+}  // namespace
+
+std::vector<core::Matrix66> ImpulseResponse(const std::vector<double>& w, const std::vector<core::Matrix66>& b,
+                                            const std::vector<double>& t) {
+  if (w.size() < 2 || b.size() != w.size())
+    throw core::InputError("impulse response: need at least two frequencies and one damping matrix each (found " +
+                           std::to_string(w.size()) + " and " + std::to_string(b.size()) + ")");
+  for (std::size_t k = 1; k < w.size(); ++k)
+    if (!(w[k] > w[k - 1]) || !(w[0] >= 0.0))
+      throw core::InputError("impulse response: the frequencies must ascend from >= 0, found " + Num(w[k]) + " after " +
+                             Num(w[k - 1]));
+  std::vector<core::Matrix66> out(t.size(), core::Matrix66::Zero());
+  for (std::size_t n = 0; n < t.size(); ++n) {
+    core::Matrix66 k = core::Matrix66::Zero();
+    // From 0 to the first frequency B rises linearly from zero.
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double s = w[0] > 0.0 ? Piece(0.0, w[0], 0.0, b[0](i, j), t[n]) : 0.0;
+        for (std::size_t f = 0; f + 1 < w.size(); ++f) s += Piece(w[f], w[f + 1], b[f](i, j), b[f + 1](i, j), t[n]);
+        k(i, j) = 2.0 / kPi * s;
+      }
+    out[n] = k;
+  }
+  return out;
+}
+
+MotionSeries SimulateCummins(const CumminsModel& model, const Vector6& x0, const Vector6& v0, double t_end) {
+  if (!(model.dt_s > 0.0) || !std::isfinite(model.dt_s) || !(t_end >= 0.0))
+    throw core::InputError("Cummins: the time step must be positive and the end time >= 0, found dt = " + Num(model.dt_s) + " s");
+  std::vector<int> dofs;
+  for (int k = 0; k < 6; ++k)
+    if (model.active[static_cast<std::size_t>(k)]) dofs.push_back(k);
+  if (dofs.empty()) throw core::InputError("Cummins: every DOF is frozen; free at least one");
+  const auto n = static_cast<Eigen::Index>(dofs.size());
+  auto block = [&](const core::Matrix66& m) {
+    Eigen::MatrixXd r(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) r(i, j) = m(dofs[static_cast<std::size_t>(i)], dofs[static_cast<std::size_t>(j)]);
+    return r;
+  };
+  auto reduce = [&](const Vector6& v) {
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) r[i] = v[dofs[static_cast<std::size_t>(i)]];
+    return r;
+  };
+  const Eigen::MatrixXd m = block(model.mass), c = block(model.stiffness);
+  if (Eigen::LLT<Eigen::MatrixXd>(0.5 * (m + m.transpose())).info() != Eigen::Success)
+    throw core::InputError("Cummins: the mass matrix (M + A_inf) of the free DOFs is not positive definite");
+  std::vector<Eigen::MatrixXd> k;
+  for (const auto& kk : model.irf) k.push_back(block(kk));
+  const double dt = model.dt_s;
+  const Eigen::MatrixXd k0 = k.empty() ? Eigen::MatrixXd::Zero(n, n) : k[0];
+  // Newmark (beta = 1/4, gamma = 1/2) with the newest memory term (dt/2) K(0) v_{n+1} implicit:
+  // [M + (dt^2/4) (K0 + C)] a_{n+1} = F - mu_past - (dt/2) K0 (v_n + dt/2 a_n) - C (x_n + dt v_n + dt^2/4 a_n)
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lhs(m + 0.25 * dt * dt * (k0 + c));
+  auto force = [&](double t) { return model.force ? reduce(model.force(t)) : Eigen::VectorXd(Eigen::VectorXd::Zero(n)); };
+  std::vector<Eigen::VectorXd> vel;  // the velocity history for the memory
+  Eigen::VectorXd x = reduce(x0), v = reduce(v0);
+  vel.push_back(v);
+  // a_0 from the equation at t = 0 (the memory integral is empty).
+  Eigen::VectorXd a = m.partialPivLu().solve(force(0.0) - c * x);
+  MotionSeries out;
+  auto record = [&](double t) {
+    Vector6 xs = Vector6::Zero(), vs = Vector6::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) xs[dofs[static_cast<std::size_t>(i)]] = x[i], vs[dofs[static_cast<std::size_t>(i)]] = v[i];
+    if (!xs.allFinite() || !vs.allFinite())
+      throw core::NumericalError("Cummins: the motion became non-finite at t = " + Num(t) + " s: the integration is unstable");
+    out.t_s.push_back(t);
+    out.x.push_back(xs);
+    out.v.push_back(vs);
+  };
+  record(0.0);
+  const auto steps = static_cast<std::size_t>(std::floor(t_end / dt + 1e-9));
+  for (std::size_t s = 0; s < steps; ++s) {
+    const std::size_t next = s + 1;
+    const double t = static_cast<double>(next) * dt;
+    // The memory of the past velocities v_0 .. v_s at t_{s+1} (trapezoid: v_0 half weight).
+    Eigen::VectorXd mu = Eigen::VectorXd::Zero(n);
+    for (std::size_t j = 0; j <= s; ++j) {
+      const std::size_t lag = next - j;
+      if (lag >= k.size()) continue;
+      mu += (j == 0 ? 0.5 : 1.0) * dt * (k[lag] * vel[j]);
+    }
+    const Eigen::VectorXd rhs =
+        force(t) - mu - 0.5 * dt * (k0 * (v + 0.5 * dt * a)) - c * (x + dt * v + 0.25 * dt * dt * a);
+    const Eigen::VectorXd a1 = lhs.solve(rhs);
+    x += dt * v + 0.25 * dt * dt * (a + a1);
+    v += 0.5 * dt * (a + a1);
+    a = a1;
+    vel.push_back(v);
+    record(t);
+  }
+  return out;
+}
+
+}  // namespace breach::runtime
