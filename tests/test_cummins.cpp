@@ -13,7 +13,7 @@ using runtime::Vector6;
 
 namespace {
 
-const std::string kSphere = std::string(BREACH_SOURCE_DIR) + "/../shared/reference/formats/bemio-sphere.h5";
+const std::string kSphere = std::string(BREACH_TEST_DATA_DIR) + "/runtime/bemio-sphere.h5";
 
 struct Extreme {
   double t, z;
@@ -93,4 +93,33 @@ TEST_CASE("Cummins: the BEMIO sphere's heave decay meets HydroChrono's extremes"
     CHECK(std::abs(ex[k + 1].z - ref[k].z) < 0.02);         // 2 % of the initial displacement
     CHECK(std::abs(ex[k + 1].t - ref[k].t) < 0.01 * ref[k].t);  // 1 % of the time
   }
+}
+
+TEST_CASE("Cummins: the state-space memory agrees with the direct convolution on the BEMIO sphere's decay",
+          "[verification][runtime]") {
+  const database::BemioBody body = database::ReadBemio(kSphere);
+  runtime::CumminsModel m;
+  m.dt_s = 0.015;
+  m.active = {false, false, true, false, false, false};
+  m.mass = body.added_mass_infinite;
+  m.mass(2, 2) += 261800.0;
+  m.stiffness = body.stiffness;
+  std::vector<double> t;
+  for (int n = 0; n * m.dt_s <= 15.0 + 1e-9; ++n) t.push_back(n * m.dt_s);
+  m.irf = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  std::vector<core::Matrix66> heave(m.irf.size(), core::Matrix66::Zero());  // the heave pair only
+  for (std::size_t k = 0; k < heave.size(); ++k) heave[k](2, 2) = m.irf[k](2, 2);
+  const runtime::StateSpaceMemory ss = runtime::FitStateSpace(heave, 0.9999);
+  REQUIRE(ss.pairs.size() == 1);
+  INFO("order " << ss.max_order() << ", R^2 " << ss.pairs[0].r2);
+  CHECK(ss.max_order() <= 12);
+  Vector6 x0 = Vector6::Zero();
+  x0[2] = 1.0;
+  const auto direct = runtime::SimulateCummins(m, x0, Vector6::Zero(), 20.0);
+  m.state_space = &ss;
+  const auto fitted = runtime::SimulateCummins(m, x0, Vector6::Zero(), 20.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < direct.t_s.size(); ++k) worst = std::max(worst, std::abs(direct.x[k][2] - fitted.x[k][2]));
+  INFO("largest difference " << worst << " m of a 1 m release");
+  CHECK(worst < 0.01);
 }

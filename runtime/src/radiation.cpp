@@ -1,6 +1,8 @@
 #include "breach/runtime/radiation.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -32,6 +34,69 @@ double Piece(double a, double b, double ya, double yb, double t) {
 }
 
 }  // namespace
+
+int StateSpaceMemory::max_order() const {
+  int r = 0;
+  for (const auto& p : pairs) r = std::max(r, static_cast<int>(p.a.rows()));
+  return r;
+}
+
+StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min, int max_order) {
+  if (irf.size() < 8) throw core::InputError("state-space memory: at least 8 samples of K are needed, found " + std::to_string(irf.size()));
+  StateSpaceMemory out;
+  double scale = 0.0;  // the largest |K| of any pair: pairs below 1e-6 of it are left out
+  for (const auto& k : irf) scale = std::max(scale, k.cwiseAbs().maxCoeff());
+  const std::size_t m = irf.size() - 1;  // samples h_1 .. h_m
+  const auto rows = static_cast<Eigen::Index>(m / 2), cols = static_cast<Eigen::Index>(m - m / 2);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      double peak = 0.0, energy = 0.0;
+      for (std::size_t s = 1; s <= m; ++s) {
+        peak = std::max(peak, std::abs(irf[s](i, j)));
+        energy += irf[s](i, j) * irf[s](i, j);
+      }
+      if (!(peak > 1e-6 * scale)) continue;
+      // Hankel matrices of h_1.. and of the samples shifted by one.
+      Eigen::MatrixXd h0(rows, cols - 1), h1(rows, cols - 1);
+      for (Eigen::Index r = 0; r < rows; ++r)
+        for (Eigen::Index c = 0; c + 1 < cols; ++c) {
+          h0(r, c) = irf[static_cast<std::size_t>(r + c + 1)](i, j);
+          h1(r, c) = irf[static_cast<std::size_t>(r + c + 2)](i, j);
+        }
+      const Eigen::BDCSVD<Eigen::MatrixXd> svd(h0, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      bool done = false;
+      for (int order = 1; order <= max_order && order <= svd.singularValues().size() && !done; ++order) {
+        const Eigen::VectorXd sig = svd.singularValues().head(order);
+        if (!(sig[order - 1] > 0.0)) break;
+        const Eigen::MatrixXd u = svd.matrixU().leftCols(order), v = svd.matrixV().leftCols(order);
+        const Eigen::VectorXd isq = sig.cwiseSqrt().cwiseInverse(), sq = sig.cwiseSqrt();
+        StateSpaceMemory::Pair p;
+        p.i = i, p.j = j;
+        p.a = isq.asDiagonal() * (u.transpose() * h1 * v) * isq.asDiagonal();
+        p.b = sq.asDiagonal() * v.transpose().col(0);
+        p.c = (u.row(0).transpose().array() * sq.array()).matrix();
+        // Its samples c A^(s-1) b against the data.
+        Eigen::VectorXd x = p.b;
+        double err = 0.0;
+        for (std::size_t s = 1; s <= m; ++s) {
+          err += std::pow(p.c.dot(x) - irf[s](i, j), 2);
+          x = p.a * x;
+        }
+        p.r2 = 1.0 - err / energy;
+        // Stable (every eigenvalue inside the unit circle) and fitting.
+        const double radius = Eigen::EigenSolver<Eigen::MatrixXd>(p.a, false).eigenvalues().cwiseAbs().maxCoeff();
+        if (p.r2 >= r2_min && radius < 1.0) {
+          out.pairs.push_back(std::move(p));
+          done = true;
+        }
+      }
+      if (!done)
+        throw core::NumericalError("state-space memory: no realisation of order <= " + std::to_string(max_order) + " fits K_" +
+                                   std::to_string(i + 1) + std::to_string(j + 1) + " to R^2 >= " + Num(r2_min) +
+                                   "; use the direct convolution or a longer, smoother K");
+    }
+  return out;
+}
 
 std::vector<core::Matrix66> ImpulseResponse(const std::vector<double>& w, const std::vector<core::Matrix66>& b,
                                             const std::vector<double>& t) {
@@ -103,16 +168,36 @@ MotionSeries SimulateCummins(const CumminsModel& model, const Vector6& x0, const
     out.v.push_back(vs);
   };
   record(0.0);
+  // State-space memory: per pair, S_{s+1} = A S_s + b w_s v_j(s), the past memory dt c . S_{s+1}.
+  std::vector<int> slot(6, -1);
+  for (Eigen::Index i = 0; i < n; ++i) slot[static_cast<std::size_t>(dofs[static_cast<std::size_t>(i)])] = static_cast<int>(i);
+  std::vector<const StateSpaceMemory::Pair*> pairs;
+  std::vector<Eigen::VectorXd> state;
+  if (model.state_space)
+    for (const auto& p : model.state_space->pairs)
+      if (slot[static_cast<std::size_t>(p.i)] >= 0 && slot[static_cast<std::size_t>(p.j)] >= 0) {
+        pairs.push_back(&p);
+        state.push_back(Eigen::VectorXd::Zero(p.a.rows()));
+      }
   const auto steps = static_cast<std::size_t>(std::floor(t_end / dt + 1e-9));
   for (std::size_t s = 0; s < steps; ++s) {
     const std::size_t next = s + 1;
     const double t = static_cast<double>(next) * dt;
     // The memory of the past velocities v_0 .. v_s at t_{s+1} (trapezoid: v_0 half weight).
     Eigen::VectorXd mu = Eigen::VectorXd::Zero(n);
-    for (std::size_t j = 0; j <= s; ++j) {
-      const std::size_t lag = next - j;
-      if (lag >= k.size()) continue;
-      mu += (j == 0 ? 0.5 : 1.0) * dt * (k[lag] * vel[j]);
+    if (model.state_space) {
+      const double w = s == 0 ? 0.5 : 1.0;
+      for (std::size_t q = 0; q < pairs.size(); ++q) {
+        const auto& p = *pairs[q];
+        state[q] = p.a * state[q] + p.b * (w * v[slot[static_cast<std::size_t>(p.j)]]);
+        mu[slot[static_cast<std::size_t>(p.i)]] += dt * p.c.dot(state[q]);
+      }
+    } else {
+      for (std::size_t j = 0; j <= s; ++j) {
+        const std::size_t lag = next - j;
+        if (lag >= k.size()) continue;
+        mu += (j == 0 ? 0.5 : 1.0) * dt * (k[lag] * vel[j]);
+      }
     }
     const Eigen::VectorXd rhs =
         force(t) - mu - 0.5 * dt * (k0 * (v + 0.5 * dt * a)) - c * (x + dt * v + 0.25 * dt * dt * a);
@@ -120,7 +205,7 @@ MotionSeries SimulateCummins(const CumminsModel& model, const Vector6& x0, const
     x += dt * v + 0.25 * dt * dt * (a + a1);
     v += 0.5 * dt * (a + a1);
     a = a1;
-    vel.push_back(v);
+    if (!model.state_space) vel.push_back(v);
     record(t);
   }
   return out;

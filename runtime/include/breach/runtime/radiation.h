@@ -1,9 +1,11 @@
 // Radiation in the time domain by Cummins' equation (docs/theory/runtime.md):
 //   (M + A_inf) x'' + integral_0^t K(t - s) x'(s) ds + C x = F(t),
 //   K_ij(t) = (2 / pi) integral_0^inf B_ij(w) cos(w t) dw,
-// the memory by direct convolution (the reference form; the state-space form is to come).
+// the memory by direct convolution (the reference form) or by a state-space realisation of K
+// (O(1) per step).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <functional>
 #include <vector>
@@ -19,6 +21,24 @@ namespace breach::runtime {
 std::vector<core::Matrix66> ImpulseResponse(const std::vector<double>& omega_rad_s, const std::vector<core::Matrix66>& damping,
                                             const std::vector<double>& t_s);
 
+// A discrete state-space realisation of the sampled K at the step dt, one per DOF pair (i, j)
+// whose K is not negligible: K_ij(m dt) ~ c A^(m-1) b for m >= 1 (Kung's / the eigensystem
+// realisation algorithm: SVD of the Hankel matrix of the samples, truncated at the smallest order
+// whose samples meet the fit), so that the memory sum of the past is the output of a recursion.
+struct StateSpaceMemory {
+  struct Pair {
+    int i = 0, j = 0;
+    Eigen::MatrixXd a;
+    Eigen::VectorXd b, c;
+    double r2 = 0.0;  // 1 - sum (K - K_fit)^2 / sum K^2 over the samples
+  };
+  std::vector<Pair> pairs;
+  int max_order() const;
+};
+// InputError for fewer than 8 samples; NumericalError naming the pair if no order up to
+// max_order meets r2_min.
+StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min = 0.999, int max_order = 30);
+
 struct CumminsModel {
   core::Matrix66 mass = core::Matrix66::Zero();       // M + A_inf
   core::Matrix66 stiffness = core::Matrix66::Zero();  // C
@@ -27,6 +47,9 @@ struct CumminsModel {
   double dt_s = 0.0;
   std::array<bool, 6> active{true, true, true, true, true, true};
   std::function<Vector6(double)> force;  // F(t), N and N m; empty: no external force
+  // When set (from FitStateSpace on `irf`, same dt), the memory of the past comes from it in O(1)
+  // per step instead of the convolution over the whole history; K(0) is still irf[0].
+  const StateSpaceMemory* state_space = nullptr;
 };
 
 // From x(0) = x0, x'(0) = v0 to t_end in steps of dt: Newmark's average-acceleration scheme
