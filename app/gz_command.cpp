@@ -67,6 +67,13 @@ int RunGz(const GzArgs& a) {
   }
   for (const auto& p : curve.points)
     if (!p.converged) return kExitNumericalError;
+  if (!curve.criteria.imo_pass) {  // the README's exit 1: a check ran and failed
+    std::string failed;
+    for (const auto& c : curve.criteria.imo_checks)
+      if (!c.pass) failed += (failed.empty() ? "" : "; ") + c.name;
+    std::fprintf(stderr, "gz: the IMO IS Code 2008 intact criteria are not met (%s)\n", failed.c_str());
+    return kExitCheckFailed;
+  }
   return kExitOk;
 }
 

@@ -44,3 +44,11 @@ if(pos EQUAL -1 OR EXISTS ${WORK}/bad.vtp)
   message(FATAL_ERROR "bad damage: ${last_err}")
 endif()
 
+# gz exits 1 when the IMO criteria fail (README: exit 1, a check failed): the bundled ro-ro with
+# KG raised to 12.75 m has GM0 0.07 m (< 0.15 m) and says which criterion failed.
+string(REPLACE "cog_m = [77.79, 0.0, 10.9]" "cog_m = [77.79, 0.0, 12.75]" high_kg "${case_text}")
+string(REPLACE "../../hulls/roro-170m.gdf" "${CMAKE_CURRENT_LIST_DIR}/../data/hulls/roro-170m.gdf" high_kg "${high_kg}")
+file(WRITE ${WORK}/high-kg.toml "${high_kg}")
+expect_status(1 ${BREACH} gz ${WORK}/high-kg.toml --heel-range 0:60:5)
+expect_text("${last_out}" "overall: FAIL")
+expect_text("${last_err}" "criteria are not met (initial GM0")
