@@ -7,6 +7,7 @@
 #include "bem_support.h"
 #include "breach/bem/sweep.h"
 #include "breach/core/atomic_file.h"
+#include "breach/core/case_file.h"
 #include "breach/core/error.h"
 #include "breach/core/large_matrix.h"
 #include "breach/core/units.h"
@@ -90,7 +91,9 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("input", args->input,
                 "Case file (.toml: equilibrium, mass, RAOs) or mesh (wetted surface or closed hull, waterplane z = 0)")
       ->required();
-  c->add_option("--omega", text->omega, "Frequencies in rad/s: a,b,c or start:stop:count")->required();
+  c->add_option("--omega", text->omega,
+                "Frequencies in rad/s: a,b,c or start:stop:count (default for a case: its [bem] omega_rad_s, with its "
+                "headings_deg and lid unless given here)");
   c->add_option("--heading", text->heading, "Wave headings in degrees (from +x towards +y): a,b,c or start:stop:count");
   c->add_option("--depth", args->depth_m,
                 "Water depth in m below the waterplane (default: the case's environment.water_depth_m, else infinite)");
@@ -118,10 +121,23 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--time-limit", args->time_limit_s,
                 "Stop after the first frequency that ends past this many seconds (needs -o; exit status 5); the same "
                 "command resumes");
-  c->callback([args, text, run]() {
-    *run = [args, text]() {
-      args->omega_rad_s = ParseList(text->omega, "--omega");
+  c->callback([args, text, run, c]() {
+    const bool heading_given = c->count("--heading") > 0, lid_given = c->count("--lid") > 0;
+    *run = [args, text, heading_given, lid_given]() {
       args->headings_deg = ParseList(text->heading, "--heading");
+      if (!text->omega.empty()) {
+        args->omega_rad_s = ParseList(text->omega, "--omega");
+      } else {
+        // A case's own [bem] lists; a mesh, or a case without them, needs --omega.
+        const bool is_case = core::FileExtension(args->input) == "toml";
+        const std::optional<core::BemSpec> spec = is_case ? core::LoadCase(args->input).bem : std::nullopt;
+        if (!spec || spec->omega_rad_s.empty())
+          throw InputError(std::string("bem: --omega is required ") +
+                           (is_case ? "(the case '" + args->input + "' has no [bem] omega_rad_s)" : "with a mesh input"));
+        args->omega_rad_s = spec->omega_rad_s;
+        if (!heading_given && !spec->headings_deg.empty()) args->headings_deg = spec->headings_deg;
+        if (!lid_given) args->lid = spec->lid;
+      }
       args->field_points_m = ParsePoints(text->field, "--field");
       return RunBem(*args);
     };
