@@ -318,7 +318,11 @@ TEST_CASE("Hydrostatics bad input: open hull, CG outside, sinking, heel beyond 1
   const auto box = Box(1);
   const auto info = meshtool::ValidateHullForHydrostatics(box, "box.gdf");
   auto o = BoxOptions();
-  o.cog_m = {kL / 2, 0, kD + 3};
+  o.cog_m = {kL / 2, 0, kD + 3};  // above the deck (deck cargo): legitimate (issue 16)
+  CHECK_NOTHROW(meshtool::ValidateLoadingCondition(box, info, o, "case.toml"));
+  o.cog_m = {kL / 2, kB, kD / 2};  // beyond the side: another frame
+  CHECK_THROWS_WITH(meshtool::ValidateLoadingCondition(box, info, o, "case.toml"), Contains("outside the hull") && Contains("above the deck is allowed"));
+  o.cog_m = {kL / 2, 0, -1.0};  // below the keel
   CHECK_THROWS_WITH(meshtool::ValidateLoadingCondition(box, info, o, "case.toml"), Contains("outside the hull"));
   o = BoxOptions();
   o.mass_kg = kRho * kL * kB * kD * 1.1;

@@ -85,10 +85,18 @@ void ValidateLoadingCondition(const Mesh& hull, const HullInfo& info, const Hydr
                          " t) exceeds the hull's total volume " + std::to_string(info.total_volume_m3) +
                          " m^3; reserve buoyancy " + std::to_string(info.total_volume_m3 - v0) + " m^3",
                      {name, 0, 0, -1});
-  const double w = WindingNumber(hull, o.cog_m);
-  if (w < 0.5)
-    throw InputError("the centre of gravity (" + std::to_string(o.cog_m.x()) + ", " + std::to_string(o.cog_m.y()) + ", " +
-                         std::to_string(o.cog_m.z()) + ") m lies outside the hull",
+  // Above the deck is legitimate (deck cargo, a high KG); outside the hull's plan or below its
+  // keel is a centre of gravity given in another frame.
+  Vec3 lo, hi;
+  hull.BoundingBox(&lo, &hi);
+  const Vec3& g = o.cog_m;
+  const bool in_plan = g.x() >= lo.x() && g.x() <= hi.x() && g.y() >= lo.y() && g.y() <= hi.y();
+  if (!in_plan || g.z() < lo.z())
+    throw InputError("the centre of gravity (" + std::to_string(g.x()) + ", " + std::to_string(g.y()) + ", " +
+                         std::to_string(g.z()) + ") m lies outside the hull (x " + std::to_string(lo.x()) + " to " +
+                         std::to_string(hi.x()) + ", y " + std::to_string(lo.y()) + " to " + std::to_string(hi.y()) +
+                         " m, keel at z = " + std::to_string(lo.z()) +
+                         " m; above the deck is allowed): check its frame (docs/conventions.md)",
                      {name, 0, 0, -1});
 }
 
