@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
@@ -42,6 +43,15 @@ void CheckBemRequest(const BemRequest& a) {
     throw InputError("-o: the result file must end in .json or .h5, found '" + a.output + "'", {a.output, 0, 0, -1});
   if (!a.plot.empty() && core::FileExtension(a.plot) != "png")
     throw InputError("--plot: the picture must end in .png, found '" + a.plot + "'", {a.plot, 0, 0, -1});
+  // Output locations are checked before any work: a sweep must not end in a folder that is not there.
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"-o", a.output}, {"--plot", a.plot}}) {
+    if (path.empty()) continue;
+    const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+      throw InputError(std::string(option) + ": the folder '" + dir.string() + "' does not exist (nothing was computed)",
+                       {path, 0, 0, -1});
+  }
   if (a.time_limit_s && a.output.empty())
     throw InputError(
         "--time-limit: needs -o (the finished frequencies are kept in the checkpoint next to the result file)");

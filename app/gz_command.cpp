@@ -52,6 +52,7 @@ int RunGz(const GzArgs& a) {
   meshtool::GzOptions g;
   g.heel_rad = ParseRange(a.heel_range);
   g.free_trim = !a.fixed_trim;
+  if (!std::isfinite(a.axis_deg)) throw InputError("--axis: expected degrees, found " + std::to_string(a.axis_deg));
   g.heel_axis_rad = DegToRad(a.axis_deg);
   g.downflooding_points_m = s.downflooding_points;
   const auto curve = meshtool::ComputeGzCurve(s.hull, s.options, g);

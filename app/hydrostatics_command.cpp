@@ -1,4 +1,5 @@
 // `breach hydrostatics`: hydrostatics at a floating position, or the free-floating equilibrium.
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -27,6 +28,12 @@ struct HydroArgs {
 nlohmann::json Vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 int RunHydrostatics(const HydroArgs& a) {
+  // Angles and draft as given: finite, heel and trim within +-180 deg (as gz's heel range).
+  for (const auto& [name, value] : {std::pair<const char*, std::optional<double>>{"--heel", a.heel_deg}, {"--trim", a.trim_deg}}) {
+    if (value && (!std::isfinite(*value) || std::abs(*value) > 180.0))
+      throw InputError(std::string(name) + ": expected degrees in [-180, 180], found " + std::to_string(*value));
+  }
+  if (a.draft && !std::isfinite(*a.draft)) throw InputError("--draft: expected a finite draft in m, found " + std::to_string(*a.draft));
   loading::LoadingCondition s = loading::LoadCondition(a.input);
   meshtool::HydrostaticsOptions o = s.options;
   o.centroid_rule = a.centroid_rule;

@@ -65,3 +65,10 @@ expect_text("${last_err}" "bad.toml:5:1: unknown key 'ship.colour'")
 # Unknown subcommand option: exit 2.
 expect_status(2 ${BREACH} mesh check --no-such-option ${WORK}/box.gdf)
 
+# mesh convert refuses to write NaN coordinates (issue 16).
+file(WRITE ${WORK}/nan.gdf "nan\n1 9.81\n0 0\n1\n0 0 -1\n1 0 -1\nnan 1 -1\n0 1 -1\n")
+expect_status(2 ${BREACH} mesh convert ${WORK}/nan.gdf ${WORK}/nan-out.gdf)
+expect_text("${last_err}" "non-finite coordinates")
+if(EXISTS ${WORK}/nan-out.gdf)
+  message(FATAL_ERROR "mesh convert wrote a mesh with NaN coordinates")
+endif()

@@ -81,6 +81,11 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
     : options_(std::move(options)) {
   options_.Validate();
   if (mesh.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
+  for (const core::Mesh* m : {&mesh, &lid})
+    for (std::size_t v = 0; v < m->num_vertices(); ++v)
+      if (!m->vertices[v].allFinite())
+        throw core::InputError(std::string("bem: vertex ") + std::to_string(v) + " of the " + (m == &mesh ? "wetted surface" : "lid") +
+                               " has non-finite coordinates (NaN or infinity)");
   const double depth = options_.depth_m;
   panels_.reserve(mesh.num_panels());
   images_.reserve(mesh.num_panels());

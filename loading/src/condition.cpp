@@ -94,8 +94,12 @@ FloatingBody BodyOfCase(const std::string& path) {
 
 FloatingBody BodyOfMesh(const std::string& path) {
   FloatingBody b;
-  b.wet = meshtool::ExtractWettedSurface(LoadMeshOrCase(path), meshtool::FloatingPosition{},
-                                         meshtool::HydrostaticsOptions{});
+  const core::Mesh mesh = LoadMeshOrCase(path);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw core::InputError("vertex " + std::to_string(v) + " has non-finite coordinates (NaN or infinity); `breach mesh check` lists them",
+                             {path, 0, 0, -1});
+  b.wet = meshtool::ExtractWettedSurface(mesh, meshtool::FloatingPosition{}, meshtool::HydrostaticsOptions{});
   return b;
 }
 

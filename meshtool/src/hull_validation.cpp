@@ -85,6 +85,10 @@ void ValidateLoadingCondition(const Mesh& hull, const HullInfo& info, const Hydr
                          " t) exceeds the hull's total volume " + std::to_string(info.total_volume_m3) +
                          " m^3; reserve buoyancy " + std::to_string(info.total_volume_m3 - v0) + " m^3",
                      {name, 0, 0, -1});
+  if (!o.cog_m.allFinite())
+    throw InputError("the centre of gravity must be finite, found (" + std::to_string(o.cog_m.x()) + ", " +
+                         std::to_string(o.cog_m.y()) + ", " + std::to_string(o.cog_m.z()) + ") m",
+                     {name, 0, 0, -1});
   // Above the deck is legitimate (deck cargo, a high KG); outside the hull's plan or below its
   // keel is a centre of gravity given in another frame.
   Vec3 lo, hi;

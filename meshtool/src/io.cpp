@@ -214,6 +214,10 @@ Mesh ReadMesh(const std::string& path, MeshFileInfo* info) {
 
 void WriteMesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
   const std::string ext = core::FileExtension(path);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw InputError("vertex " + std::to_string(v) + " has non-finite coordinates (NaN or infinity): nothing written",
+                       {path, 0, 0, -1});
   for (const auto& f : options.fields)
     if (f.values.size() != mesh.num_panels())
       throw InputError("field '" + f.name + "' has " + std::to_string(f.values.size()) + " values for " +
