@@ -7,6 +7,7 @@
 
 #include "breach/core/dof.h"
 #include "breach/core/error.h"
+#include "breach/core/units.h"
 #include "commands.h"
 
 namespace breach::app {
@@ -74,20 +75,50 @@ std::vector<core::Vec3> ParsePoints(const std::string& text, const std::string& 
   return points;
 }
 
+namespace {
+// Round-off zero printed as zero (no "-0.000" for -1e-17).
+double Clean(double v) { return std::abs(v) < 1e-9 ? 0.0 : v; }
+}  // namespace
+
 void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result) {
   const core::Vec3& r = sweep.spec().options.reference_point_m;
   std::printf("%s: %zu panels (+%zu lid), reference point (%.3f, %.3f, %.3f) m\n", input.c_str(), sweep.num_panels(),
-              sweep.num_lid_panels(), r.x(), r.y(), r.z());
-  std::printf("%10s %12s %12s %12s %12s %12s %12s\n", "omega", "A11", "A33", "A55", "B11", "B33", "B55");
-  using core::Dof;
+              sweep.num_lid_panels(), Clean(r.x()), Clean(r.y()), Clean(r.z()));
+  // Roll beside the others: the motion that matters for a damaged ship (issue 16).
+  std::printf("%9s %11s %11s %11s %11s %11s %11s %11s %11s\n", "omega", "A11", "A22", "A33", "A44", "B11", "B22", "B33",
+              "B44");
   for (const auto& f : result.frequencies) {
     const auto& a = f.result.added_mass;
     const auto& b = f.result.damping;
-    std::printf("%10.4f %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g\n", f.result.omega_rad_s,
-                core::At(a, Dof::kSurge, Dof::kSurge), core::At(a, Dof::kHeave, Dof::kHeave),
-                core::At(a, Dof::kPitch, Dof::kPitch), core::At(b, Dof::kSurge, Dof::kSurge),
-                core::At(b, Dof::kHeave, Dof::kHeave), core::At(b, Dof::kPitch, Dof::kPitch));
+    std::printf("%9.4f %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g %11.4g\n", f.result.omega_rad_s, a(0, 0), a(1, 1),
+                a(2, 2), a(3, 3), b(0, 0), b(1, 1), b(2, 2), b(3, 3));
   }
+  // For a case: the roll natural period T = 2 pi sqrt((I44 + A44(w)) / C44) at w = 2 pi / T, A44
+  // linear between the frequencies solved (fixed-point iteration), when it falls among them.
+  const auto& spec = sweep.spec();
+  if (!spec.mass || !spec.stiffness || result.frequencies.size() < 2) return;
+  const double i44 = (*spec.mass)(3, 3), c44 = (*spec.stiffness)(3, 3);
+  if (!(c44 > 0.0)) {
+    std::printf("roll: no natural period (C44 = %.4g N m/rad: not stable upright)\n", c44);
+    return;
+  }
+  auto a44 = [&](double w) {
+    const auto& fr = result.frequencies;
+    if (w <= fr.front().result.omega_rad_s) return fr.front().result.added_mass(3, 3);
+    for (std::size_t k = 0; k + 1 < fr.size(); ++k) {
+      const double w0 = fr[k].result.omega_rad_s, w1 = fr[k + 1].result.omega_rad_s;
+      if (w >= w0 && w <= w1)
+        return fr[k].result.added_mass(3, 3) + (w - w0) / (w1 - w0) * (fr[k + 1].result.added_mass(3, 3) - fr[k].result.added_mass(3, 3));
+    }
+    return fr.back().result.added_mass(3, 3);
+  };
+  double w = std::sqrt(c44 / i44);
+  for (int it = 0; it < 50; ++it) w = std::sqrt(c44 / (i44 + a44(w)));
+  const double lo = result.frequencies.front().result.omega_rad_s, hi = result.frequencies.back().result.omega_rad_s;
+  const bool ascending = lo < hi;
+  std::printf("roll natural period %.2f s (omega %.4f rad/s; I44 + A44 = %.4g + %.4g kg m^2, C44 = %.4g N m/rad)%s\n",
+              2.0 * core::kPi / w, w, i44, a44(w), c44,
+              ascending && w >= lo && w <= hi ? "" : " -- outside the frequencies solved: A44 taken at the nearest end");
 }
 
 }  // namespace breach::app
