@@ -76,8 +76,8 @@ std::vector<core::Vec3> ParsePoints(const std::string& text, const std::string& 
 }
 
 namespace {
-// Round-off zero printed as zero (no "-0.000" for -1e-17).
-double Clean(double v) { return std::abs(v) < 1e-9 ? 0.0 : v; }
+// A value that prints as zero at the given resolution is printed as zero (no "-0.000").
+double Clean(double v, double resolution = 5e-4) { return std::abs(v) < resolution ? 0.0 : v; }
 }  // namespace
 
 void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result) {
