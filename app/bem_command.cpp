@@ -54,13 +54,17 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
                      {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
     TellResume(*checkpoint);
   }
+  std::optional<InterruptToStop> interrupt;
+  if (checkpoint) interrupt.emplace();  // Ctrl-C stops after the frequency in progress, kept
   const bem::SweepResult result = sweep.Run(observers);
   if (!result.complete) {
     const std::size_t done = result.frequencies.size();
+    char why[64] = "Ctrl-C";
+    if (!Interrupted()) std::snprintf(why, sizeof why, "--time-limit %g s", *a.time_limit_s);
     std::fprintf(stderr,
-                 "bem: stopped by --time-limit %g s with %zu of %zu frequencies solved; %s holds them: rerun the same "
-                 "command to continue\n",
-                 *a.time_limit_s, done, spec.omega_rad_s.size(), checkpoint->path().c_str());
+                 "bem: stopped by %s with %zu of %zu frequencies solved; %s holds them: rerun the same command to "
+                 "continue\n",
+                 why, done, spec.omega_rad_s.size(), checkpoint->path().c_str());
     return kExitIncomplete;
   }
   TellSanity(result);

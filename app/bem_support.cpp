@@ -1,9 +1,12 @@
 #include "bem_support.h"
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
+
+#include <unistd.h>
 
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
@@ -168,5 +171,27 @@ void TellMeshJudgement(const core::Mesh& wetted, double omega_max, double g) {
                  f.count > f.panels.size() ? ", ..." : "");
   }
 }
+
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+void (*g_previous)(int) = SIG_DFL;
+extern "C" void OnInterrupt(int) {
+  if (g_interrupted) {  // the second Ctrl-C: quit now
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+    return;
+  }
+  g_interrupted = 1;
+  const char msg[] = "\nbem: interrupted: stopping after the frequency in progress (Ctrl-C again to quit at once)\n";
+  [[maybe_unused]] const auto n = write(2, msg, sizeof msg - 1);
+}
+}  // namespace
+
+InterruptToStop::InterruptToStop() {
+  g_interrupted = 0;
+  g_previous = std::signal(SIGINT, OnInterrupt);
+}
+InterruptToStop::~InterruptToStop() { std::signal(SIGINT, g_previous == SIG_ERR ? SIG_DFL : g_previous); }
+bool Interrupted() { return g_interrupted != 0; }
 
 }  // namespace breach::app

@@ -47,6 +47,18 @@ std::size_t TellSanity(const bem::SweepResult& result);
 // The pictures' title: the input's name (a case's folder for case.toml).
 std::string PlotTitle(const std::string& input);
 
+// Ctrl-C during a sweep with -o: the first stops it after the frequency in progress (kept in the
+// checkpoint), the second ends the process at once. Installed by InterruptToStop (restored by its
+// destructor); Interrupted() says whether the first has come.
+class InterruptToStop {
+ public:
+  InterruptToStop();
+  ~InterruptToStop();
+  InterruptToStop(const InterruptToStop&) = delete;
+  InterruptToStop& operator=(const InterruptToStop&) = delete;
+};
+bool Interrupted();
+
 // Progress lines on stderr, and the stop of --time-limit (after the first frequency past it).
 class BemProgress : public bem::SweepObserver {
  public:
@@ -65,7 +77,8 @@ class BemProgress : public bem::SweepObserver {
     if (!stored) line_->Update(solved);
   }
   bool StopRequested() const override {
-    return limit_s_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= *limit_s_;
+    return Interrupted() ||
+           (limit_s_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= *limit_s_);
   }
   void OnFinished(const bem::SweepResult&) override {
     if (line_) line_->Finish();
