@@ -23,6 +23,8 @@ void AddMeshGenerateCommand(CLI::App& mesh, Runner* run) {
   g->add_option("shape", gen->spec.shape, "box | cylinder | sphere | hemisphere | wigley | roro")->required();
   g->add_option("-o,--output", gen->output, "Output mesh")->required();
   g->add_option("--panel-size", gen->spec.panel_size, "Target panel edge (m)");
+  g->add_option("--max-panels", gen->spec.max_panels,
+                "Refuse a mesh of more panels than this, estimated before it is built (default 2,000,000)");
   g->add_option("--length", gen->spec.length, "Length (m): box, wigley, roro");
   g->add_option("--beam", gen->spec.beam, "Beam (m): box, wigley, roro");
   g->add_option("--height", gen->spec.height, "Height (m): box, cylinder");

@@ -72,3 +72,10 @@ expect_text("${last_err}" "non-finite coordinates")
 if(EXISTS ${WORK}/nan-out.gdf)
   message(FATAL_ERROR "mesh convert wrote a mesh with NaN coordinates")
 endif()
+# mesh generate estimates the panel count first: a 0.005 m panel size on a 10 x 4 x 3 m box
+# (6.6 million panels) is refused at once; --max-panels raises the limit (issue 16).
+expect_status(2 ${BREACH} mesh generate box --length 10 --beam 4 --height 3 --panel-size 0.005 -o ${WORK}/huge.gdf)
+expect_text("${last_err}" "about 6.56e+06 panels")
+expect_text("${last_err}" "--max-panels")
+expect_status(2 ${BREACH} mesh generate box --length 10 --beam 4 --height 3 --panel-size 0.5 --max-panels 100 -o ${WORK}/small.gdf)
+expect_status(0 ${BREACH} mesh generate box --length 10 --beam 4 --height 3 --panel-size 0.5 --max-panels 1000 -o ${WORK}/small.gdf)

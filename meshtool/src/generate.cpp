@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <utility>
 #include <vector>
@@ -341,35 +342,55 @@ core::Mesh GenerateShape(const ShapeSpec& a) {
     if (!(v > 0)) throw core::InputError(std::string("mesh generate ") + a.shape + ": --" + name + " must be given and positive");
     return v;
   };
+  // The panel count, estimated from the counts before any panel is made.
+  auto cap = [&](double estimate) {
+    if (estimate > static_cast<double>(a.max_panels)) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "mesh generate %s: about %.3g panels at --panel-size %g m, over the limit of %zu (a dense panel-method "
+                    "solve of 40,000 panels already needs 25 GB); give a larger panel size, or raise the limit with "
+                    "--max-panels",
+                    a.shape.c_str(), estimate, a.panel_size, a.max_panels);
+      throw core::InputError(msg);
+    }
+  };
   if (a.shape == "roro") {
     RoroParticulars p;
     if (a.length > 0) p.length_m = a.length;
     if (a.beam > 0) p.beam_m = a.beam;
+    const double hr = a.panel_size > 0 ? a.panel_size : 3.0;
+    cap(3.0 * p.length_m * p.beam_m / (hr * hr));  // above its surface (bottom, sides, deck) over h^2
     return GenerateRoro(p, a.panel_size > 0 ? a.panel_size : 3.0);
   }
   const double h = need(a.panel_size, "panel-size");
   if (a.shape == "box") {
     const double L = need(a.length, "length"), B = need(a.beam, "beam"), H = need(a.height, "height");
     const double T = a.draft > 0 ? a.draft : 0.0;
+    const double nx = Count(L, h), ny = Count(B, h), nz = Count(H, h);
+    cap(2.0 * (nx * ny + nx * nz + ny * nz));
     return GenerateBox(Vec3(-L / 2, -B / 2, -T), Vec3(L / 2, B / 2, H - T), Count(L, h), Count(B, h), Count(H, h));
   }
   if (a.shape == "cylinder") {
     const double R = need(a.radius, "radius"), H = need(a.height, "height");
     const double T = a.draft > 0 ? a.draft : H;
+    cap(static_cast<double>(CountAround(2 * core::kPi * R, h)) * (Count(H, h) + 2.0 * Count(R, h)));
     return GenerateCylinder(R, -T, H - T, CountAround(2 * core::kPi * R, h), Count(H, h), Count(R, h),
                                       !a.closed && std::abs(H - T) < 1e-12);
   }
   if (a.shape == "sphere") {
     const double R = need(a.radius, "radius");
     const Vec3 c = a.centre.size() == 3 ? Vec3(a.centre[0], a.centre[1], a.centre[2]) : Vec3::Zero();
+    cap(static_cast<double>(Count(core::kPi * R, h)) * CountAround(2 * core::kPi * R, h));
     return GenerateSphere(R, c, Count(core::kPi * R, h), CountAround(2 * core::kPi * R, h));
   }
   if (a.shape == "hemisphere") {
     const double R = need(a.radius, "radius");
+    cap(static_cast<double>(CountAround(2 * core::kPi * R, h)) * (Count(0.5 * core::kPi * R, h) + (a.closed ? Count(R, h) : 0)));
     return GenerateHemisphere(R, Count(0.5 * core::kPi * R, h), CountAround(2 * core::kPi * R, h), a.closed, Count(R, h));
   }
   if (a.shape == "wigley") {
     const double L = need(a.length, "length"), B = need(a.beam, "beam"), T = need(a.draft, "draft");
+    cap(static_cast<double>(Count(L, h)) * Count(T, h) * 2.0 + (a.closed ? static_cast<double>(Count(L, h)) * Count(B, h) : 0.0));
     return GenerateWigley(L, B, T, Count(L, h), Count(T, h), a.closed);
   }
   throw core::InputError("unknown shape '" + a.shape + "': expected box, cylinder, sphere, hemisphere, wigley or roro");

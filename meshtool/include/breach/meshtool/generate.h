@@ -2,6 +2,7 @@
 // Closed meshes are watertight; "open" variants end at the waterline z = 0 like WAMIT/NEMOH meshes.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -58,12 +59,16 @@ core::Mesh GenerateRoro(const RoroParticulars& p, double panel_size_m);
 // method keeps the planes x = 0 and y = 0). box (length, beam, height; z = 0 at `draft`),
 // cylinder (radius, height, draft: open at z = 0 when draft = height unless closed), sphere (radius,
 // centre), hemisphere (radius, closed), wigley (length, beam, draft, closed), roro (length, beam;
-// default panel 3 m). InputError naming a missing dimension or an unknown shape.
+// default panel 3 m). InputError naming a missing dimension or an unknown shape, or when the panel
+// count, estimated before anything is built, exceeds max_panels.
 struct ShapeSpec {
   std::string shape;
   double length = 0, beam = 0, height = 0, radius = 0, draft = 0, panel_size = 0;  // m
   std::vector<double> centre;                                                     // x, y, z (m)
   bool closed = false;
+  // 2 million panels: about 150 MB of mesh, hydrostatics in seconds; the panel method's dense
+  // solve needs 16 N^2 bytes, so 40,000 panels already fill this machine's 24 GiB.
+  std::size_t max_panels = 2'000'000;
 };
 core::Mesh GenerateShape(const ShapeSpec& spec);
 
