@@ -10,7 +10,8 @@
 int main(int argc, char** argv) {
   using namespace breach;
   CLI::App app{"breach " BREACH_VERSION
-               " - hydrodynamics of damaged ships (hull meshes, hydrostatics, BEM, time to capsize)"};
+               " - hydrodynamics of damaged ships (hull meshes, hydrostatics, GZ, damage, BEM, roll decay; time to capsize "
+               "in progress)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "breach " BREACH_VERSION);
   app::Runner run;
