@@ -30,6 +30,22 @@ std::vector<Extreme> Extremes(const std::vector<double>& t, const std::vector<do
   return out;
 }
 
+// The BEMIO sphere in heave only: mass 261,800 kg, A33(inf) and C33 from the file, our K(t) from
+// the file's B(w) sampled every dt = 0.015 s (HydroChrono's step) up to `irf_end` s.
+runtime::CumminsModel SphereHeave(double irf_end) {
+  const database::BemioBody body = database::ReadBemio(kSphere);
+  runtime::CumminsModel m;
+  m.dt_s = 0.015;
+  m.active = {false, false, true, false, false, false};
+  m.mass = body.added_mass_infinite;
+  m.mass(2, 2) += 261800.0;
+  m.stiffness = body.stiffness;
+  std::vector<double> t;
+  for (int n = 0; n * m.dt_s <= irf_end + 1e-9; ++n) t.push_back(n * m.dt_s);
+  m.irf = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  return m;
+}
+
 }  // namespace
 
 TEST_CASE("Cummins: without memory the integrator is the undamped oscillator, at second order", "[verification][runtime]") {
@@ -68,16 +84,7 @@ TEST_CASE("Cummins: our impulse response of the BEMIO sphere equals BEMIO's own"
 TEST_CASE("Cummins: the BEMIO sphere's heave decay meets HydroChrono's extremes", "[regression][runtime]") {
   // Heave only, mass 261,800 kg, A33(inf) and C33 from the file, our K(t) from the file's B(w),
   // released from rest 1 m above equilibrium, dt = 0.015 s (HydroChrono's).
-  const database::BemioBody body = database::ReadBemio(kSphere);
-  runtime::CumminsModel m;
-  m.dt_s = 0.015;
-  m.active = {false, false, true, false, false, false};
-  m.mass = body.added_mass_infinite;
-  m.mass(2, 2) += 261800.0;
-  m.stiffness = body.stiffness;
-  std::vector<double> t;
-  for (int n = 0; n * m.dt_s <= 40.0 + 1e-9; ++n) t.push_back(n * m.dt_s);
-  m.irf = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  const runtime::CumminsModel m = SphereHeave(40.0);
   Vector6 x0 = Vector6::Zero();
   x0[2] = 1.0;
   const auto s = runtime::SimulateCummins(m, x0, Vector6::Zero(), 20.0);
@@ -97,16 +104,7 @@ TEST_CASE("Cummins: the BEMIO sphere's heave decay meets HydroChrono's extremes"
 
 TEST_CASE("Cummins: the state-space memory agrees with the direct convolution on the BEMIO sphere's decay",
           "[verification][runtime]") {
-  const database::BemioBody body = database::ReadBemio(kSphere);
-  runtime::CumminsModel m;
-  m.dt_s = 0.015;
-  m.active = {false, false, true, false, false, false};
-  m.mass = body.added_mass_infinite;
-  m.mass(2, 2) += 261800.0;
-  m.stiffness = body.stiffness;
-  std::vector<double> t;
-  for (int n = 0; n * m.dt_s <= 15.0 + 1e-9; ++n) t.push_back(n * m.dt_s);
-  m.irf = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  runtime::CumminsModel m = SphereHeave(15.0);
   std::vector<core::Matrix66> heave(m.irf.size(), core::Matrix66::Zero());  // the heave pair only
   for (std::size_t k = 0; k < heave.size(); ++k) heave[k](2, 2) = m.irf[k](2, 2);
   const runtime::StateSpaceMemory ss = runtime::FitStateSpace(heave, 0.9999);

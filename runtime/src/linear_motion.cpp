@@ -8,18 +8,14 @@
 #include <string>
 
 #include "breach/core/error.h"
+#include "text.h"
 
 namespace breach::runtime {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+using detail::Num;
 
 std::vector<int> ActiveDofs(const LinearModel& m) {
   std::vector<int> a;

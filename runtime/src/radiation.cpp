@@ -8,18 +8,14 @@
 #include <string>
 
 #include "breach/core/error.h"
+#include "text.h"
 
 namespace breach::runtime {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+using detail::Num;
 
 // integral over [a, b] of (ya + (y - ya)/(b - a) (w - a)) cos(w t) dw, exactly.
 double Piece(double a, double b, double ya, double yb, double t) {

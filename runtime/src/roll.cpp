@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "breach/core/error.h"
+#include "text.h"
 
 namespace breach::runtime {
 namespace {
@@ -17,12 +18,7 @@ namespace odeint = boost::numeric::odeint;
 using State = std::array<double, 2>;
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+using detail::Num;
 
 // The equation per unit inertia: phi'' = (M cos(w t + a) - B1 phi' - B2 phi' |phi'| - C phi) / I.
 struct Rhs {
