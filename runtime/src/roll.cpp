@@ -267,6 +267,7 @@ DecayFit FitDecay(const DecayRecord& r, double inertia) {
   double cost = res.squaredNorm(), lambda = 1e-3;
   const double scale_rate = out.amplitude_rad * f.omega0_rad_s;
   int it = 0;
+  bool converged = false;
   for (; it < 100; ++it) {
     Eigen::MatrixXd jac(static_cast<Eigen::Index>(n), 5);
     const double typical[5] = {std::max(std::abs(p[0]), 1e-3 * f.omega0_rad_s), std::max(std::abs(p[1]), 1e-3),
@@ -295,12 +296,12 @@ DecayFit FitDecay(const DecayRecord& r, double inertia) {
         p = q, res = rq, cost = cq;
         lambda = std::max(lambda / 10.0, 1e-12);
         improved = true;
-        if (gain < 1e-14) it = 1000;  // converged
+        converged = gain < 1e-14;
       } else {
         lambda *= 10.0;
       }
     }
-    if (!improved) break;
+    if (!improved || converged) break;
   }
   OdeFit& o = out.ode;
   o.b1_nms = p[0] * inertia;
@@ -308,7 +309,7 @@ DecayFit FitDecay(const DecayRecord& r, double inertia) {
   o.stiffness_nm = p[2] * inertia;
   o.omega0_rad_s = std::sqrt(p[2]);
   o.rms_rad = std::sqrt(cost / static_cast<double>(n));
-  o.iterations = std::min(it, 100);
+  o.iterations = std::min(it + 1, 100);  // the Jacobians formed
   return out;
 }
 
