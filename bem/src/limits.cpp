@@ -18,84 +18,223 @@ namespace breach::bem {
 
 using core::Vec3;
 
-core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const BemOptions& o, std::optional<SymmetryPlanes> symmetry) {
-  o.Validate();
-  const auto n = static_cast<Eigen::Index>(mesh.num_panels());
-  if (n == 0) throw core::InputError("added mass: the mesh has no panels");
-  std::vector<FlatPanel> panels, images;
-  const bool finite = std::isfinite(o.depth_m) && limit != FrequencyLimit::kInfiniteFluid;
-  // Bottom images (finite depth): for n = +-1 .. +-kImages, the panel shifted by 2nh and its
-  // free-surface mirror shifted by 2nh, with their signs; n = +-1 integrated over the panel, the
-  // farther ones (at least 2h away) as point sources at their centroids. The truncation leaves
-  // terms of relative size (draft / h)^2 / kImages^2 (the pairs n, -n cancel to that order).
-  constexpr int kImages = 24;
+namespace {
+
+// The panels of the limit problem with their images: the mirror in the free surface (sign +1 at
+// zero frequency, -1 at infinite frequency) and, in finite depth, the bottom images n = +-1 ..
+// +-kImages, each the panel shifted by 2nh and its free-surface mirror shifted by 2nh, with their
+// signs; those within 3h integrated over the panel, the farther ones (at least 2h away) as point
+// sources and dipoles at their centroids. The truncation leaves terms of relative size
+// (draft / h)^2 / kImages^2 (the pairs n, -n cancel to that order).
+class LimitPanels {
+ public:
+  struct Influence {
+    double s = 0.0, omega = 0.0;
+    Vec3 grad_s = Vec3::Zero(), grad_omega = Vec3::Zero();
+  };
+
+  LimitPanels(FrequencyLimit limit, const BemOptions& o) : limit_(limit), o_(o) {
+    finite_ = std::isfinite(o.depth_m) && limit != FrequencyLimit::kInfiniteFluid;
+    sign_ = limit == FrequencyLimit::kZero ? 1.0 : -1.0;
+    if (finite_ && limit == FrequencyLimit::kZero) {
+      for (int nn = 1; nn <= kImages; ++nn) constant_ += 2.0 / (nn * o.depth_m);
+      // The constant of the zero-frequency limit: that of the finite-depth Green function as
+      // omega -> 0 with its divergent part -(2/h) ln(k0 h) removed. John's series then gives the
+      // far field -(2/h) (ln(R / 2h) + gamma); the image sum has -(2/h) (ln(R / 4h) + gamma), so
+      // the difference is -(2/h) ln 2 (checked numerically to 1e-12, docs/theory/bem.md).
+      constant_ += 2.0 / o.depth_m * std::log(2.0);
+    }
+  }
+
+  // Adds panel `index` of `mesh` (a thin wall's when `thin`); throws InputError above the free
+  // surface or below the sea bed, and for a thin panel of zero area.
+  void Add(const core::Mesh& mesh, std::size_t index, bool thin) {
+    const char* what = thin ? "thin-wall" : "wetted-surface";
+    const auto& p = mesh.panels[index];
+    Vec3 c[4];
+    for (int k = 0; k < p.size(); ++k) c[k] = mesh.vertex(p, k);
+    panels_.push_back(MakePanel(c, p.size()));
+    if (thin && !(panels_.back().area > 0.0)) throw core::InputError(std::string("added mass: ") + what + " panel " + std::to_string(index) + " has zero area");
+    if (limit_ == FrequencyLimit::kInfiniteFluid) return;
+    const double zfs = 0.0;
+    if (panels_.back().centroid.z() > zfs + 1e-9 * panels_.back().diameter)
+      throw core::InputError(std::string("added mass: ") + what + " panel " + std::to_string(index) + " lies above the free surface z = " + std::to_string(zfs) + " m");
+    // Mirror image in the free surface, corners reversed so that it stays counter-clockwise.
+    Vec3 m[4];
+    for (int k = 0; k < p.size(); ++k) {
+      m[k] = c[p.size() - 1 - k];
+      m[k].z() = 2 * zfs - m[k].z();
+    }
+    images_.push_back(MakePanel(m, p.size()));
+    if (!finite_) return;
+    if (panels_.back().centroid.z() < zfs - o_.depth_m)
+      throw core::InputError(std::string("added mass: ") + what + " panel " + std::to_string(index) + " lies below the sea bed (depth " + std::to_string(o_.depth_m) + " m)");
+    bottom_.emplace_back();
+    for (int nn = -kImages; nn <= kImages; ++nn) {
+      if (nn == 0) continue;
+      const double shift = 2.0 * nn * o_.depth_m;
+      const double alt = (nn % 2 == 0) ? 1.0 : -1.0;
+      Vec3 a[4], b[4];
+      for (int k = 0; k < p.size(); ++k) {
+        a[k] = c[k] + Vec3(0, 0, shift);
+        b[k] = m[k] + Vec3(0, 0, shift);
+      }
+      const double sa = limit_ == FrequencyLimit::kZero ? 1.0 : alt, sb = limit_ == FrequencyLimit::kZero ? 1.0 : -alt;
+      bottom_.back().push_back({MakePanel(a, p.size()), sa});
+      bottom_.back().push_back({MakePanel(b, p.size()), sb});
+    }
+  }
+
+  const std::vector<FlatPanel>& panels() const { return panels_; }
+
+  // Source and dipole integrals of panel k with its images at x (and their gradients with
+  // respect to x when `gradients`).
+  Influence At(const Vec3& x, std::size_t k, bool gradients) const {
+    Influence out;
+    // The thin rows' kernels (n . grad of the dipole and source integrals, 1/r^3 and 1/r^2) sum
+    // the far field's (d/r)^2 error over many panels into a bias that refinement does not remove
+    // (the unit disc's A33: -1.06 % at 4 diameters, n_r = 32): exact within kThinFar times as far.
+    const double far = gradients ? kThinFar * o_.far_ratio : o_.far_ratio;
+    auto exact = [&](const FlatPanel& p, double sign) {
+      const SourceInfluence t = SourceIntegral(p, x, far);
+      out.s += sign * t.s;
+      out.omega += sign * t.omega;
+      if (gradients) {
+        out.grad_s += sign * t.grad;
+        out.grad_omega += sign * DipoleGradient(p, x, far);
+      }
+    };
+    exact(panels_[k], 1.0);
+    if (!images_.empty()) exact(images_[k], sign_);
+    if (finite_) {
+      for (const Image& im : bottom_[k]) {
+        if (std::abs(im.p.centroid.z() - panels_[k].centroid.z()) < 3.0 * o_.depth_m) {
+          exact(im.p, im.sign);
+        } else {
+          // Point source of strength area at the centroid: 1/r and d(1/r)/dn_q, and gradients.
+          const Vec3 d = x - im.p.centroid;
+          const double r2 = d.squaredNorm(), inv = 1.0 / std::sqrt(r2), inv3 = inv * inv * inv;
+          const double dn = d.dot(im.p.normal);
+          out.s += im.sign * im.p.area * inv;
+          out.omega += im.sign * im.p.area * dn * inv3;
+          if (gradients) {
+            out.grad_s -= im.sign * im.p.area * inv3 * d;
+            out.grad_omega += im.sign * im.p.area * inv3 * (im.p.normal - 3.0 * dn / r2 * d);
+          }
+        }
+      }
+      out.s -= constant_ * panels_[k].area;
+    }
+    return out;
+  }
+
+ private:
+  static constexpr int kImages = 24;
+  static constexpr double kThinFar = 4.0;
   struct Image {
-    std::size_t panel;
     FlatPanel p;
     double sign;
   };
-  std::vector<std::vector<Image>> bottom(finite ? mesh.num_panels() : 0);
-  double constant = 0.0;  // the zero-frequency subtraction, sum of 1/(|n| h)
-  panels.reserve(mesh.num_panels());
-  const double zfs = 0.0;
-  for (std::size_t i = 0; i < mesh.num_panels(); ++i) {
-    const auto& p = mesh.panels[i];
-    Vec3 c[4];
-    for (int k = 0; k < p.size(); ++k) c[k] = mesh.vertex(p, k);
-    panels.push_back(MakePanel(c, p.size()));
-    if (limit != FrequencyLimit::kInfiniteFluid) {
-      if (panels.back().centroid.z() > zfs + 1e-9 * panels.back().diameter)
-        throw core::InputError("added mass: panel " + std::to_string(i) + " lies above the free surface z = " + std::to_string(zfs) + " m");
-      // Mirror image in the free surface, corners reversed so that it stays counter-clockwise.
-      Vec3 m[4];
-      for (int k = 0; k < p.size(); ++k) {
-        m[k] = c[p.size() - 1 - k];
-        m[k].z() = 2 * zfs - m[k].z();
-      }
-      images.push_back(MakePanel(m, p.size()));
-      if (finite) {
-        if (panels.back().centroid.z() < zfs - o.depth_m)
-          throw core::InputError("added mass: panel " + std::to_string(i) + " lies below the sea bed (depth " + std::to_string(o.depth_m) + " m)");
-        for (int nn = -kImages; nn <= kImages; ++nn) {
-          if (nn == 0) continue;
-          const double shift = 2.0 * nn * o.depth_m;
-          const double alt = (nn % 2 == 0) ? 1.0 : -1.0;
-          Vec3 a[4], b[4];
-          for (int k = 0; k < p.size(); ++k) {
-            a[k] = c[k] + Vec3(0, 0, shift);
-            b[k] = m[k] + Vec3(0, 0, shift);
-          }
-          const double sa = limit == FrequencyLimit::kZero ? 1.0 : alt, sb = limit == FrequencyLimit::kZero ? 1.0 : -alt;
-          bottom[i].push_back({i, MakePanel(a, p.size()), sa});
-          bottom[i].push_back({i, MakePanel(b, p.size()), sb});
-        }
-      }
+  FrequencyLimit limit_;
+  const BemOptions& o_;
+  bool finite_ = false;
+  double sign_ = 1.0, constant_ = 0.0;  // constant_: the zero-frequency subtraction
+  std::vector<FlatPanel> panels_, images_;
+  std::vector<std::vector<Image>> bottom_;
+};
+
+// Generalised normals (n, (x - x_ref) x n) of the panels, N x 6.
+Eigen::MatrixXd GeneralisedNormals(const std::vector<FlatPanel>& panels, const Vec3& reference) {
+  Eigen::MatrixXd normals(static_cast<Eigen::Index>(panels.size()), 6);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const auto& p = panels[i];
+    const Vec3 rot = (p.centroid - reference).cross(p.normal);
+    for (int k = 0; k < 3; ++k) {
+      normals(static_cast<Eigen::Index>(i), k) = p.normal[k];
+      normals(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
     }
   }
-  const double sign = limit == FrequencyLimit::kZero ? 1.0 : -1.0;
-  if (finite && limit == FrequencyLimit::kZero) {
-    for (int nn = 1; nn <= kImages; ++nn) constant += 2.0 / (nn * o.depth_m);
-    // The constant of the zero-frequency limit: that of the finite-depth Green function as
-    // omega -> 0 with its divergent part -(2/h) ln(k0 h) removed. John's series then gives the far
-    // field -(2/h) (ln(R / 2h) + gamma); the image sum above has -(2/h) (ln(R / 4h) + gamma), so
-    // the difference is -(2/h) ln 2 (checked numerically to 1e-12, docs/theory/bem.md).
-    constant += 2.0 / o.depth_m * std::log(2.0);
+  return normals;
+}
+
+// LU through LAPACK (OpenBLAS) with its condition estimate; b is overwritten by the solution.
+void SolveReal(Eigen::MatrixXd& d, Eigen::MatrixXd& b) {
+  const auto ln = static_cast<lapack_int>(d.rows());
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(d.rows()));
+  const double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', ln, ln, d.data(), ln);
+  lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ln, ln, d.data(), ln, ipiv.data());
+  double rcond = 0.0;
+  if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', ln, d.data(), ln, anorm, &rcond);
+  if (info != 0 || !(rcond > 1e-12))
+    throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
+  info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', ln, static_cast<lapack_int>(b.cols()), d.data(), ln, ipiv.data(), b.data(), ln);
+  if (info != 0) throw core::NumericalError("added mass: the LU solve failed (info " + std::to_string(info) + ")");
+}
+
+// Body and thin panels together (docs/theory/bem.md, "thin walls"): unknowns phi on the body
+// panels, the jump mu = phi(+n side) - phi(-n side) on the thin ones. Body rows (Green's identity
+// at x_i on the body):
+//   2 pi phi_i - sum_body D_ik phi_k - sum_thin D_ik mu_k = - sum_body S_ik v_k,
+// thin rows (its normal derivative at x_i on a thin panel, whose two sides see the same v):
+//   sum_body E_ik phi_k + sum_thin E_ik mu_k = 4 pi v_i + sum_body F_ik v_k,
+// E_ik = n_i . grad D_k(x_i), F_ik = n_i . grad S_k(x_i). No planes of symmetry.
+core::Matrix66 LimitWithThin(const core::Mesh& body, const core::Mesh& thin, FrequencyLimit limit, const BemOptions& o) {
+  LimitPanels all(limit, o);
+  for (std::size_t i = 0; i < body.num_panels(); ++i) all.Add(body, i, false);
+  for (std::size_t i = 0; i < thin.num_panels(); ++i) all.Add(thin, i, true);
+  const auto& panels = all.panels();
+  const auto nb = static_cast<Eigen::Index>(body.num_panels());
+  const auto n = static_cast<Eigen::Index>(panels.size());
+  const Eigen::MatrixXd normals = GeneralisedNormals(panels, o.reference_point_m);
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n), rhs = Eigen::MatrixXd::Zero(n, 6);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& pi = panels[static_cast<std::size_t>(i)];
+    const bool thin_row = i >= nb;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const auto inf = all.At(pi.centroid, static_cast<std::size_t>(k), thin_row);
+      const bool body_col = k < nb;
+      if (!thin_row) {
+        d(i, k) -= inf.omega;
+        if (body_col) rhs.row(i) -= inf.s * normals.row(k);
+      } else {
+        d(i, k) += pi.normal.dot(inf.grad_omega);
+        if (body_col) rhs.row(i) += pi.normal.dot(inf.grad_s) * normals.row(k);
+      }
+    }
+    if (thin_row)
+      rhs.row(i) += 4.0 * core::kPi * normals.row(i);
+    else
+      d(i, i) += 2.0 * core::kPi;
   }
+  SolveReal(d, rhs);
+  Eigen::VectorXd area(n);
+  for (Eigen::Index i = 0; i < n; ++i) area[i] = panels[static_cast<std::size_t>(i)].area;
+  // A_kj = -rho (sum over the body of phi_j n_k dS + sum over the thin panels of mu_j n_k dS)
+  return -o.rho_kg_m3 * normals.transpose() * area.asDiagonal() * rhs;
+}
+
+}  // namespace
+
+core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, const BemOptions& o, std::optional<SymmetryPlanes> symmetry,
+                              const core::Mesh& thin) {
+  o.Validate();
+  if (thin.num_panels() > 0) {
+    if (symmetry && (symmetry->x0 || symmetry->y0))
+      throw core::InputError("added mass: planes of symmetry are not used with thin-wall panels (give none)");
+    return LimitWithThin(mesh, thin, limit, o);
+  }
+  const auto n = static_cast<Eigen::Index>(mesh.num_panels());
+  if (n == 0) throw core::InputError("added mass: the mesh has no panels");
+  LimitPanels all(limit, o);
+  for (std::size_t i = 0; i < mesh.num_panels(); ++i) all.Add(mesh, i, false);
+  const std::vector<FlatPanel>& panels = all.panels();
   // Potential formulation (Green's second identity, x on the body, n into the fluid):
   //   2 pi phi_i - sum_k D_ik phi_k = - sum_k S_ik dphi/dn_k,
   // D_ik the solid angle of panel k (and its images) at x_i, S_ik the source integral. The source
   // matrix is only needed times the six normal velocities: those rows are summed as they are
   // assembled, so the dipole matrices alone are stored.
-  Eigen::MatrixXd normals(n, 6);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const auto& p = panels[static_cast<std::size_t>(i)];
-    const Vec3 r = p.centroid - o.reference_point_m;
-    const Vec3 rot = r.cross(p.normal);
-    for (int k = 0; k < 3; ++k) {
-      normals(i, k) = p.normal[k];
-      normals(i, 3 + k) = rot[k];
-    }
-  }
+  const Eigen::MatrixXd normals = GeneralisedNormals(panels, o.reference_point_m);
   // Planes of symmetry x = 0, y = 0 (the images in the free surface and the bottom keep them): the
   // group elements g (0 identity, 1 mirror y, 2 mirror x, 3 both) map panel k to image(g, k); with
   // the characters chi_c(g) of the group, one system per character on the fundamental part F
@@ -145,28 +284,7 @@ core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, cons
     Eigen::Matrix<double, 4, 6> rows = Eigen::Matrix<double, 4, 6>::Zero();  // r_(g i) per element
     for (Eigen::Index k = 0; k < n; ++k) {
       const auto ku = static_cast<std::size_t>(k);
-      SourceInfluence s = SourceIntegral(panels[ku], x, o.far_ratio);
-      if (!images.empty()) {
-        const SourceInfluence t = SourceIntegral(images[ku], x, o.far_ratio);
-        s.s += sign * t.s;
-        s.omega += sign * t.omega;
-      }
-      if (finite) {
-        for (const Image& im : bottom[ku]) {
-          if (std::abs(im.p.centroid.z() - panels[ku].centroid.z()) < 3.0 * o.depth_m) {
-            const SourceInfluence t = SourceIntegral(im.p, x, o.far_ratio);
-            s.s += im.sign * t.s;
-            s.omega += im.sign * t.omega;
-          } else {
-            // Point source of strength area at the centroid: integral of 1/r and of d(1/r)/dn_q.
-            const Vec3 d = x - im.p.centroid;
-            const double r2 = d.squaredNorm(), inv = 1.0 / std::sqrt(r2);
-            s.s += im.sign * im.p.area * inv;
-            s.omega += im.sign * im.p.area * d.dot(im.p.normal) * inv * inv * inv;
-          }
-        }
-        s.s -= constant * panels[ku].area;
-      }
+      const auto s = all.At(x, ku, false);
       const auto [kf, gk] = owner[ku];
       for (int c = 0; c < order; ++c) dipole[static_cast<std::size_t>(c)](fi, kf) -= chi(c, gk) * s.omega;
       for (int e = 0; e < order; ++e) {
@@ -180,21 +298,10 @@ core::Matrix66 AddedMassLimit(const core::Mesh& mesh, FrequencyLimit limit, cons
         rhs[static_cast<std::size_t>(c)].row(fi) += chi(c, elements[static_cast<std::size_t>(e)]) / order * rows.row(e);
     }
   }
-  // LU through LAPACK (OpenBLAS), with its condition estimate, per character.
   Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(n, 6);
-  const auto ln = static_cast<lapack_int>(nf);
-  std::vector<lapack_int> ipiv(static_cast<std::size_t>(nf));
   for (int c = 0; c < order; ++c) {
-    Eigen::MatrixXd& d = dipole[static_cast<std::size_t>(c)];
     Eigen::MatrixXd& r = rhs[static_cast<std::size_t>(c)];
-    const double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', ln, ln, d.data(), ln);
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ln, ln, d.data(), ln, ipiv.data());
-    double rcond = 0.0;
-    if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', ln, d.data(), ln, anorm, &rcond);
-    if (info != 0 || !(rcond > 1e-12))
-      throw core::NumericalError("added mass: the influence matrix is singular (rcond " + std::to_string(rcond) + "): check the mesh");
-    info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', ln, 6, d.data(), ln, ipiv.data(), r.data(), ln);
-    if (info != 0) throw core::NumericalError("added mass: the LU solve failed (info " + std::to_string(info) + ")");
+    SolveReal(dipole[static_cast<std::size_t>(c)], r);
     for (Eigen::Index f = 0; f < nf; ++f)
       for (int g : elements) phi.row(static_cast<Eigen::Index>(image(g, fundamental[static_cast<std::size_t>(f)]))) += chi(c, g) * r.row(f);
   }

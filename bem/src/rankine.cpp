@@ -88,4 +88,28 @@ SourceInfluence SourceIntegral(const FlatPanel& p, const Vec3& x, double far_rat
   return out;
 }
 
+Vec3 DipoleGradient(const FlatPanel& p, const Vec3& x, double far_ratio) {
+  const Vec3 rc = x - p.centroid;
+  const double dist = rc.norm();
+  if (dist > far_ratio * p.diameter) {
+    const double inv2 = 1.0 / (dist * dist), inv3 = inv2 / dist;
+    return p.area * inv3 * (p.normal - 3.0 * rc.dot(p.normal) * inv2 * rc);
+  }
+  // The corners on the panel's mean plane, as SourceIntegral takes them.
+  const Vec3& nrm = p.normal;
+  Vec3 sum = Vec3::Zero();
+  for (int k = 0; k < p.n; ++k) {
+    const Vec3& ca = p.corner[static_cast<std::size_t>(k)];
+    const Vec3& cb = p.corner[static_cast<std::size_t>((k + 1) % p.n)];
+    const Vec3 a = ca - (ca - p.centroid).dot(nrm) * nrm, b = cb - (cb - p.centroid).dot(nrm) * nrm;
+    const Vec3 ua = x - a, ub = x - b;
+    const double la = ua.norm(), lb = ub.norm();
+    const double den = la * lb * (la * lb + ua.dot(ub));
+    // den vanishes only with x on the segment itself (where the velocity is infinite).
+    if (!(den > 1e-300 * (1.0 + la * la * lb * lb))) continue;
+    sum += ua.cross(ub) * ((la + lb) / den);
+  }
+  return -sum;
+}
+
 }  // namespace breach::bem

@@ -72,6 +72,32 @@ void Disc(Mesh& m, double r, double z, int n_theta, int n_r, bool up) {
 
 }  // namespace
 
+Mesh GenerateDisc(double r, double z, int n_theta, int n_r, bool edge_clustered) {
+  RequireCounts({n_theta, n_r}, "disc");
+  if (n_theta < 3) throw InputError("disc: n_theta must be at least 3");
+  if (!(r > 0.0) || !std::isfinite(r) || !std::isfinite(z)) throw InputError("disc: the radius must be positive and finite and z finite");
+  Mesh m;
+  if (!edge_clustered) {
+    Disc(m, r, z, n_theta, n_r, true);
+    return m;
+  }
+  const auto centre = Add(m, Vec3(0, 0, z));
+  std::vector<std::vector<std::int32_t>> ring(static_cast<std::size_t>(n_r) + 1);
+  for (int k = 1; k <= n_r; ++k) {
+    const double rr = r * std::sin(0.5 * kPi * k / n_r);
+    for (int t = 0; t < n_theta; ++t) {
+      const double a = 2 * kPi * t / n_theta;
+      ring[static_cast<std::size_t>(k)].push_back(Add(m, Vec3(rr * std::cos(a), rr * std::sin(a), z)));
+    }
+  }
+  for (int t = 0; t < n_theta; ++t) {
+    const auto i0 = static_cast<std::size_t>(t), i1 = static_cast<std::size_t>((t + 1) % n_theta);
+    m.panels.push_back(Panel::Triangle(centre, ring[1][i0], ring[1][i1]));
+    for (std::size_t k = 1; k < static_cast<std::size_t>(n_r); ++k) m.panels.push_back(Panel::Quad(ring[k][i0], ring[k + 1][i0], ring[k + 1][i1], ring[k][i1]));
+  }
+  return m;
+}
+
 Mesh GenerateBox(const Vec3& lo, const Vec3& hi, int nx, int ny, int nz) {
   RequireCounts({nx, ny, nz}, "box");
   if (!((hi - lo).minCoeff() > 0)) throw InputError("box: every dimension must be positive");

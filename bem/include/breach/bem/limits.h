@@ -33,10 +33,14 @@ enum class FrequencyLimit { kInfiniteFluid, kZero, kInfinite };
 // free surface is z = 0. `symmetry`: the planes to split the problem by (one system per symmetry
 // class, each of a half or a quarter of the panels), from DetectSymmetry; detected on the mesh
 // when not given.
+// `thin`: zero-thickness surfaces wetted on both sides (plates, thin walls; docs/theory/bem.md
+// "thin walls"), whose unknown is the jump of the potential across them, mu = phi on the normal's
+// side minus phi on the other; their orientation is free. With thin panels `wetted` may be empty
+// and no planes of symmetry are used.
 // Throws InputError for options that fail Validate(), an empty mesh, a panel above the free
-// surface or below the sea bed, a mesh not mirrored in the given planes; NumericalError for a
-// singular system.
+// surface or below the sea bed, a mesh not mirrored in the given planes, planes given with thin
+// panels, a thin panel of zero area; NumericalError for a singular system.
 core::Matrix66 AddedMassLimit(const core::Mesh& wetted, FrequencyLimit limit, const BemOptions& options,
-                              std::optional<SymmetryPlanes> symmetry = std::nullopt);
+                              std::optional<SymmetryPlanes> symmetry = std::nullopt, const core::Mesh& thin = core::Mesh{});
 
 }  // namespace breach::bem

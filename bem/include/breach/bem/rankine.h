@@ -35,4 +35,13 @@ struct SourceInfluence {
 };
 SourceInfluence SourceIntegral(const FlatPanel& p, const core::Vec3& x, double far_ratio = 4.0);
 
+// The gradient with respect to x of the dipole integral omega above: the velocity a panel of unit
+// dipole density induces at x, equal to that of a vortex ring along its edges (Biot-Savart, exact
+// for straight edges):
+//   grad omega = - sum over edges a -> b of (u_a x u_b)(|u_a| + |u_b|) / (|u_a| |u_b| (|u_a| |u_b| + u_a . u_b)),
+// u = x - corner. Finite on the panel itself (there its normal component is the finite part of the
+// hypersingular integral, the thin-wall equation's self term) and undefined on an edge (zero is
+// returned there). Beyond far_ratio diameters the point dipole area (n / r^3 - 3 (n . r) r / r^5).
+core::Vec3 DipoleGradient(const FlatPanel& p, const core::Vec3& x, double far_ratio = 4.0);
+
 }  // namespace breach::bem

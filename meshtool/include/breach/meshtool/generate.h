@@ -27,6 +27,13 @@ core::Mesh GenerateSphere(double radius, const core::Vec3& centre, int n_lat, in
 // the pole. Open at z = 0, or closed by a flat lid disc (n_r rings) when closed is true.
 core::Mesh GenerateHemisphere(double radius, int n_lat, int n_lon, bool closed, int n_r = 0);
 
+// Horizontal disc of radius r at height z, normal up (+z): n_r rings of n_theta segments (triangles
+// at the centre, quads outside), corners on the circle. An open surface: a thin plate for the
+// panel method's thin-wall panels. Rings equally spaced, or (edge_clustered) at r sin(pi k / 2 n_r),
+// fine at the rim where a plate's potential jump falls to zero like the square root of the
+// distance.
+core::Mesh GenerateDisc(double radius, double z, int n_theta, int n_r, bool edge_clustered = false);
+
 // Wigley hull y = (B/2) (1 - (2x/L)^2) (1 - (z/T)^2), -L/2 <= x <= L/2, -T <= z <= 0, open at the
 // waterline (nx panels along, nz down each side). With closed, a flat deck at z = 0 closes it.
 core::Mesh GenerateWigley(double length, double beam, double draft, int nx, int nz, bool closed = false);

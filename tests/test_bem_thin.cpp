@@ -1,0 +1,137 @@
+// Thin-wall (dipole) panels of the panel method: the vortex-ring velocity of a dipole panel
+// against finite differences of its solid angle and against the closed form at a square's centre,
+// and the zero-thickness disc's heave added mass against Lamb's (8/3) rho a^3 (Lamb, Hydrodynamics,
+// art. 108; ../shared/reference/physics.md), in infinite fluid with its observed order of
+// convergence and deeply submerged under the free surface, where the zero- and infinite-frequency
+// limits bracket it and close on it as the depth grows.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "breach/bem/limits.h"
+#include "breach/bem/rankine.h"
+#include "breach/bem/symmetry.h"
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/meshtool/generate.h"
+#include "support/convergence.h"
+
+using namespace breach;
+using core::Vec3;
+
+namespace {
+
+bem::FlatPanel Square(double half) {
+  const Vec3 c[4] = {{-half, -half, 0.0}, {half, -half, 0.0}, {half, half, 0.0}, {-half, half, 0.0}};
+  return bem::MakePanel(c, 4);
+}
+
+constexpr double kLamb = 8.0 / 3.0;  // A33 / (rho a^3) of a disc in unbounded fluid
+
+double DiscHeave(int n_r, bem::FrequencyLimit limit, double depth_below_surface, int n_theta = 0, bool keep_area = true) {
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  if (n_theta == 0) n_theta = 4 * n_r;
+  // Corners on the circle of the radius whose polygon has the disc's area pi a^2.
+  const double t = 2.0 * core::kPi / n_theta;
+  const double r = keep_area ? std::sqrt(t / std::sin(t)) : 1.0;
+  const core::Mesh disc = meshtool::GenerateDisc(r, -depth_below_surface, n_theta, n_r);
+  return bem::AddedMassLimit(core::Mesh{}, limit, o, std::nullopt, disc)(2, 2);
+}
+
+}  // namespace
+
+TEST_CASE("Dipole panel velocity: finite differences of the solid angle and the square's centre", "[verification][bem]") {
+  const bem::FlatPanel p = Square(0.5);
+  // The normal velocity at the centre of a square of half-side c: four vortex segments, each
+  // sqrt(2) / c, towards -n (the solid angle falls from 2 pi just above the panel).
+  for (double c : {0.5, 2.0}) {
+    const bem::FlatPanel q = Square(c);
+    CHECK(bem::DipoleGradient(q, Vec3::Zero()).z() == Approx(-4.0 * std::sqrt(2.0) / c).epsilon(1e-12));
+    CHECK(std::abs(bem::DipoleGradient(q, Vec3::Zero()).x()) < 1e-12);
+  }
+  const double h = 1e-5;
+  for (const Vec3& x : {Vec3(0.1, 0.2, 0.3), Vec3(0.7, -0.4, 0.05), Vec3(-1.2, 0.3, -0.6), Vec3(0.2, 0.1, -0.02), Vec3(3.0, 1.0, 1.5)}) {
+    const Vec3 g = bem::DipoleGradient(p, x, 1e9);
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = h;
+      const double fd = (bem::SourceIntegral(p, x + e, 1e9).omega - bem::SourceIntegral(p, x - e, 1e9).omega) / (2 * h);
+      INFO("x = (" << x.transpose() << "), component " << k);
+      CHECK(g[k] == Approx(fd).margin(1e-6 * g.norm()));
+    }
+  }
+  // The far-field point dipole beyond 4 diameters.
+  const Vec3 far(3.0, 2.0, 4.0);
+  CHECK((bem::DipoleGradient(p, far) - bem::DipoleGradient(p, far, 1e9)).norm() < 2e-3 * bem::DipoleGradient(p, far, 1e9).norm());
+}
+
+TEST_CASE("Thin disc in unbounded fluid: heave added mass converges to Lamb's (8/3) rho a^3 at first order", "[verification][bem]") {
+  // Constant jumps on a plate whose jump falls like sqrt(a - r) at the rim: first order in the
+  // panel size (measured 0.97, 0.99, 1.00 from n_r = 4 to 32), so Richardson's extrapolation with
+  // p = 1 removes the leading error (measured -0.007 % of Lamb's at n_r = 16, 32).
+  std::vector<double> err;
+  std::vector<double> a;
+  for (int n : {8, 16, 32}) {
+    a.push_back(DiscHeave(n, bem::FrequencyLimit::kInfiniteFluid, 0.0));
+    err.push_back(a.back() / kLamb - 1.0);
+  }
+  INFO("errors " << 100 * err[0] << " %, " << 100 * err[1] << " %, " << 100 * err[2] << " %");
+  const auto p = test::ObservedOrders(err);
+  for (double order : p) {
+    CHECK(order > 0.9);
+    CHECK(order < 1.15);
+  }
+  CHECK(err[2] < 0.025);
+  CHECK(std::abs((2.0 * a[2] - a[1]) / kLamb - 1.0) < 1e-3);
+  // The orientation of thin panels is free (mu changes sign with the normal), and a disc turned
+  // on edge has the same added mass in its own normal direction.
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  core::Mesh disc = meshtool::GenerateDisc(1.0, 0.0, 32, 8);
+  const double up = bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kInfiniteFluid, o, std::nullopt, disc)(2, 2);
+  core::Mesh down = disc;
+  down.FlipAll();
+  CHECK(bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kInfiniteFluid, o, std::nullopt, down)(2, 2) == Approx(up).epsilon(1e-10));
+  core::Mesh edge = disc;
+  for (auto& v : edge.vertices) v = Vec3(v.x(), v.z(), -v.y());  // normal +z -> +y
+  const auto side = bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kInfiniteFluid, o, std::nullopt, edge);
+  CHECK(side(1, 1) == Approx(up).epsilon(1e-9));
+  CHECK(std::abs(side(2, 2)) < 1e-9 * up);
+}
+
+TEST_CASE("Thin disc under the free surface: the frequency limits bracket Lamb's and close on it with depth", "[verification][bem]") {
+  // A rigid free surface (zero frequency) adds to the disc's added mass, phi = 0 (infinite
+  // frequency) takes from it; the image's influence falls like (a/d)^3, so the gap between the two
+  // limits shrinks by about 8 each time the depth doubles (measured 5.8 from d = a to 2a, 7.1 from
+  // 2a to 4a). On one mesh (n_r = 16) the two bracket its unbounded value; extrapolated to zero
+  // panel size (first order, from n_r = 8 and 16) they bracket Lamb's.
+  const double unbounded = DiscHeave(16, bem::FrequencyLimit::kInfiniteFluid, 0.0);
+  std::vector<double> gap;
+  for (double d : {1.0, 2.0, 4.0}) {
+    const double a0 = DiscHeave(16, bem::FrequencyLimit::kZero, d), ai = DiscHeave(16, bem::FrequencyLimit::kInfinite, d);
+    INFO("d = " << d << " a: A(0) " << a0 << ", A(inf) " << ai << ", unbounded " << unbounded);
+    CHECK(a0 > unbounded);
+    CHECK(ai < unbounded);
+    gap.push_back(a0 - ai);
+  }
+  CHECK(gap[1] / gap[2] > 6.5);
+  CHECK(gap[1] / gap[2] < 9.0);
+  CHECK(gap[0] / gap[1] > 4.5);
+  const double a0 = 2.0 * DiscHeave(16, bem::FrequencyLimit::kZero, 2.0) - DiscHeave(8, bem::FrequencyLimit::kZero, 2.0);
+  const double ai = 2.0 * DiscHeave(16, bem::FrequencyLimit::kInfinite, 2.0) - DiscHeave(8, bem::FrequencyLimit::kInfinite, 2.0);
+  INFO("extrapolated at d = 2a: A(0) " << a0 / kLamb << ", A(inf) " << ai / kLamb << " of Lamb's");
+  CHECK(a0 / kLamb > 1.003);
+  CHECK(ai / kLamb < 0.997);
+}
+
+TEST_CASE("Thin-wall panels: bad input named", "[unit][bem]") {
+  bem::BemOptions o;
+  const core::Mesh above = meshtool::GenerateDisc(1.0, 0.5, 16, 4);
+  CHECK_THROWS_WITH(bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kZero, o, std::nullopt, above),
+                    Catch::Contains("thin-wall panel") && Catch::Contains("above the free surface"));
+  const core::Mesh disc = meshtool::GenerateDisc(1.0, -2.0, 16, 4);
+  CHECK_THROWS_WITH(bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kZero, o, bem::SymmetryPlanes{true, true}, disc),
+                    Catch::Contains("symmetry"));
+  CHECK_THROWS_AS(meshtool::GenerateDisc(1.0, 0.0, 2, 4), core::InputError);
+}
