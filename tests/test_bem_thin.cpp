@@ -6,10 +6,14 @@
 // limits bracket it and close on it as the depth grows.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "breach/bem/limits.h"
 #include "breach/bem/rankine.h"
+#include "breach/bem/sanity.h"
+#include "breach/bem/solver.h"
 #include "breach/bem/symmetry.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
@@ -37,6 +41,18 @@ double DiscHeave(int n_r, bem::FrequencyLimit limit, double depth_below_surface,
   const double r = keep_area ? std::sqrt(t / std::sin(t)) : 1.0;
   const core::Mesh disc = meshtool::GenerateDisc(r, -depth_below_surface, n_theta, n_r);
   return bem::AddedMassLimit(core::Mesh{}, limit, o, std::nullopt, disc)(2, 2);
+}
+
+// A rectangular tank of thin walls, l x b, open at the top, walls from its bottom at z = -t up
+// through the free surface; panels of about h.
+core::Mesh ThinTank(double l, double b, double t, double h) {
+  const int nx = static_cast<int>(std::ceil(l / h)), ny = static_cast<int>(std::ceil(b / h)), nz = static_cast<int>(std::ceil(t / h));
+  const core::Mesh box = meshtool::GenerateBox(Vec3(-0.5 * l, -0.5 * b, -t), Vec3(0.5 * l, 0.5 * b, 0.0), nx, ny, nz);
+  core::Mesh out;
+  out.vertices = box.vertices;
+  for (std::size_t i = 0; i < box.num_panels(); ++i)
+    if (box.Geometry(i).centroid.z() < -1e-9) out.panels.push_back(box.panels[i]);
+  return out;
 }
 
 }  // namespace
@@ -134,4 +150,89 @@ TEST_CASE("Thin-wall panels: bad input named", "[unit][bem]") {
   CHECK_THROWS_WITH(bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kZero, o, bem::SymmetryPlanes{true, true}, disc),
                     Catch::Contains("symmetry"));
   CHECK_THROWS_AS(meshtool::GenerateDisc(1.0, 0.0, 2, 4), core::InputError);
+}
+
+
+TEST_CASE("Thin disc at finite frequency: the limits at both ends, deep and finite depth alike, energy and Haskind balanced", "[verification][bem]") {
+  // A horizontal disc a = 1 m at 1 m below the free surface (n_r = 8), heave and surge through
+  // the wave term's second derivatives (closed form in deep water, differences in finite depth).
+  bem::BemOptions o;
+  o.rho_kg_m3 = 1.0;
+  o.headings_rad = {0.0, 0.5 * core::kPi};
+  const core::Mesh disc = meshtool::GenerateDisc(1.0, -1.0, 32, 8);
+  const core::Matrix66 a0 = bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kZero, o, std::nullopt, disc);
+  const core::Matrix66 ai = bem::AddedMassLimit(core::Mesh{}, bem::FrequencyLimit::kInfinite, o, std::nullopt, disc);
+  const bem::BemSolver deep(core::Mesh{}, o, core::Mesh{}, std::nullopt, disc);
+  // omega -> 0: the rigid free surface (measured 2e-5); omega -> infinity: phi = 0 on z = 0 (the
+  // wave term then decays like e^{2 K z}; at omega = 40 rad/s, K z = -163).
+  CHECK(deep.Solve(0.02).added_mass(2, 2) == Approx(a0(2, 2)).epsilon(1e-4));
+  CHECK(deep.Solve(40.0).added_mass(2, 2) == Approx(ai(2, 2)).epsilon(2e-3));
+  o.depth_m = 60.0;
+  const bem::BemSolver finite(core::Mesh{}, o, core::Mesh{}, std::nullopt, disc);
+  double peak = 0.0;
+  for (double w : {1.0, 2.0, 3.0, 4.0}) {
+    const auto d = deep.Solve(w), f = finite.Solve(w);
+    peak = std::max(peak, d.damping(2, 2));
+    INFO("omega " << w << ": A33 " << d.added_mass(2, 2) << " / " << f.added_mass(2, 2) << ", B33 " << d.damping(2, 2) << " / " << f.damping(2, 2));
+    // In 60 m (k h > 6) the two Green functions agree to their accuracy: the closed form and the
+    // differenced second derivatives meet (measured 1e-5).
+    CHECK(f.added_mass(2, 2) == Approx(d.added_mass(2, 2)).epsilon(1e-4));
+    CHECK(f.damping(2, 2) == Approx(d.damping(2, 2)).epsilon(1e-3).margin(1e-4 * peak));
+    const auto s = bem::JudgeResult(d, deep.length_scale_m());
+    INFO("energy " << s.energy_error << ", Haskind " << s.haskind_error);
+    CHECK(s.energy_error < 0.01);
+    CHECK(s.haskind_error < 0.01);
+    CHECK(d.damping(2, 2) == Approx(d.damping_far_field(2, 2)).epsilon(0.01).margin(1e-3 * peak));
+  }
+}
+
+TEST_CASE("Thin-walled tank afloat: its water sloshes at the closed tank's frequency and its free surface enters the heave added mass", "[verification][bem]") {
+  // A 4 x 4 m tank of zero-thickness walls, 2 m deep, open at the top (walls through z = 0): the
+  // water inside is a closed rectangular tank, whose first sloshing mode, excited by surge, is
+  // w1^2 = g k tanh(k d), k = pi / l (../shared/reference/physics.md), a pole of A11 (nothing
+  // radiates from inside). Its free surface moves with the tank at low frequency, so the heave
+  // force carries its hydrostatics: omega^2 A33 -> -rho g l b (the lost-buoyancy restoring).
+  const double l = 4.0, b = 4.0, d = 2.0, g = 9.80665, rho = 1025.0;
+  const double k = core::kPi / l, w1 = std::sqrt(g * k * std::tanh(k * d));
+  bem::BemOptions o;
+  o.headings_rad = {0.0};
+  std::vector<double> err, low;
+  for (double h : {0.5, 0.25}) {
+    const bem::BemSolver solver(core::Mesh{}, o, core::Mesh{}, std::nullopt, ThinTank(l, b, d, h));
+    // The pole: A11 changes sign through infinity there; bisection from a bracket of -3 %, +10 %.
+    double lo = 0.97 * w1, hi = 1.10 * w1;
+    const double a_lo = solver.Solve(lo).added_mass(0, 0), a_hi = solver.Solve(hi).added_mass(0, 0);
+    REQUIRE(a_lo > 0.0);
+    REQUIRE(a_hi < 0.0);
+    for (int it = 0; it < 14; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (solver.Solve(mid).added_mass(0, 0) > 0.0 ? lo : hi) = mid;
+    }
+    err.push_back(0.5 * (lo + hi) / w1 - 1.0);
+    // Low frequency: omega^2 A33 = -rho g S + omega^2 (interior water and exterior added mass).
+    const double wa = 0.1, wb = 0.2;
+    const double fa = wa * wa * solver.Solve(wa).added_mass(2, 2), fb = wb * wb * solver.Solve(wb).added_mass(2, 2);
+    const double limit = (fa * wb * wb - fb * wa * wa) / (wb * wb - wa * wa);  // linear in omega^2 to omega = 0
+    low.push_back(limit / (-rho * g * l * b) - 1.0);
+    // Energy and reciprocity away from the pole.
+    for (double w : {1.5, 2.0}) {
+      const auto r = solver.Solve(w);
+      const auto s = bem::JudgeResult(r, solver.length_scale_m());
+      INFO("omega " << w << ": energy " << s.energy_error << ", Haskind " << s.haskind_error << ", B asymmetry " << s.damping_asymmetry);
+      CHECK(s.energy_error < 0.01);
+      CHECK(s.haskind_error < 0.01);
+      CHECK(s.damping_min_eigenvalue > -0.01);
+    }
+  }
+  // First order like the disc (measured +5.0 %, +2.6 %, +1.35 % at h = 0.5, 0.25, 0.125 m: orders
+  // 0.93, 0.96); Richardson's extrapolation with p = 1 from the two meshes here within 0.5 %
+  // (measured +0.24 %; +0.13 % from the two finer).
+  // The low-frequency heave: first order too (measured +6.9 %, +3.6 %), extrapolated +0.3 %.
+  INFO("omega^2 A33 at 0: errors " << 100 * low[0] << " %, " << 100 * low[1] << " % of -rho g S");
+  CHECK(test::ObservedOrder(low[0], low[1]) > 0.8);
+  CHECK(std::abs(2.0 * low[1] - low[0]) < 0.005);
+  INFO("pole errors " << 100 * err[0] << " %, " << 100 * err[1] << " %");
+  CHECK(err[1] > 0.0);
+  CHECK(test::ObservedOrder(err[0], err[1]) > 0.8);
+  CHECK(std::abs(2.0 * err[1] - err[0]) < 0.005);
 }

@@ -26,7 +26,7 @@ void BemSolver::CheckFieldPoints(const std::vector<Vec3>& points) const {
     // Inside the body, the body and its free-surface image (a closed surface) subtend a solid
     // angle of 4 pi; in the fluid 0 (2 pi on the surface itself).
     double solid = 0.0;
-    for (std::size_t k = 0; k < panels_.size(); ++k)
+    for (std::size_t k = 0; k < num_body_; ++k)  // thin walls enclose nothing
       solid += SourceIntegral(panels_[k], x, options_.far_ratio).omega +
                SourceIntegral(images_[k], x, options_.far_ratio).omega;
     if (std::abs(solid) > core::kPi)
@@ -62,7 +62,8 @@ BemSolver::FieldPotentials BemSolver::Field(const FrequencyResult& result, const
     for (Eigen::Index kc = 0; kc < n; ++kc) {
       Complex dip, src;
       Influence(x, static_cast<std::size_t>(kc), wave, dip, src);
-      acc += dip * result.potentials.row(kc) - src * vn.row(kc);
+      acc += dip * result.potentials.row(kc);
+      if (static_cast<std::size_t>(kc) < num_body_) acc -= src * vn.row(kc);  // a thin wall's sources cancel
     }
     for (Eigen::Index l = 0; l < nl; ++l)
       acc -= LidInfluence(x, static_cast<std::size_t>(l), wave, false) * result.potentials.row(n + l);

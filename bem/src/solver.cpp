@@ -77,15 +77,21 @@ void BemOptions::Validate() const {
     if (!std::isfinite(h)) fail("headings_rad", "finite", h);
 }
 
-BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid, std::optional<SymmetryPlanes> symmetry)
+BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid, std::optional<SymmetryPlanes> symmetry, const core::Mesh& thin)
     : options_(std::move(options)) {
   options_.Validate();
-  if (mesh.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
-  for (const core::Mesh* m : {&mesh, &lid})
+  if (mesh.num_panels() == 0 && thin.num_panels() == 0) throw core::InputError("bem: the mesh has no panels");
+  for (const core::Mesh* m : {&mesh, &lid, &thin})
     for (std::size_t v = 0; v < m->num_vertices(); ++v)
       if (!m->vertices[v].allFinite())
-        throw core::InputError(std::string("bem: vertex ") + std::to_string(v) + " of the " + (m == &mesh ? "wetted surface" : "lid") +
+        throw core::InputError(std::string("bem: vertex ") + std::to_string(v) + " of the " + (m == &mesh ? "wetted surface" : m == &lid ? "lid" : "thin walls") +
                                " has non-finite coordinates (NaN or infinity)");
+  if (thin.num_panels() > 0) {
+    if (options_.formulation == Formulation::kSource)
+      throw core::InputError("bem: thin-wall panels need the potential formulation (the source formulation has no dipole panels)");
+    if (symmetry && symmetry->any()) throw core::InputError("bem: planes of symmetry are not used with thin-wall panels (give none)");
+    symmetry = SymmetryPlanes{};
+  }
   const double depth = options_.depth_m;
   panels_.reserve(mesh.num_panels());
   images_.reserve(mesh.num_panels());
@@ -139,7 +145,8 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
   // these integrals): the divergence theorem gives it three times, integral of x n_x, y n_y and
   // z n_z over the panels (exact for flat panels). Inward normals make it negative; a hole below
   // the waterline makes the three disagree (a gap of zero width, e.g. a T-junction, does not).
-  {
+  // A body of thin walls alone encloses nothing.
+  if (!panels_.empty()) {
     double v[3] = {0.0, 0.0, 0.0}, area = 0.0, extent = 0.0;
     for (const FlatPanel& p : panels_) {
       for (int k = 0; k < 3; ++k) v[k] += p.centroid[k] * p.normal[k] * p.area;
@@ -188,6 +195,57 @@ BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mes
     }
   }
   length_scale_m_ = total_area > 0.0 && r2_area > 0.0 ? std::sqrt(r2_area / total_area) : 1.0;
+  num_body_ = panels_.size();
+  // Thin walls after the body: their panels, images and generalised normals in the same arrays.
+  for (std::size_t i = 0; i < thin.num_panels(); ++i) {
+    const auto& p = thin.panels[i];
+    Vec3 c[4], m[4];
+    double zmax = -1e300, zmin = 1e300;
+    for (int k = 0; k < p.size(); ++k) {
+      c[k] = thin.vertex(p, k);
+      zmax = std::max(zmax, c[k].z());
+      zmin = std::min(zmin, c[k].z());
+    }
+    const FlatPanel fp = MakePanel(c, p.size());
+    if (!(fp.area > 0.0)) throw core::InputError("bem: thin-wall panel " + std::to_string(i) + " has zero area");
+    if (zmax > 1e-6 * fp.diameter || fp.centroid.z() > -1e-9 * fp.diameter)
+      throw core::InputError("bem: thin-wall panel " + std::to_string(i) + " reaches above the free surface z = 0 (highest corner z = " + std::to_string(zmax) + " m)");
+    if (std::isfinite(depth) && zmin < -depth * (1.0 + 1e-9))
+      throw core::InputError("bem: thin-wall panel " + std::to_string(i) + " reaches below the sea bed (corner z = " + std::to_string(zmin) + " m, depth " +
+                             std::to_string(depth) + " m)");
+    panels_.push_back(fp);
+    for (int k = 0; k < p.size(); ++k) {
+      m[k] = c[p.size() - 1 - k];
+      m[k].z() = -m[k].z();
+    }
+    images_.push_back(MakePanel(m, p.size()));
+    if (std::isfinite(depth)) {
+      for (int k = 0; k < p.size(); ++k) {
+        m[k] = c[p.size() - 1 - k];
+        m[k].z() = -2.0 * depth - m[k].z();
+      }
+      bottom_images_.push_back(MakePanel(m, p.size()));
+    }
+  }
+  if (num_body_ == 0) {  // thin walls alone: their radius of gyration
+    double r2 = 0.0, a = 0.0;
+    for (const FlatPanel& p : panels_) {
+      r2 += (p.centroid - options_.reference_point_m).squaredNorm() * p.area;
+      a += p.area;
+    }
+    length_scale_m_ = a > 0.0 && r2 > 0.0 ? std::sqrt(r2 / a) : 1.0;
+  }
+  if (panels_.size() > num_body_) {
+    generalized_normals_.conservativeResize(static_cast<Eigen::Index>(panels_.size()), 6);
+    for (std::size_t i = num_body_; i < panels_.size(); ++i) {
+      const FlatPanel& p = panels_[i];
+      const Vec3 rot = (p.centroid - options_.reference_point_m).cross(p.normal);
+      for (int k = 0; k < 3; ++k) {
+        generalized_normals_(static_cast<Eigen::Index>(i), k) = p.normal[k];
+        generalized_normals_(static_cast<Eigen::Index>(i), 3 + k) = rot[k];
+      }
+    }
+  }
   BuildSymmetry(symmetry ? *symmetry : detail::DetectPlanes(panels_, lid_, options_));
 }
 
@@ -243,7 +301,13 @@ std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(const WaveCondition& wave
   // The lid's self term samples points inside its panels: cover the panels' corners too.
   for (const FlatPanel& p : lid_)
     for (int k = 0; k < p.n; ++k) add(p.corner[static_cast<std::size_t>(k)]);
-  const double r_max = std::hypot(xmax - xmin, ymax - ymin);
+  // The thin rows difference the wave term over 1e-4 of a panel's diameter about its centroid.
+  double pad = 0.0;
+  for (std::size_t k = num_body_; k < panels_.size(); ++k) pad = std::max(pad, 2e-4 * panels_[k].diameter);
+  for (const FlatPanel& p : lid_)
+    if (panels_.size() > num_body_) pad = std::max(pad, 2e-4 * p.diameter);
+  const double r_max = std::hypot(xmax - xmin, ymax - ymin) + pad;
+  zmin = std::max(zmin - pad, -options_.depth_m);
   return std::make_unique<FiniteDepthGreen>(wave.nu_per_m, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m), true, wave.k0_per_m);
 }
 
@@ -511,7 +575,7 @@ void BemSolver::FarField(const WaveCondition& wc, const Eigen::MatrixXcd& phi_ra
       Complex phi;
       Eigen::Vector3cd grad;
       detail::Incident(omega, k, g, h, 2.0 * core::kPi * static_cast<double>(b) / static_cast<double>(m), p.centroid, phi, grad);
-      phi_i(i, b) = phi * p.area;
+      phi_i(i, b) = static_cast<std::size_t>(i) < num_body_ ? phi * p.area : Complex(0.0);  // thin walls: continuous phi_I
       dn_i(i, b) = (grad.x() * p.normal.x() + grad.y() * p.normal.y() + grad.z() * p.normal.z()) * p.area;
     }
   }
@@ -548,7 +612,12 @@ FrequencyResult BemSolver::Solve(double omega) const {
   out.wavenumber_per_m = wc.k0_per_m;
   const double setup_s = detail::Seconds(t_start);  // the finite-depth table and the boundary data
   Eigen::MatrixXcd rhs;
+  // The incident potential is continuous through a thin wall: no Froude-Krylov force on it (the
+  // Haskind and far-field integrals keep its dphi_I/dn times the jump).
+  const auto nthin = static_cast<Eigen::Index>(panels_.size() - num_body_);
+  if (nthin > 0) phi_inc.bottomRows(nthin).setZero();
   if (options_.formulation == Formulation::kSource) SolveSource(omega, wave, vn, rhs, out);
+  else if (nthin > 0) SolveWithThin(omega, wave, vn, rhs, out);
   else if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
   else SolveSystem(omega, wave, vn, rhs, out);
   out.assembly_s += setup_s;

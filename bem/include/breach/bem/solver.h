@@ -93,7 +93,8 @@ struct FrequencyResult {
   double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
   // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
-  // potential phi_S per heading; rows follow the panels, then the lid's auxiliary unknowns.
+  // potential phi_S per heading; rows follow the panels (the thin panels' rows hold the jump mu),
+  // then the lid's auxiliary unknowns.
   Eigen::MatrixXcd potentials;
 };
 
@@ -109,8 +110,14 @@ class BemSolver {
   // integral equation, docs/theory/bem.md); never a real free surface (a flooded compartment's or
   // a moonpool's). `symmetry`: the planes to split the problem by, from DetectSymmetry on this
   // mesh and lid (detected here when not given; InputError if the mesh is not mirrored in them).
+  // `thin`: zero-thickness surfaces wetted on both sides (plates, thin walls, the plating between
+  // a flooded compartment and the sea; docs/theory/bem.md "thin walls"), below z = 0 like the
+  // wetted surface, orientation free; their unknown is the jump of the potential across them,
+  // mu = phi on the normal's side minus phi on the other. With thin panels the whole problem is
+  // one system (no planes of symmetry: InputError if planes are given) and the potential
+  // formulation is required.
   BemSolver(const core::Mesh& wetted, BemOptions options, const core::Mesh& lid = core::Mesh{},
-            std::optional<SymmetryPlanes> symmetry = std::nullopt);
+            std::optional<SymmetryPlanes> symmetry = std::nullopt, const core::Mesh& thin = core::Mesh{});
 
   // omega > 0. Throws NumericalError (with omega and a hint) if the system is singular or
   // ill-conditioned (rcond below 1e-10).
@@ -128,7 +135,9 @@ class BemSolver {
   // The checks Field makes on its points (call before a long sweep).
   void CheckFieldPoints(const std::vector<core::Vec3>& points) const;
 
+  // Unknowns of the body: wetted-surface panels, then thin panels (potentials rows in that order).
   std::size_t num_panels() const { return panels_.size(); }
+  std::size_t num_thin_panels() const { return panels_.size() - num_body_; }
   // The planes of symmetry in use.
   SymmetryPlanes symmetry() const { return {sym_.mirror_x, sym_.mirror_y}; }
   std::size_t num_lid_panels() const { return lid_.size(); }
@@ -156,6 +165,11 @@ class BemSolver {
     // The same with the points' depth profiles when known (null: computed on the fly).
     void EvaluateWith(const core::Vec3& x, const FiniteDepthGreen::Profile* px, const core::Vec3& q, const FiniteDepthGreen::Profile* pq, Complex& w,
                       Complex& dw_dr, Complex& dw_dzeta, Complex& dw_dz) const;
+    // The thin rows' second derivatives of W: e = nx . grad_x (nq . grad_q W), f = nx . grad_x W.
+    // Deep water in closed form from W's first derivatives (W_V = K W + 2K / rho and Laplace's
+    // equation); finite depth by central differences of dW/dn_q over +-delta along nx.
+    void Second(const core::Vec3& x, const core::Vec3& nx, const core::Vec3& q, const FiniteDepthGreen::Profile* pq, const core::Vec3& nq,
+                double delta, Complex& e, Complex& f) const;
     // Finite depth: the profile of body panel k's centroid and of the free surface z = 0 (lid
     // points), null when not prepared.
     const FiniteDepthGreen::Profile* Body(std::size_t k) const { return profile.empty() ? nullptr : &profile[k]; }
@@ -172,6 +186,12 @@ class BemSolver {
                  const FiniteDepthGreen::Profile* px = nullptr) const;
   // Rankine integrals of body panel k and of its images (free surface, and sea bed in finite depth) at x.
   SourceInfluence RankineWithImages(const core::Vec3& x, std::size_t k) const;
+  // The thin-wall rows' kernels at x (on a thin panel, normal nx) for panel k with its images and
+  // the wave term: e = nx . grad_x (integral over panel k of dG/dn_q), f = nx . grad_x (integral
+  // over panel k of G) (docs/theory/bem.md "thin walls").
+  void ThinRowInfluence(const core::Vec3& x, const core::Vec3& nx, std::size_t k, const WaveTerm& wave, Complex& e, Complex& f) const;
+  // The whole system with thin panels (body, thin, lid unknowns), no symmetry.
+  void SolveWithThin(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
   // Rankine part only (the panel and its images), real.
   void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source) const;
   // The same for two exchanged pairs, (xa, panel kb) and (xb, panel ka), whose distances to each
@@ -201,7 +221,8 @@ class BemSolver {
   void SolveSource(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
 
   BemOptions options_;
-  std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;
+  std::vector<FlatPanel> panels_, images_, bottom_images_, lid_;  // panels_: body, then thin
+  std::size_t num_body_ = 0;
   std::string mesh_note_;
   double length_scale_m_ = 1.0;
   Symmetry sym_;
