@@ -149,7 +149,8 @@ DamageModel BuildDamageModel(const DamageSpec& c, const Mesh& hull) {
       Vec3 clo, chi;
       model.compartments[k].mesh.BoundingBox(&clo, &chi);
       const bool named = std::find(spec.connects.begin(), spec.connects.end(), model.compartments[k].name) != spec.connects.end();
-      if (named || BoxesOverlap(op.box_lo, op.box_hi, clo, chi, tol)) op.reaches.push_back(k);
+      // A polygon drawn on the shell lies the plating's thickness outside the compartment behind it.
+      if (named || BoxesOverlap(op.box_lo, op.box_hi, clo, chi, tol + model.shell_thickness_m)) op.reaches.push_back(k);
     }
     if (op.reaches.empty())
       throw InputError(what + ": it reaches no compartment (extent x " + std::to_string(op.box_lo.x()) + ".." +
@@ -177,10 +178,15 @@ DamageModel BuildDamageModel(const DamageSpec& c, const Mesh& hull) {
         const Vec3 ext = op.box_hi - op.box_lo;
         ext.minCoeff(&across);
       }
+      const bool low_side = op.box_lo[across] <= lo[across] + reach, high_side = op.box_hi[across] >= hi[across] - reach;
       if (clo_all[across] <= lo[across] + reach) clo_all[across] = lo[across] - 0.01 * size;
       if (chi_all[across] >= hi[across] - reach) chi_all[across] = hi[across] + 0.01 * size;
       olo = olo.cwiseMax(clo_all);
       ohi = ohi.cwiseMin(chi_all);
+      // An opening drawn on the shell (flat across it) goes through the plating into the space.
+      const double through = model.shell_thickness_m + 1e-3 * size;
+      if (low_side) ohi[across] = std::max(ohi[across], std::min(chi_all[across], lo[across] + through));
+      if (high_side) olo[across] = std::min(olo[across], std::max(clo_all[across], hi[across] - through));
       if ((ohi - olo).minCoeff() > 0) op.cutter = meshtool::GenerateBox(olo, ohi, 1, 1, 1);
     }
     model.openings.push_back(std::move(op));
@@ -322,6 +328,54 @@ Mesh ReshapeHull(const Mesh& hull, const DamageModel& model) {
     for (int k = 0; k < 3; ++k)
       if (wall_vertex[static_cast<std::size_t>(out.panels[i].v[k])]) out.tags[i] = kTagOpeningRim;
   }
+  return out;
+}
+
+ThinReshapedHull ReshapeHullThin(const Mesh& hull, const DamageModel& model) {
+  std::vector<const Compartment*> flooded;
+  for (const auto& c : model.compartments)
+    if (c.flooded) flooded.push_back(&c);
+  if (flooded.empty()) throw InputError("no compartment is open to the sea: nothing to reshape");
+  Vec3 lo, hi;
+  hull.BoundingBox(&lo, &hi);
+  const double size = (hi - lo).norm(), reach = model.shell_thickness_m + 1e-6 * size;
+  // A box cutter's faces kept inside the plating (within the shell thickness of the hull's extent)
+  // go out beyond the hull, as with zero thickness: the space then reaches the hull's surface,
+  // whose panels inside it become the plating. A compartment given by a mesh is its own cutter.
+  auto widened = [&](const Mesh& cutter) {
+    if (cutter.num_vertices() != 8 || cutter.num_panels() != 6) return cutter;
+    Vec3 clo, chi;
+    cutter.BoundingBox(&clo, &chi);
+    for (int k = 0; k < 3; ++k) {
+      if (clo[k] <= lo[k] + reach) clo[k] = lo[k] - 0.01 * size;
+      if (chi[k] >= hi[k] - reach) chi[k] = hi[k] + 0.01 * size;
+    }
+    return meshtool::GenerateBox(clo, chi, 1, 1, 1);
+  };
+  Mesh space = widened(flooded.front()->cutter);
+  for (std::size_t i = 1; i < flooded.size(); ++i)
+    space = Boolean(space, widened(flooded[i]->cutter), BooleanOp::kUnion, "flooded space '" + flooded[i]->name + "'");
+  ThinReshapedHull out;
+  out.body = Boolean(hull, space, BooleanOp::kDifference, "reshaped hull");
+  const double eps = 1e-6 * size;
+  out.body.tags.assign(out.body.num_panels(), kTagShell);
+  for (std::size_t i = 0; i < out.body.num_panels(); ++i) {
+    const auto g = out.body.Geometry(i);
+    if (meshtool::WindingNumber(space, g.centroid + eps * g.normal) > 0.5) out.body.tags[i] = kTagCompartmentWall;
+    else if (g.normal.z() > 0.9 && g.centroid.z() > hi.z() - eps) out.body.tags[i] = kTagDeck;
+  }
+  // The spaces' solid within the hull, less the openings; its faces on the hull's surface (a step
+  // out along the normal leaves the hull) are the plating.
+  Mesh inside = Boolean(hull, space, BooleanOp::kIntersection, "flooded space within the hull");
+  for (const auto& op : model.openings)
+    if (!op.cutter.panels.empty()) inside = Boolean(inside, op.cutter, BooleanOp::kDifference, "opening '" + op.name + "'");
+  out.plating.vertices = inside.vertices;
+  for (std::size_t i = 0; i < inside.num_panels(); ++i) {
+    const auto g = inside.Geometry(i);
+    if (meshtool::WindingNumber(hull, g.centroid + eps * g.normal) < 0.5) out.plating.panels.push_back(inside.panels[i]);
+  }
+  core::MergeVertices(out.plating, 0.0);  // drops the unused vertices
+  out.plating.tags.assign(out.plating.num_panels(), kTagShell);
   return out;
 }
 

@@ -105,4 +105,16 @@ inline constexpr int kTagOpeningRim = 3;
 inline constexpr int kTagDeck = 4;
 core::Mesh ReshapeHull(const core::Mesh& hull, const DamageModel& model);
 
+// The reshaped hull for the panel method's thin walls (docs/theory/bem.md "thin walls"), ship frame:
+// `body`, the hull solid minus the flooded spaces taken out to the hull's surface (its shell
+// outside them and, inside the hull, the spaces' bulkheads and decks; normals into the fluid, tags
+// as ReshapeHull's), and `plating`, the hull's surface inside the flooded spaces less the shell
+// openings: zero-thickness walls with the sea on one side and the floodwater on the other
+// (triangles, normals out of the hull). The model's shell thickness is not used: the plating has
+// none. Throws InputError when no compartment is flooded.
+struct ThinReshapedHull {
+  core::Mesh body, plating;
+};
+ThinReshapedHull ReshapeHullThin(const core::Mesh& hull, const DamageModel& model);
+
 }  // namespace breach::hrm
