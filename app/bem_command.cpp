@@ -15,6 +15,7 @@
 #include "breach/database/bem_files.h"
 #include "breach/dynamics/rigid_body.h"
 #include "breach/hrm/auto_lid.h"
+#include "breach/loading/damage.h"
 #include "breach/meshtool/io.h"
 #include "breach/report/bem_plots.h"
 #include "commands.h"
@@ -24,7 +25,75 @@ namespace {
 
 using core::InputError;
 
+// The case with the damage `condition` names: "damaged" keeps every opening, "damaged:NAME" the
+// shell opening NAME and the internal and deck openings.
+std::string DamageOpeningOf(const std::string& condition) {
+  if (condition == "damaged") return "";
+  if (condition.rfind("damaged:", 0) == 0 && condition.size() > 8) return condition.substr(8);
+  throw InputError("bem: --condition must be intact, damaged or damaged:NAME (a shell opening of the case), found '" + condition + "'");
+}
+
+int RunDamagedBem(BemRequest a) {
+  CheckBemRequest(a);
+  if (core::FileExtension(a.input) != "toml") throw InputError("bem: --condition " + a.condition + " needs a case file (.toml) with compartments and openings");
+  const std::string only = DamageOpeningOf(a.condition);
+  loading::LoadingCondition intact = loading::LoadCondition(a.input);
+  if (!only.empty()) {
+    auto& openings = intact.case_file->openings;
+    std::string names;
+    bool found = false;
+    for (const auto& op : openings)
+      if (op.kind == "shell") {
+        names += (names.empty() ? "" : ", ") + op.name;
+        found |= op.name == only;
+      }
+    if (!found) throw InputError("bem: --condition " + a.condition + ": the case has no shell opening '" + only + "' (its shell openings: " + (names.empty() ? "none" : names) + ")", {a.input, 0, 0, -1});
+    std::erase_if(openings, [&](const core::OpeningSpec& op) { return op.kind == "shell" && op.name != only; });
+  }
+  const loading::DamagedCondition damaged = loading::AnalyseDamage(intact);
+  const loading::DamagedBody dmg = loading::DamagedBodyOf(intact, damaged, a.panel_size_m, a.max_panels);
+  if (a.field_points_m.empty()) a.field_points_m = dmg.free_surface_points;
+  const bem::SweepSpec spec = SweepSpecOf(a, dmg.body);
+  const core::Mesh& wet = dmg.body.wet.mesh;
+  const core::Mesh lid = LidMode(a) == "none" ? core::Mesh{} : dmg.lid;
+  std::fprintf(stderr, "bem: damaged (%s): the reshaped hull remeshed to %.3g m panels: %zu body panels, %zu thin-wall panels (plating), %zu free-surface points\n",
+               a.condition.c_str(), dmg.panel_size_m, wet.num_panels(), dmg.plating.num_panels(), a.field_points_m.size());
+  CheckMemory(spec, wet.num_panels() + dmg.plating.num_panels(), lid.num_panels());
+  TellMeshJudgement(wet, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
+  const bem::Sweep sweep(wet, lid, spec, bem::SymmetryPlanes{}, dmg.plating);
+  const database::BemRunInfo info{a.input + " (" + a.condition + ")", BREACH_VERSION};
+  BemProgress progress(a.quiet, a.time_limit_s, wet.num_panels() + dmg.plating.num_panels());
+  std::vector<bem::SweepObserver*> observers{&progress};
+  std::optional<database::BemResultWriter> writer;
+  std::optional<database::BemCheckpoint> checkpoint;
+  if (!a.output.empty()) {
+    writer.emplace(a.output, sweep, info);
+    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart);
+    observers.insert(observers.end(), {&*writer, &*checkpoint});
+    TellResume(*checkpoint);
+  }
+  std::optional<InterruptToStop> interrupt;
+  if (checkpoint) interrupt.emplace();
+  const bem::SweepResult result = sweep.Run(observers);
+  if (!result.complete) {
+    std::fprintf(stderr, "bem: stopped with %zu of %zu frequencies solved; %s holds them: rerun the same command to continue\n", result.frequencies.size(),
+                 spec.omega_rad_s.size(), checkpoint->path().c_str());
+    return kExitIncomplete;
+  }
+  TellSanity(result);
+  if (!a.plot.empty()) {
+    const std::string rao_png = report::PlotBemSweep(a.plot, PlotTitle(a.input) + " " + a.condition, result, spec.options.headings_rad.front());
+    std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
+  }
+  if (a.json)
+    PrintJson(database::BemResultJson(sweep, result, info));
+  else if (a.table)
+    PrintBemTable(a.input, sweep, result);
+  return kExitOk;
+}
+
 int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr) {
+  if (a.condition != "intact" && !prepared) return RunDamagedBem(a);
   CheckBemRequest(a);
   const bool is_case = core::FileExtension(a.input) == "toml";
   const loading::FloatingBody body = prepared  ? *prepared
@@ -117,6 +186,14 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option(
       "--field", text->field,
       "Field points 'x,y,z/x,y,z/...' (m, earth-aligned, waterplane z = 0): pressure and, on z = 0, elevation RAOs");
+  c->add_option("--condition", args->condition,
+                "intact (default), damaged (the case's damage: the reshaped hull, its plating as thin walls, the lid of "
+                "the intact part, field points on the flooded free surface) or damaged:NAME (through the shell opening NAME alone)");
+  c->add_option("--panel-size", args->panel_size_m,
+                "With --condition damaged: the remeshing panel size in m (default 1.3 times the square root of the hull "
+                "mesh's mean panel area)");
+  c->add_option("--max-panels", args->max_panels, "With --condition damaged: refuse more panels than this (default 40000, "
+                "about what a dense solve fits in 24 GiB)");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
   c->add_flag("--no-symmetry", args->no_symmetry, "Solve the whole body even if it has planes of symmetry (a check)");

@@ -46,6 +46,12 @@ struct BemRequest {
   std::optional<double> depth_m, time_limit_s;
   bool json = false, quiet = false, no_symmetry = false, restart = false, accept_gaps = false;
   bool table = true;  // print the summary table on stdout
+  // "intact" (the default), "damaged" (every shell opening of the case) or "damaged:NAME" (the
+  // damage through the shell opening NAME alone): the damaged ship's reshaped hull with its
+  // plating as thin walls (loading::DamagedBodyOf).
+  std::string condition = "intact";
+  double panel_size_m = 0.0;  // damaged: the remeshing panel size (0: from the hull mesh)
+  std::size_t max_panels = 40'000;
 };
 // `body`: the case's hull already at its equilibrium (breach run), else prepared from `input`.
 void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body = nullptr);

@@ -36,8 +36,8 @@ SweepSpec Prepared(SweepSpec spec) {
 }
 }  // namespace
 
-Sweep::Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec, std::optional<SymmetryPlanes> symmetry)
-    : wetted_(wetted), lid_(lid), spec_(Prepared(std::move(spec))), solver_(wetted_, spec_.options, lid_, symmetry) {
+Sweep::Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec, std::optional<SymmetryPlanes> symmetry, const core::Mesh& thin)
+    : wetted_(wetted), lid_(lid), thin_(thin), spec_(Prepared(std::move(spec))), solver_(wetted_, spec_.options, lid_, symmetry, thin_) {
   solver_.CheckFieldPoints(spec_.field_points_m);
 }
 
@@ -79,8 +79,8 @@ SweepResult Sweep::Run(std::span<SweepObserver* const> observers) const {
     for (SweepObserver* o : observers) o->OnLimitsStarted();
     const auto t0 = std::chrono::steady_clock::now();
     const SymmetryPlanes planes = solver_.symmetry();
-    out.limits.zero = AddedMassLimit(wetted_, FrequencyLimit::kZero, spec_.options, planes);
-    out.limits.infinite = AddedMassLimit(wetted_, FrequencyLimit::kInfinite, spec_.options, planes);
+    out.limits.zero = AddedMassLimit(wetted_, FrequencyLimit::kZero, spec_.options, planes, thin_);
+    out.limits.infinite = AddedMassLimit(wetted_, FrequencyLimit::kInfinite, spec_.options, planes, thin_);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (SweepObserver* o : observers) o->OnLimits(out.limits, false, s);
   }

@@ -123,7 +123,8 @@ Json SweepKey(const bem::Sweep& sweep, const std::string& program) {
   const core::Vec3& reference = o.reference_point_m;
   Json key;
   key["program"] = program;
-  key["geometry"] = core::GeometryHash({&sweep.wetted(), &sweep.lid()});
+  key["geometry"] = sweep.thin().num_panels() == 0 ? core::GeometryHash({&sweep.wetted(), &sweep.lid()})
+                                                    : core::GeometryHash({&sweep.wetted(), &sweep.lid(), &sweep.thin()});
   key["panels"] = sweep.num_panels();
   key["lid_panels"] = sweep.num_lid_panels();
   key["rho_kg_m3"] = o.rho_kg_m3;

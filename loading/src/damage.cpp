@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "breach/core/error.h"
 #include "breach/core/units.h"
+#include "breach/dynamics/rigid_body.h"
 #include "breach/hrm/lid.h"
+#include "breach/hrm/remesh.h"
 #include "breach/meshtool/io.h"
 
 namespace breach::loading {
@@ -106,6 +110,76 @@ DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingConditi
   }
   if (!free_segments.empty())
     out.free_surface = hrm::TriangulateWaterplane(free_segments, position, d.options.reference_point_m, 0.25 * panel);
+  return out;
+}
+
+DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m, std::size_t max_panels) {
+  if (!intact.case_file) throw core::InputError("the damaged panel method needs a case file", {intact.name, 0, 0, -1});
+  const core::Case& c = *intact.case_file;
+  const auto& position = d.lost_buoyancy.position;
+  // Nothing floods through an opening clear of the water: say which and by how much.
+  double lowest = std::numeric_limits<double>::infinity();
+  std::string names;
+  for (const auto& op : d.model.openings) {
+    if (op.kind != "shell") continue;
+    names += (names.empty() ? "'" : ", '") + op.name + "'";
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? op.box_hi.x() : op.box_lo.x(), (k & 2) ? op.box_hi.y() : op.box_lo.y(), (k & 4) ? op.box_hi.z() : op.box_lo.z());
+      lowest = std::min(lowest, Freeboard(position, d.options, corner));
+    }
+  }
+  if (names.empty()) throw core::InputError("the damage case has no shell opening: nothing floods, the ship is intact", {c.path, 0, 0, -1});
+  if (lowest > 0.0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " lies above the waterline at the damaged equilibrium (lowest point %.3g m above the water): nothing floods, the ship is intact", lowest);
+    throw core::InputError("the shell opening " + names + buf, {c.path, 0, 0, -1});
+  }
+  bool any = false;
+  for (const auto& comp : d.model.compartments) any |= comp.flooded;
+  if (!any) throw core::InputError("no compartment is open to the sea: nothing floods, the ship is intact", {c.path, 0, 0, -1});
+  DamagedBody out;
+  if (panel_size_m <= 0.0) {
+    double area = 0.0;
+    for (std::size_t i = 0; i < intact.hull.num_panels(); ++i) area += intact.hull.Geometry(i).area;
+    panel_size_m = 1.3 * std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, intact.hull.num_panels())));
+  }
+  out.panel_size_m = panel_size_m;
+  const hrm::ThinReshapedHull reshaped = hrm::ReshapeHullThin(intact.hull, d.model);
+  meshtool::WettedSurface body = meshtool::ExtractWettedSurface(reshaped.body, position, d.options);
+  const meshtool::WettedSurface plating = meshtool::ExtractWettedSurface(reshaped.plating, position, d.options);
+  body.mesh = hrm::RemeshForPanels(body.mesh, panel_size_m, "the damaged hull's wetted body", 30.0, max_panels);
+  out.plating = hrm::RemeshForPanels(plating.mesh, panel_size_m, "the damaged hull's wetted plating", 30.0, max_panels);
+  if (body.mesh.num_panels() + out.plating.num_panels() > max_panels)
+    throw core::InputError("the damaged hull needs " + std::to_string(body.mesh.num_panels() + out.plating.num_panels()) + " panels at " +
+                               std::to_string(panel_size_m) + " m, more than the cap of " + std::to_string(max_panels) + " (raise --max-panels or the panel size)",
+                           {c.path, 0, 0, -1});
+  // Ship frame to the earth-aligned frame of the wetted surfaces: x = R (x_ship - ref) - h e_z.
+  const core::Mat3 r = meshtool::AttitudeRotation(position);
+  const double h = body.waterplane_z_earth_m;
+  auto earth = [&](const Vec3& x) {
+    Vec3 e = r * (x - d.options.reference_point_m);
+    e.z() -= h;
+    return e;
+  };
+  const DamagedWaterplanes planes = WaterplanesOf(d, intact);
+  out.lid = planes.lid;
+  for (auto& v : out.lid.vertices) {
+    v = earth(v);
+    v.z() = 0.0;
+  }
+  for (std::size_t i = 0; i < planes.free_surface.num_panels(); ++i) {
+    Vec3 x = earth(planes.free_surface.Geometry(i).centroid);
+    x.z() = 0.0;
+    out.free_surface_points.push_back(x);
+  }
+  FloatingBody& b = out.body;
+  b.wet = std::move(body);
+  b.reference_point_m = Vec3(0, 0, -h);
+  b.rho_kg_m3 = c.environment.rho_kg_m3;
+  b.g_m_s2 = c.environment.g_m_s2;
+  b.depth_m = c.environment.water_depth_m;
+  b.stiffness = d.lost_buoyancy.hydrostatics.stiffness;
+  b.mass = dynamics::RigidBodyMass(*intact.options.mass_kg, d.lost_buoyancy.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
   return out;
 }
 

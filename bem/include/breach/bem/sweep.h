@@ -73,16 +73,19 @@ class SweepObserver {
 class Sweep {
  public:
   // The solver is built here (InputError for a bad mesh, lid or spec; field points checked).
-  // `symmetry`: the planes to use, from DetectSymmetry (detected here when not given).
+  // `symmetry`: the planes to use, from DetectSymmetry (detected here when not given). `thin`:
+  // zero-thickness walls wetted on both sides (BemSolver; a damaged ship's plating).
   Sweep(const core::Mesh& wetted, const core::Mesh& lid, SweepSpec spec,
-        std::optional<SymmetryPlanes> symmetry = std::nullopt);
+        std::optional<SymmetryPlanes> symmetry = std::nullopt, const core::Mesh& thin = core::Mesh{});
 
   const BemSolver& solver() const { return solver_; }
   const core::Mesh& wetted() const { return wetted_; }
   const core::Mesh& lid() const { return lid_; }
+  const core::Mesh& thin() const { return thin_; }
   const SweepSpec& spec() const { return spec_; }
   SymmetryPlanes symmetry() const { return solver_.symmetry(); }
   std::size_t num_panels() const { return wetted_.num_panels(); }
+  std::size_t num_thin_panels() const { return thin_.num_panels(); }
   std::size_t num_lid_panels() const { return solver_.num_lid_panels(); }
 
   // The limits, then every frequency; NumericalError from a solve propagates (what the observers
@@ -93,7 +96,7 @@ class Sweep {
   FrequencyRecord SolveFrequency(double omega_rad_s) const;
 
  private:
-  core::Mesh wetted_, lid_;
+  core::Mesh wetted_, lid_, thin_;
   SweepSpec spec_;
   BemSolver solver_;
 };

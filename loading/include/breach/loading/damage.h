@@ -34,4 +34,22 @@ struct DamagedWaterplanes {
 };
 DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingCondition& intact);
 
+// The damaged ship for the panel method (docs/theory/bem.md "thin walls"), at the lost-buoyancy
+// equilibrium, earth-aligned with the calm waterplane z = 0 (as FloatingBody): the reshaped hull's
+// wetted body (hrm::ReshapeHullThin: the shell outside the flooded spaces and their bulkheads and
+// decks) and its wetted plating as thin walls, both remeshed to panels of about panel_size_m
+// (hrm::RemeshForPanels); the lid of the intact part only; the centroids of the flooded spaces'
+// free surface as field points; the ship's mass about the reference point and the lost-buoyancy
+// stiffness. panel_size_m = 0 takes 1.3 times the square root of the hull mesh's mean panel
+// area (about 1.4 times the hull's panel count as triangles). InputError when no shell opening
+// reaches below the waterplane (nothing floods), or when the remeshed panels would exceed
+// max_panels.
+struct DamagedBody {
+  FloatingBody body;  // body.wet.mesh: the wetted body part
+  core::Mesh plating, lid;
+  std::vector<core::Vec3> free_surface_points;
+  double panel_size_m = 0.0;  // the one used
+};
+DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m = 0.0, std::size_t max_panels = 40'000);
+
 }  // namespace breach::loading
