@@ -33,7 +33,9 @@ std::string DamageOpeningOf(const std::string& condition) {
   throw InputError("bem: --condition must be intact, damaged or damaged:NAME (a shell opening of the case), found '" + condition + "'");
 }
 
-int RunDamagedBem(BemRequest a) {
+int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
+
+int RunDamagedBem(const BemRequest& a) {
   CheckBemRequest(a);
   if (core::FileExtension(a.input) != "toml") throw InputError("bem: --condition " + a.condition + " needs a case file (.toml) with compartments and openings");
   const std::string only = DamageOpeningOf(a.condition);
@@ -50,7 +52,10 @@ int RunDamagedBem(BemRequest a) {
     if (!found) throw InputError("bem: --condition " + a.condition + ": the case has no shell opening '" + only + "' (its shell openings: " + (names.empty() ? "none" : names) + ")", {a.input, 0, 0, -1});
     std::erase_if(openings, [&](const core::OpeningSpec& op) { return op.kind == "shell" && op.name != only; });
   }
-  const loading::DamagedCondition damaged = loading::AnalyseDamage(intact);
+  return SweepDamaged(a, intact, loading::AnalyseDamage(intact));
+}
+
+int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged) {
   const loading::DamagedBody dmg = loading::DamagedBodyOf(intact, damaged, a.panel_size_m, a.max_panels);
   if (a.field_points_m.empty()) a.field_points_m = dmg.free_surface_points;
   const bem::SweepSpec spec = SweepSpecOf(a, dmg.body);
@@ -152,6 +157,11 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
 }  // namespace
 
 void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body) { RunBem(request, body); }
+
+void RunDamagedBemSweep(const BemRequest& request, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged) {
+  CheckBemRequest(request);
+  SweepDamaged(request, intact, damaged);
+}
 
 void AddBemCommand(CLI::App& app, Runner* run) {
   struct Text {

@@ -12,6 +12,7 @@
 #include "breach/bem/sweep.h"
 #include "breach/core/mesh.h"
 #include "breach/loading/condition.h"
+#include "breach/loading/damage.h"
 
 namespace breach::app {
 
@@ -55,6 +56,9 @@ struct BemRequest {
 };
 // `body`: the case's hull already at its equilibrium (breach run), else prepared from `input`.
 void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body = nullptr);
+// The damaged ship's sweep (request.condition "damaged...") from a condition already analysed
+// (breach run).
+void RunDamagedBemSweep(const BemRequest& request, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
 // The summary table of a sweep on stdout (A11, A33, A55, B11, B33, B55 per frequency).
 void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result);
 

@@ -93,6 +93,17 @@ int Run(const RunArgs& a) {
     RunBemSweep(sweep, &body);
     summary.pictures.push_back(sweep.plot);
     summary.pictures.push_back(file("bem-rao.png"));
+    // 5. The damaged ship's: the reshaped hull with its plating as thin walls, at the lost-buoyancy
+    // equilibrium, with the elevation of the flooded free surface (docs/theory/bem.md).
+    if (damage) {
+      BemRequest dmg = sweep;
+      dmg.condition = "damaged";
+      dmg.output = summary.bem_damaged = file("bem-damaged.h5");
+      dmg.plot = file("bem-damaged.png");
+      RunDamagedBemSweep(dmg, st, *damage);
+      summary.pictures.push_back(dmg.plot);
+      summary.pictures.push_back(file("bem-damaged-rao.png"));
+    }
   }
 
   if (a.json)

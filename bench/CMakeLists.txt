@@ -12,3 +12,5 @@ target_link_libraries(bench_bem PRIVATE breach_bem breach_meshtool breach_core P
 find_package(OpenMP REQUIRED)
 add_executable(bench_sws bench_sws.cpp)
 target_link_libraries(bench_sws PRIVATE breach_runtime breach_core OpenMP::OpenMP_CXX breach_build_flags)
+add_executable(bench_damaged_bem bench_damaged_bem.cpp)
+target_link_libraries(bench_damaged_bem PRIVATE breach_loading breach_bem breach_hrm breach_meshtool breach_core breach_build_flags)

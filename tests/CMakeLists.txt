@@ -22,6 +22,7 @@ add_executable(breach_tests
   test_bem_sanity.cpp
   test_bem_thin.cpp
   test_bem_damaged.cpp
+  test_bem_moonpool.cpp
   test_sws.cpp
   test_roll.cpp
   test_linear_motion.cpp

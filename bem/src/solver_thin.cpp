@@ -103,12 +103,43 @@ void BemSolver::SolveWithThin(double omega, const WaveTerm& wave, const Eigen::M
   core::LargeComplexMatrix dmat(nt, nt);
   rhs = Eigen::MatrixXcd::Zero(nt, m);
   const double depth = options_.depth_m, far = kThinFar * options_.far_ratio;
+  // Body-body pairs: W(x_i, q_k) is symmetric and both are centroids, so one evaluation serves
+  // (i, k) and (k, i), as in SolveSystem; row k's sources go to a per-thread right-hand side.
+#pragma omp parallel
+  {
+    Eigen::MatrixXcd local = Eigen::MatrixXcd::Zero(nb, m);
+#pragma omp for schedule(dynamic, 8) nowait
+    for (Eigen::Index i = 0; i < nb; ++i) {
+      const auto is = static_cast<std::size_t>(i);
+      const FlatPanel& pi = panels_[is];
+      for (Eigen::Index k = i; k < nb; ++k) {
+        const auto ks = static_cast<std::size_t>(k);
+        const FlatPanel& pk = panels_[ks];
+        Complex w, dw_dr, dw_dzeta, dw_dz;
+        wave.EvaluatePanels(pi.centroid, is, pk.centroid, ks, w, dw_dr, dw_dzeta, dw_dz);
+        const double dx = pk.centroid.x() - pi.centroid.x(), dy = pk.centroid.y() - pi.centroid.y();
+        const double r = std::sqrt(dx * dx + dy * dy), inv_r = r > 0.0 ? 1.0 / r : 0.0;
+        double rd, rs, rd2, rs2;
+        RankinePair(pi.centroid, ks, pk.centroid, is, rd, rs, rd2, rs2);
+        const double radial_k = (dx * pk.normal.x() + dy * pk.normal.y()) * inv_r;
+        dmat(i, k) = (i == k ? 2.0 * core::kPi : 0.0) - (rd + pk.area * (dw_dr * radial_k + dw_dzeta * pk.normal.z()));
+        local.row(i) -= (rs + pk.area * w) * vn.row(k);
+        if (i != k) {
+          const double radial_i = -(dx * pi.normal.x() + dy * pi.normal.y()) * inv_r;
+          dmat(k, i) = -(rd2 + pi.area * (dw_dr * radial_i + dw_dz * pi.normal.z()));
+          local.row(k) -= (rs2 + pi.area * w) * vn.row(i);
+        }
+      }
+    }
+#pragma omp critical
+    rhs.topRows(nb) += local;
+  }
 #pragma omp parallel for schedule(dynamic, 4)
   for (Eigen::Index i = 0; i < nt; ++i) {
     const bool lid_row = i >= np, thin_row = i >= nb && !lid_row;
     const Vec3& x = lid_row ? lid_[static_cast<std::size_t>(i - np)].centroid : panels_[static_cast<std::size_t>(i)].centroid;
     const FiniteDepthGreen::Profile* px = lid_row ? wave.Surface() : wave.Body(static_cast<std::size_t>(i));
-    for (Eigen::Index k = 0; k < np; ++k) {
+    for (Eigen::Index k = (i < nb ? nb : 0); k < np; ++k) {  // body rows: their body columns are done
       const auto ks = static_cast<std::size_t>(k);
       if (thin_row) {
         Complex e, f;

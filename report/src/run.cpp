@@ -58,6 +58,7 @@ nlohmann::json RunJson(const RunSummary& r) {
     j["outputs"]["damaged_paraview"] = r.damaged_paraview;
   }
   if (!r.bem.empty()) j["outputs"]["bem"] = r.bem;
+  if (!r.bem_damaged.empty()) j["outputs"]["bem_damaged"] = r.bem_damaged;
   j["compartments"] = cs.compartments.size();
   j["openings"] = cs.openings.size();
   return j;
@@ -85,6 +86,7 @@ void PrintRun(const RunSummary& r) {
   for (const auto& p : r.pictures) std::printf("  picture: %s\n", p.c_str());
   std::printf("  ParaView: %s\n", r.paraview.c_str());
   if (!r.bem.empty()) std::printf("  BEM results (HDF5, docs/formats.md): %s\n", r.bem.c_str());
+  if (!r.bem_damaged.empty()) std::printf("  damaged BEM results (thin-wall plating, HDF5): %s\n", r.bem_damaged.c_str());
 }
 
 }  // namespace breach::report

@@ -27,7 +27,7 @@ struct RunSummary {
   const loading::IntactCondition* intact = nullptr;
   const loading::DamagedCondition* damage = nullptr;  // null when the case declares no damage
   std::vector<std::string> pictures;
-  std::string paraview, damaged_paraview, gz_table, bem;  // file paths (empty: not written)
+  std::string paraview, damaged_paraview, gz_table, bem, bem_damaged;  // file paths (empty: not written)
 };
 nlohmann::json RunJson(const RunSummary& run);
 void PrintRun(const RunSummary& run);
