@@ -30,7 +30,7 @@ using core::InputError;
 std::string DamageOpeningOf(const std::string& condition) {
   if (condition == "damaged") return "";
   if (condition.rfind("damaged:", 0) == 0 && condition.size() > 8) return condition.substr(8);
-  throw InputError("bem: --condition must be intact, damaged or damaged:NAME (a shell opening of the case), found '" + condition + "'");
+  throw InputError("--condition must be intact, damaged or damaged:NAME (a shell opening of the case), found '" + condition + "'");
 }
 
 int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
@@ -38,20 +38,7 @@ int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const lo
 int RunDamagedBem(const BemRequest& a) {
   CheckBemRequest(a);
   if (core::FileExtension(a.input) != "toml") throw InputError("bem: --condition " + a.condition + " needs a case file (.toml) with compartments and openings");
-  const std::string only = DamageOpeningOf(a.condition);
-  loading::LoadingCondition intact = loading::LoadCondition(a.input);
-  if (!only.empty()) {
-    auto& openings = intact.case_file->openings;
-    std::string names;
-    bool found = false;
-    for (const auto& op : openings)
-      if (op.kind == "shell") {
-        names += (names.empty() ? "" : ", ") + op.name;
-        found |= op.name == only;
-      }
-    if (!found) throw InputError("bem: --condition " + a.condition + ": the case has no shell opening '" + only + "' (its shell openings: " + (names.empty() ? "none" : names) + ")", {a.input, 0, 0, -1});
-    std::erase_if(openings, [&](const core::OpeningSpec& op) { return op.kind == "shell" && op.name != only; });
-  }
+  const loading::LoadingCondition intact = ConditionWithDamage(a.input, a.condition);
   return SweepDamaged(a, intact, loading::AnalyseDamage(intact));
 }
 
@@ -157,6 +144,26 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
 }  // namespace
 
 void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body) { RunBem(request, body); }
+
+loading::LoadingCondition ConditionWithDamage(const std::string& case_path, const std::string& condition) {
+  const std::string only = DamageOpeningOf(condition);
+  loading::LoadingCondition intact = loading::LoadCondition(case_path);
+  if (!only.empty()) {
+    auto& openings = intact.case_file->openings;
+    std::string names;
+    bool found = false;
+    for (const auto& op : openings)
+      if (op.kind == "shell") {
+        names += (names.empty() ? "" : ", ") + op.name;
+        found |= op.name == only;
+      }
+    if (!found)
+      throw InputError("condition " + condition + ": the case has no shell opening '" + only + "' (its shell openings: " + (names.empty() ? "none" : names) + ")",
+                       {case_path, 0, 0, -1});
+    std::erase_if(openings, [&](const core::OpeningSpec& op) { return op.kind == "shell" && op.name != only; });
+  }
+  return intact;
+}
 
 void RunDamagedBemSweep(const BemRequest& request, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged) {
   CheckBemRequest(request);

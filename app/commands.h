@@ -59,6 +59,11 @@ void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body = 
 // The damaged ship's sweep (request.condition "damaged...") from a condition already analysed
 // (breach run).
 void RunDamagedBemSweep(const BemRequest& request, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
+// The case's loading condition with the damage `condition` names: "damaged" keeps every opening,
+// "damaged:NAME" the shell opening NAME (and the internal and deck openings); InputError naming
+// the case for an unknown opening or condition word.
+loading::LoadingCondition ConditionWithDamage(const std::string& case_path, const std::string& condition);
+void AddDatabaseCommands(CLI::App& app, Runner* run);
 // The summary table of a sweep on stdout (A11, A33, A55, B11, B33, B55 per frequency).
 void PrintBemTable(const std::string& input, const bem::Sweep& sweep, const bem::SweepResult& result);
 

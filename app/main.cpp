@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app::AddHrmCommand(app, &run);
   app::AddBemCommand(app, &run);
   app::AddDecayCommands(app, &run);
+  app::AddDatabaseCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

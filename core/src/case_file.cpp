@@ -327,6 +327,29 @@ Case ParseCase(const std::string& text, const std::string& path) {
     r.RejectUnknown();
     c.bem = s;
   }
+  if (const toml::table* db = top.OptTable("database")) {
+    TableReader r(*db, "database", path);
+    DatabaseSpec s;
+    s.line = r.line();
+    if (db->get("heel_deg")) s.heel_deg = r.Numbers("heel_deg");
+    if (s.heel_deg.empty()) r.Fail(*db->get("heel_deg"), "heel_deg", "expected at least one heel angle");
+    for (double h : s.heel_deg)
+      if (!(std::abs(h) < 90.0)) r.Fail(*db->get("heel_deg"), "heel_deg", "expected heel angles between -90 and 90 deg, found " + std::to_string(h));
+    for (std::size_t i = 1; i < s.heel_deg.size(); ++i)
+      if (!(s.heel_deg[i] > s.heel_deg[i - 1])) r.Fail(*db->get("heel_deg"), "heel_deg", "expected increasing heel angles");
+    s.omega_rad_s = r.Numbers("omega_rad_s");
+    for (double w : s.omega_rad_s)
+      if (!(w > 0.0)) r.Fail(*db->get("omega_rad_s"), "omega_rad_s", "expected positive frequencies");
+    s.headings_deg = r.Numbers("headings_deg");
+    s.conditions = r.Strings("conditions");
+    for (const auto& name : s.conditions)
+      if (name != "intact" && name != "damaged" && name.rfind("damaged:", 0) != 0)
+        r.Fail(*db->get("conditions"), "conditions", "expected \"intact\", \"damaged\" or \"damaged:OPENING\", found \"" + name + "\"");
+    s.panel_size_m = r.NumberOr("panel_size_m", 0.0);
+    if (s.panel_size_m < 0.0) r.Fail(*db->get("panel_size_m"), "panel_size_m", "expected a positive panel size (or 0: from the hull mesh)");
+    r.RejectUnknown();
+    c.database = s;
+  }
   if (const toml::table* sim = top.OptTable("simulation")) {
     TableReader r(*sim, "simulation", path);
     SimulationSpec s;

@@ -142,7 +142,8 @@ Json SweepKey(const bem::Sweep& sweep, const std::string& program) {
   return key;
 }
 
-BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart) : path_(std::move(path)), key_(std::move(key)) {
+BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart, bool keep_when_finished)
+    : path_(std::move(path)), key_(std::move(key)), keep_(keep_when_finished) {
   std::error_code ec;
   if (restart || !std::filesystem::exists(path_, ec)) return;
   const std::string remedy = "; delete it or rerun with --restart to discard it";
@@ -216,6 +217,7 @@ void BemCheckpoint::Save() const {
 }
 
 void BemCheckpoint::OnFinished(const bem::SweepResult&) {
+  if (keep_) return;
   std::error_code ec;
   std::filesystem::remove(path_, ec);
 }

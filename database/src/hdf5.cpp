@@ -1,11 +1,13 @@
 #include "breach/database/hdf5.h"
 
 #include <hdf5.h>
+#include <hdf5_hl.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 
 #include "breach/core/error.h"
 
@@ -42,6 +44,7 @@ struct H5Writer::Impl {
   std::string path, temp;
   hid_t file = -1;
   bool committed = false;
+  std::map<std::string, std::uint64_t> dimensions;  // name -> size
 };
 
 H5Writer::H5Writer(std::string path) : impl_(std::make_unique<Impl>()) {
@@ -86,6 +89,31 @@ void H5Writer::Dataset(const std::string& path, const std::vector<std::uint64_t>
   if (d.id < 0 || H5Dwrite(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     Fail(impl_->path, "cannot write dataset '" + path + "'");
   Attribute(path, "units", units);
+}
+
+void H5Writer::Dimension(const std::string& name, const std::vector<double>& values, const std::string& units) {
+  const std::string path = "/" + name;
+  Dataset(path, {values.size()}, values, units);
+  Handle d(H5Dopen2(impl_->file, path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (d.id < 0 || H5DSset_scale(d.id, name.c_str()) < 0) Fail(impl_->path, "cannot make '" + name + "' a dimension scale");
+  impl_->dimensions[name] = values.size();
+}
+
+void H5Writer::Variable(const std::string& path, const std::vector<std::string>& dims, const std::vector<double>& data, const std::string& units) {
+  std::vector<std::uint64_t> shape;
+  for (const auto& dim : dims) {
+    const auto it = impl_->dimensions.find(dim);
+    if (it == impl_->dimensions.end()) Fail(impl_->path, "variable '" + path + "': no dimension '" + dim + "' written before it");
+    shape.push_back(it->second);
+  }
+  Dataset(path, shape, data, units);
+  Handle d(H5Dopen2(impl_->file, path.c_str(), H5P_DEFAULT), H5Dclose);
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    const std::string scale = "/" + dims[i];
+    Handle s(H5Dopen2(impl_->file, scale.c_str(), H5P_DEFAULT), H5Dclose);
+    if (d.id < 0 || s.id < 0 || H5DSattach_scale(d.id, s.id, static_cast<unsigned>(i)) < 0)
+      Fail(impl_->path, "cannot attach dimension '" + dims[i] + "' to '" + path + "'");
+  }
 }
 
 void H5Writer::Commit() {

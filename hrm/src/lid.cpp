@@ -25,59 +25,54 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Point = K::Point_2;
 
-// Nesting level of each face: 0 outside everything, +1 across each constrained edge. Faces at odd
-// levels are inside the region (the classic domain marking by breadth-first search).
-std::map<Cdt::Face_handle, int> NestingLevels(const Cdt& cdt) {
-  std::map<Cdt::Face_handle, int> level;
-  std::deque<std::pair<Cdt::Face_handle, int>> border{{cdt.infinite_face(), 0}};
-  while (!border.empty()) {
-    auto [start, l] = border.front();
-    border.pop_front();
-    if (level.count(start)) continue;
-    std::deque<Cdt::Face_handle> queue{start};
-    level[start] = l;
-    while (!queue.empty()) {
-      const auto f = queue.front();
-      queue.pop_front();
-      for (int i = 0; i < 3; ++i) {
-        const auto n = f->neighbor(i);
-        if (level.count(n)) continue;
-        if (cdt.is_constrained({f, i}))
-          border.push_back({n, l + 1});
-        else {
-          level[n] = l;
-          queue.push_back(n);
-        }
-      }
-    }
+// A point's side of a set of closed waterlines (2-D segments x0, y0, x1, y1): the crossing number
+// of a ray towards +x, odd inside (half-open rule at the segments' ends).
+bool Odd(const std::vector<std::array<double, 4>>& segs, double x, double y) {
+  bool odd = false;
+  for (const auto& s : segs) {
+    const bool a = s[1] > y, b = s[3] > y;
+    if (a == b) continue;
+    const double xc = s[0] + (y - s[1]) * (s[2] - s[0]) / (s[3] - s[1]);
+    if (xc > x) odd = !odd;
   }
-  return level;
+  return odd;
 }
 
 }  // namespace
 
 core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& segments, const meshtool::FloatingPosition& position,
-                                 const core::Vec3& ref, double max_edge_m) {
+                                 const core::Vec3& ref, double max_edge_m, const std::vector<std::array<core::Vec3, 2>>& holes) {
   const core::Mat3 r = meshtool::AttitudeRotation(position);
   double h = 0.0;
   Cdt cdt;
+  std::vector<std::array<double, 4>> outer, inner;
   for (const auto& s : segments) {
     const core::Vec3 a = r * (s[0] - ref), b = r * (s[1] - ref);
     h += 0.5 * (a.z() + b.z());
     cdt.insert_constraint(Point(a.x(), a.y()), Point(b.x(), b.y()));
+    outer.push_back({a.x(), a.y(), b.x(), b.y()});
+  }
+  for (const auto& s : holes) {
+    const core::Vec3 a = r * (s[0] - ref), b = r * (s[1] - ref);
+    cdt.insert_constraint(Point(a.x(), a.y()), Point(b.x(), b.y()));
+    inner.push_back({a.x(), a.y(), b.x(), b.y()});
   }
   if (segments.empty()) throw core::NumericalError("no waterline: the waterplane has no area to panel");
   h /= static_cast<double>(segments.size());
+  // Inside the waterlines of `segments` (odd crossings) and outside those of `holes`: a hole may
+  // share its edges with the outer waterline (a full-breadth compartment), which a nesting count
+  // across constrained edges would get wrong.
+  auto inside = [&](double x, double y) { return Odd(outer, x, y) && !Odd(inner, x, y); };
   // Interior points on a regular grid of spacing max_edge_m, inserted where they fall inside the
   // region and at least 0.4 spacing from the waterline (no slivers along it). CGAL's Delaunay
   // refiner is not used: the sharp angles of a waterline at a fine stem make it fail.
   if (max_edge_m > 0) {
-    const auto inside = NestingLevels(cdt);
     double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
     std::vector<std::array<double, 4>> segs;
-    for (const auto& s : segments) {
-      const core::Vec3 a = r * (s[0] - ref), b = r * (s[1] - ref);
-      segs.push_back({a.x(), a.y(), b.x(), b.y()});
+    for (const auto& s : outer) segs.push_back(s);
+    for (const auto& s : inner) segs.push_back(s);
+    for (const auto& sg : outer) {
+      const core::Vec3 a(sg[0], sg[1], 0.0), b(sg[2], sg[3], 0.0);
       xmin = std::min({xmin, a.x(), b.x()});
       xmax = std::max({xmax, a.x(), b.x()});
       ymin = std::min({ymin, a.y(), b.y()});
@@ -90,10 +85,7 @@ core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& s
     for (long i = 1; i < nx; ++i)
       for (long j = 1; j < ny; ++j) {
         const double x = xmin + i * h_grid, y = ymin + j * h_grid;
-        const auto f = cdt.locate(Point(x, y));
-        if (cdt.is_infinite(f)) continue;
-        const auto it = inside.find(f);
-        if (it == inside.end() || it->second % 2 == 0) continue;
+        if (!inside(x, y)) continue;
         double dmin = std::numeric_limits<double>::infinity();
         for (const auto& sg : segs) {
           const double ex = sg[2] - sg[0], ey = sg[3] - sg[1], l2 = ex * ex + ey * ey;
@@ -104,7 +96,6 @@ core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& s
       }
     for (const auto& q : extra) cdt.insert(q);
   }
-  const auto level = NestingLevels(cdt);
   core::Mesh m;
   std::map<Cdt::Vertex_handle, std::int32_t> index;
   auto id = [&](Cdt::Vertex_handle v) {
@@ -117,8 +108,8 @@ core::Mesh TriangulateWaterplane(const std::vector<std::array<core::Vec3, 2>>& s
     return i;
   };
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    auto it = level.find(f);
-    if (it == level.end() || it->second % 2 == 0) continue;
+    const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if (!inside(c.x(), c.y())) continue;
     // CGAL's faces are counter-clockwise seen from +z': the normal points up.
     m.panels.push_back(core::Panel::Triangle(id(f->vertex(0)), id(f->vertex(1)), id(f->vertex(2))));
   }

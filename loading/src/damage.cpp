@@ -9,6 +9,7 @@
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/dynamics/rigid_body.h"
+#include "breach/hrm/boolean.h"
 #include "breach/hrm/lid.h"
 #include "breach/hrm/remesh.h"
 #include "breach/meshtool/io.h"
@@ -86,37 +87,46 @@ DamagedCondition AnalyseDamage(const LoadingCondition& intact) {
   return d;
 }
 
-DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingCondition& intact) {
+DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingCondition& intact, const meshtool::Equilibrium* at) {
   // Panels of about a twentieth of the waterplane's size; the free surface four times finer (it
   // carries the sloshing and piston modes).
-  const auto& position = d.lost_buoyancy.position;
-  const double panel = 0.05 * std::sqrt(std::max(1.0, d.lost_buoyancy.hydrostatics.waterplane_area_m2));
+  const meshtool::Equilibrium& eq = at ? *at : d.lost_buoyancy;
+  const auto& position = eq.position;
+  const double panel = 0.05 * std::sqrt(std::max(1.0, eq.hydrostatics.waterplane_area_m2));
   DamagedWaterplanes out;
-  out.lid = hrm::TriangulateWaterplane(d.lost_buoyancy.hydrostatics.waterline_segments, position,
-                                       d.options.reference_point_m, panel);
-  std::vector<std::array<core::Vec3, 2>> free_segments;
+  // The flooded spaces as one solid (connected compartments share faces, whose waterline would
+  // otherwise count twice), and its waterline at this position: the free surface, and the hole
+  // in the lid (the hull's waterline bounds it outside; even-odd nesting).
+  core::Mesh space;
+  int flooded = 0;
   for (const auto& comp : d.model.compartments) {
     if (!comp.flooded) continue;
+    space = flooded++ == 0 ? comp.mesh : hrm::Boolean(space, comp.mesh, hrm::BooleanOp::kUnion, "flooded space '" + comp.name + "'");
+  }
+  std::vector<std::array<core::Vec3, 2>> free_segments;
+  if (flooded > 0) {
     meshtool::HydrostaticsOptions o = intact.options;
     o.lost_spaces.clear();
     o.open_edge_points_m.clear();
     o.mass_kg.reset();
     try {
-      const auto h = meshtool::ComputeHydrostatics(comp.mesh, position, o);
-      free_segments.insert(free_segments.end(), h.waterline_segments.begin(), h.waterline_segments.end());
+      free_segments = meshtool::ComputeHydrostatics(space, position, o).waterline_segments;
     } catch (const core::NumericalError&) {
-      // This compartment is clear of the water: no free surface in it.
+      // The flooded spaces are clear of the water: no free surface in them.
     }
   }
+  out.lid = hrm::TriangulateWaterplane(eq.hydrostatics.waterline_segments, position, d.options.reference_point_m, panel, free_segments);
   if (!free_segments.empty())
     out.free_surface = hrm::TriangulateWaterplane(free_segments, position, d.options.reference_point_m, 0.25 * panel);
   return out;
 }
 
-DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m, std::size_t max_panels) {
+DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m, std::size_t max_panels,
+                          const meshtool::Equilibrium* at) {
   if (!intact.case_file) throw core::InputError("the damaged panel method needs a case file", {intact.name, 0, 0, -1});
   const core::Case& c = *intact.case_file;
-  const auto& position = d.lost_buoyancy.position;
+  const meshtool::Equilibrium& eq = at ? *at : d.lost_buoyancy;
+  const auto& position = eq.position;
   // Nothing floods through an opening clear of the water: say which and by how much.
   double lowest = std::numeric_limits<double>::infinity();
   std::string names;
@@ -161,7 +171,7 @@ DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition
     e.z() -= h;
     return e;
   };
-  const DamagedWaterplanes planes = WaterplanesOf(d, intact);
+  const DamagedWaterplanes planes = WaterplanesOf(d, intact, &eq);
   out.lid = planes.lid;
   for (auto& v : out.lid.vertices) {
     v = earth(v);
@@ -178,9 +188,18 @@ DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition
   b.rho_kg_m3 = c.environment.rho_kg_m3;
   b.g_m_s2 = c.environment.g_m_s2;
   b.depth_m = c.environment.water_depth_m;
-  b.stiffness = d.lost_buoyancy.hydrostatics.stiffness;
-  b.mass = dynamics::RigidBodyMass(*intact.options.mass_kg, d.lost_buoyancy.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
+  b.stiffness = eq.hydrostatics.stiffness;
+  b.mass = dynamics::RigidBodyMass(*intact.options.mass_kg, eq.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
   return out;
+}
+
+meshtool::Equilibrium EquilibriumAtHeel(const LoadingCondition& intact, const DamagedCondition* damaged, double heel_rad) {
+  meshtool::FloatingPosition start;
+  start.z_m = damaged ? damaged->lost_buoyancy.position.z_m : intact.draft_guess_m;
+  start.heel_rad = heel_rad;
+  meshtool::EquilibriumOptions eo;
+  eo.fix_heel = true;
+  return meshtool::SolveEquilibrium(intact.hull, damaged ? damaged->options : intact.options, start, eo);
 }
 
 }  // namespace breach::loading

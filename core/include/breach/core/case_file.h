@@ -69,6 +69,17 @@ struct BemSpec {
   std::string lid = "auto";  // "auto" or "none"
 };
 
+// [database] (docs/case-file.md): the hydrodynamic database's axes.
+struct DatabaseSpec {
+  std::vector<double> heel_deg{0.0};    // heel angles, deg (starboard down positive)
+  std::vector<double> omega_rad_s;      // empty: the [bem] list
+  std::vector<double> headings_deg;     // empty: the [bem] list, else 0
+  // "intact", "damaged" (the case's damage), "damaged:NAME" (through the shell opening NAME alone).
+  std::vector<std::string> conditions;  // empty: intact, and damaged when the case has a damage
+  double panel_size_m = 0.0;            // damaged conditions' remeshing (0: from the hull mesh)
+  int line = 0;
+};
+
 struct SimulationSpec {
   double duration_s = 0.0;
   double time_step_s = 0.0;
@@ -85,6 +96,7 @@ struct Case {
   std::vector<CompartmentSpec> compartments;
   std::vector<OpeningSpec> openings;
   std::optional<BemSpec> bem;
+  std::optional<DatabaseSpec> database;
   std::optional<SimulationSpec> simulation;
 };
 

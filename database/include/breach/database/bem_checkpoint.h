@@ -23,7 +23,9 @@ class BemCheckpoint : public bem::SweepObserver {
  public:
   // Reads `path` if it exists (unless `restart`): InputError, naming the file, if it cannot be
   // read or was written for another run (the key's differing entries are listed).
-  BemCheckpoint(std::string path, nlohmann::json key, bool restart);
+  // keep_when_finished: the file stays when the sweep finishes (a database's parts, which its
+  // build removes once the database is written).
+  BemCheckpoint(std::string path, nlohmann::json key, bool restart, bool keep_when_finished = false);
 
   const std::string& path() const { return path_; }
   std::size_t loaded_frequencies() const { return loaded_; }
@@ -35,7 +37,7 @@ class BemCheckpoint : public bem::SweepObserver {
   void OnLimits(const bem::FrequencyLimits& limits, bool stored, double seconds) override;  // saves
   void OnFrequency(const bem::FrequencyRecord& record, bool stored, std::size_t solved,
                    std::size_t to_solve) override;           // saves
-  void OnFinished(const bem::SweepResult& result) override;  // removes the file
+  void OnFinished(const bem::SweepResult& result) override;  // removes the file (unless kept)
 
  private:
   void Save() const;
@@ -45,6 +47,7 @@ class BemCheckpoint : public bem::SweepObserver {
   std::optional<bem::FrequencyLimits> limits_;
   std::vector<bem::FrequencyRecord> done_;
   std::size_t loaded_ = 0;
+  bool keep_ = false;
 };
 
 }  // namespace breach::database

@@ -24,6 +24,11 @@ class H5Writer {
   void Attribute(const std::string& object, const std::string& name, double value);
   // data in C order (last index fastest), size the product of shape.
   void Dataset(const std::string& path, const std::vector<std::uint64_t>& shape, const std::vector<double>& data, const std::string& units);
+  // netCDF-4 conventions (what xarray and h5netcdf read as labelled axes): a dimension is a 1-D
+  // dataset at "/name" marked as an HDF5 dimension scale; a variable names its dimensions (each
+  // written by Dimension first, its shape theirs) and is attached to their scales.
+  void Dimension(const std::string& name, const std::vector<double>& values, const std::string& units);
+  void Variable(const std::string& path, const std::vector<std::string>& dims, const std::vector<double>& data, const std::string& units);
   void Commit();
 
  private:

@@ -32,7 +32,8 @@ DamagedCondition AnalyseDamage(const LoadingCondition& intact);
 struct DamagedWaterplanes {
   core::Mesh lid, free_surface;
 };
-DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingCondition& intact);
+// `at`: another equilibrium of the damaged ship (a fixed heel) instead of d.lost_buoyancy.
+DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingCondition& intact, const meshtool::Equilibrium* at = nullptr);
 
 // The damaged ship for the panel method (docs/theory/bem.md "thin walls"), at the lost-buoyancy
 // equilibrium, earth-aligned with the calm waterplane z = 0 (as FloatingBody): the reshaped hull's
@@ -50,6 +51,12 @@ struct DamagedBody {
   std::vector<core::Vec3> free_surface_points;
   double panel_size_m = 0.0;  // the one used
 };
-DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m = 0.0, std::size_t max_panels = 40'000);
+// `at`: the damaged ship at another equilibrium (a fixed heel, database) instead of d.lost_buoyancy.
+DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m = 0.0, std::size_t max_panels = 40'000,
+                          const meshtool::Equilibrium* at = nullptr);
+
+// The equilibrium at a fixed heel (sinkage and trim free, the displacement kept) of the intact
+// ship (`damaged` null) or of the damaged one (lost buoyancy): the database's conditions.
+meshtool::Equilibrium EquilibriumAtHeel(const LoadingCondition& intact, const DamagedCondition* damaged, double heel_rad);
 
 }  // namespace breach::loading

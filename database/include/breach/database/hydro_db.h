@@ -1,0 +1,38 @@
+// The hydrodynamic database file (docs/database.md): conditions x heel x omega x heading in one
+// HDF5 file with netCDF-4 conventions (dimension scales, a units attribute on every variable, a
+// trailing `complex` = [re, im] dimension for complex arrays), readable by xarray without our code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "breach/bem/sweep.h"
+#include "breach/core/dof.h"
+
+namespace breach::database {
+
+// One (condition, heel): the floating position, the body's matrices and its sweep.
+struct DatabaseEntry {
+  std::size_t condition = 0, heel = 0;  // indices into DatabaseAxes
+  double z_m = 0.0, trim_rad = 0.0;     // equilibrium: ship-frame waterplane height at the pivot, trim
+  core::Matrix66 mass = core::Matrix66::Zero(), stiffness = core::Matrix66::Zero();
+  std::size_t body_panels = 0, thin_panels = 0, lid_panels = 0;
+  bem::SweepResult result;  // complete, frequencies in DatabaseAxes::omega_rad_s order
+};
+
+struct DatabaseAxes {
+  std::vector<std::string> conditions;  // "intact", "damaged", "damaged:NAME"
+  std::vector<double> heel_rad, omega_rad_s, headings_rad;
+};
+
+struct DatabaseProvenance {
+  std::string program, case_path, case_text, mesh_hash;
+  double rho_kg_m3 = 1025.0, g_m_s2 = 9.80665, depth_m = 0.0;  // depth: infinity for deep water
+};
+
+// Writes the database atomically (a temporary file renamed into place). Every (condition, heel)
+// pair must have its entry, each sweep complete on the axes' frequencies and headings:
+// InputError naming what is missing otherwise.
+void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std::vector<DatabaseEntry>& entries, const DatabaseProvenance& provenance);
+
+}  // namespace breach::database

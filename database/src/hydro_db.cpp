@@ -1,0 +1,153 @@
+#include "breach/database/hydro_db.h"
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/database/hdf5.h"
+
+namespace breach::database {
+
+namespace {
+
+// Units of a 6 x 6 coefficient by DOF pair (translation or rotation, force or moment).
+std::string PairUnits(const std::string& base) {
+  return base + " (kg; kg m where one DOF is a rotation; kg m^2 where both are; per s for damping)";
+}
+
+}  // namespace
+
+void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std::vector<DatabaseEntry>& entries, const DatabaseProvenance& prov) {
+  const std::size_t nc = axes.conditions.size(), nh = axes.heel_rad.size(), nw = axes.omega_rad_s.size(), nb = axes.headings_rad.size();
+  std::vector<const DatabaseEntry*> at(nc * nh, nullptr);
+  for (const auto& e : entries) {
+    if (e.condition >= nc || e.heel >= nh) throw core::InputError("database: an entry outside the axes (condition " + std::to_string(e.condition) + ", heel " + std::to_string(e.heel) + ")");
+    at[e.condition * nh + e.heel] = &e;
+  }
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t h = 0; h < nh; ++h) {
+      const DatabaseEntry* e = at[c * nh + h];
+      const std::string what = "database: condition '" + axes.conditions[c] + "' at heel " + std::to_string(core::RadToDeg(axes.heel_rad[h])) + " deg";
+      if (!e) throw core::InputError(what + " is missing");
+      if (!e->result.complete || e->result.frequencies.size() != nw) throw core::InputError(what + ": its sweep is not complete");
+      for (std::size_t w = 0; w < nw; ++w)
+        if (e->result.frequencies[w].result.omega_rad_s != axes.omega_rad_s[w] || e->result.frequencies[w].result.excitation.cols() != static_cast<Eigen::Index>(nb))
+          throw core::InputError(what + ": its frequencies or headings differ from the database's");
+    }
+  H5Writer f(path);
+  std::vector<double> cond(nc), dofs{1, 2, 3, 4, 5, 6};
+  for (std::size_t c = 0; c < nc; ++c) cond[c] = static_cast<double>(c);
+  f.Dimension("condition", cond, "1");
+  f.Dimension("heel", axes.heel_rad, "rad");
+  f.Dimension("omega", axes.omega_rad_s, "rad/s");
+  f.Dimension("heading", axes.headings_rad, "rad");
+  f.Dimension("radiating_dof", dofs, "1");
+  f.Dimension("influenced_dof", dofs, "1");
+  f.Dimension("complex", {0.0, 1.0}, "1");
+  std::string names;
+  for (const auto& c : axes.conditions) names += (names.empty() ? "" : ",") + c;
+  f.Attribute("/condition", "names", names);
+  f.Attribute("/condition", "long_name", "loading condition (its name: the attribute names, comma-separated, in index order)");
+  f.Attribute("/heel", "long_name", "heel angle, starboard down positive");
+  f.Attribute("/omega", "long_name", "wave circular frequency");
+  f.Attribute("/heading", "long_name", "wave heading: direction of travel from +x towards +y (earth-aligned frame)");
+  f.Attribute("/radiating_dof", "long_name", "motion DOF: 1 surge, 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw");
+  f.Attribute("/influenced_dof", "long_name", "force DOF: 1 surge, 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw");
+  f.Attribute("/complex", "long_name", "0: real part, 1: imaginary part");
+
+  // Fill helpers: value(c, h, ...) in C order over the named dimensions.
+  auto per_pair = [&](const std::string& name, const std::function<core::Matrix66(const DatabaseEntry&, std::size_t)>& m, bool with_omega,
+                      const std::string& units) {
+    std::vector<double> data;
+    data.reserve(nc * nh * (with_omega ? nw : 1) * 36);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t h = 0; h < nh; ++h) {
+        const DatabaseEntry& e = *at[c * nh + h];
+        for (std::size_t w = 0; w < (with_omega ? nw : 1); ++w) {
+          const core::Matrix66 v = m(e, w);
+          // [radiating j][influenced k] = M(k, j): row k the force, column j the motion.
+          for (int j = 0; j < 6; ++j)
+            for (int k = 0; k < 6; ++k) data.push_back(v(k, j));
+        }
+      }
+    std::vector<std::string> dims{"condition", "heel"};
+    if (with_omega) dims.push_back("omega");
+    dims.insert(dims.end(), {"radiating_dof", "influenced_dof"});
+    f.Variable("/" + name, dims, data, units);
+  };
+  per_pair("added_mass", [](const DatabaseEntry& e, std::size_t w) { return e.result.frequencies[w].result.added_mass; }, true, PairUnits("added mass"));
+  per_pair("radiation_damping", [](const DatabaseEntry& e, std::size_t w) { return e.result.frequencies[w].result.damping; }, true, PairUnits("damping"));
+  per_pair("added_mass_zero_frequency", [](const DatabaseEntry& e, std::size_t) { return e.result.limits.zero; }, false, PairUnits("added mass"));
+  per_pair("added_mass_infinite_frequency", [](const DatabaseEntry& e, std::size_t) { return e.result.limits.infinite; }, false, PairUnits("added mass"));
+  per_pair("mass_matrix", [](const DatabaseEntry& e, std::size_t) { return e.mass; }, false, "kg, kg m, kg m^2 by DOF pair");
+  per_pair("hydrostatic_stiffness", [](const DatabaseEntry& e, std::size_t) { return e.stiffness; }, false, "N/m, N, N m/rad by DOF pair");
+  // Complex per heading: (condition, heel, omega, heading, influenced_dof, complex).
+  auto per_heading = [&](const std::string& name, const std::function<core::Matrix6Xcd(const bem::FrequencyRecord&)>& x, const std::string& dof_dim,
+                         const std::string& units) {
+    std::vector<double> data;
+    data.reserve(nc * nh * nw * nb * 12);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t h = 0; h < nh; ++h)
+        for (std::size_t w = 0; w < nw; ++w) {
+          const core::Matrix6Xcd v = x(at[c * nh + h]->result.frequencies[w]);
+          for (std::size_t b = 0; b < nb; ++b)
+            for (int k = 0; k < 6; ++k) {
+              data.push_back(v(k, static_cast<Eigen::Index>(b)).real());
+              data.push_back(v(k, static_cast<Eigen::Index>(b)).imag());
+            }
+        }
+    f.Variable("/" + name, {"condition", "heel", "omega", "heading", dof_dim, "complex"}, data, units);
+  };
+  const std::string force_units = "N/m (force), N m/m (moment), per metre of wave amplitude";
+  per_heading("excitation_force", [](const bem::FrequencyRecord& r) { return r.result.excitation; }, "influenced_dof", force_units);
+  per_heading("froude_krylov_force", [](const bem::FrequencyRecord& r) { return r.result.froude_krylov; }, "influenced_dof", force_units);
+  per_heading("diffraction_force", [](const bem::FrequencyRecord& r) { return r.result.diffraction; }, "influenced_dof", force_units);
+  bool all_rao = true;
+  for (const auto& e : entries)
+    for (const auto& r : e.result.frequencies) all_rao &= r.rao.has_value();
+  if (all_rao)
+    per_heading("rao", [](const bem::FrequencyRecord& r) { return *r.rao; }, "radiating_dof", "m/m (translation), rad/m (rotation), per metre of wave amplitude");
+  // Per (condition, heel): the equilibrium and the problem's size; per frequency its sanity.
+  auto scalar = [&](const std::string& name, const std::function<double(const DatabaseEntry&)>& v, const std::string& units) {
+    std::vector<double> data;
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t h = 0; h < nh; ++h) data.push_back(v(*at[c * nh + h]));
+    f.Variable("/" + name, {"condition", "heel"}, data, units);
+  };
+  scalar("equilibrium_z", [](const DatabaseEntry& e) { return e.z_m; }, "m");
+  scalar("equilibrium_trim", [](const DatabaseEntry& e) { return e.trim_rad; }, "rad");
+  scalar("body_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.body_panels); }, "1");
+  scalar("thin_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.thin_panels); }, "1");
+  scalar("lid_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.lid_panels); }, "1");
+  auto per_omega = [&](const std::string& name, const std::function<double(const bem::FrequencyRecord&)>& v, const std::string& units) {
+    std::vector<double> data;
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t h = 0; h < nh; ++h)
+        for (std::size_t w = 0; w < nw; ++w) data.push_back(v(at[c * nh + h]->result.frequencies[w]));
+    f.Variable("/" + name, {"condition", "heel", "omega"}, data, units);
+  };
+  per_omega("sanity_ok", [](const bem::FrequencyRecord& r) { return r.sanity.ok() ? 1.0 : 0.0; }, "1");
+  per_omega("sanity_energy_error", [](const bem::FrequencyRecord& r) { return r.sanity.energy_error; }, "1");
+  per_omega("sanity_haskind_error", [](const bem::FrequencyRecord& r) { return r.sanity.haskind_error; }, "1");
+  per_omega("sanity_damping_asymmetry", [](const bem::FrequencyRecord& r) { return r.sanity.damping_asymmetry; }, "1");
+  // Provenance.
+  f.Attribute("/", "schema", "breach database 1");
+  f.Attribute("/", "program", prov.program);
+  f.Attribute("/", "case_path", prov.case_path);
+  f.Attribute("/", "case_text", prov.case_text);
+  f.Attribute("/", "mesh_hash", prov.mesh_hash);
+  f.Attribute("/", "rho", prov.rho_kg_m3);
+  f.Attribute("/", "g", prov.g_m_s2);
+  f.Attribute("/", "water_depth", std::isfinite(prov.depth_m) ? prov.depth_m : -1.0);
+  f.Attribute("/", "water_depth_note", "m below the calm waterplane; -1: infinite (deep water)");
+  f.Attribute("/", "time_convention", "e^{+i omega t}: a complex amplitude X means Re(X e^{i omega t}) (docs/conventions.md)");
+  f.Attribute("/", "dof_order", "surge, sway, heave, roll, pitch, yaw; rotations about the reference point");
+  f.Attribute("/", "reference_point",
+              "per (condition, heel): the point of the calm waterplane above the case's pivot, earth-aligned (the body frame's axes heeled)");
+  f.Attribute("/", "frame", "earth-aligned, z up, calm waterplane z = 0, x forward and y to port at zero heel (docs/conventions.md)");
+  f.Commit();
+}
+
+}  // namespace breach::database
