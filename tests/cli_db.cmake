@@ -1,0 +1,86 @@
+# breach db build: the hydrodynamic database of a small damaged box barge (intact and damaged, 0
+# and 5 deg heel), read back by xarray as a user would (tests/support/check_database.py), its
+# 0 deg intact entry against a plain `breach bem` run, resume after SIGKILL, bad input (issue 15).
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+find_program(PY NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PY)
+  find_program(PY python3 REQUIRED)
+endif()
+set(CHECK ${CMAKE_CURRENT_LIST_DIR}/support/check_database.py)
+
+expect_status(0 ${BREACH} mesh generate box --length 20 --beam 10 --height 4 --panel-size 1 -o ${WORK}/barge.gdf)
+set(case_text "[ship]
+name = \"barge\"
+mesh = \"barge.gdf\"
+length_m = 20.0
+beam_m = 10.0
+depth_m = 4.0
+draft_m = 2.0
+mass_kg = 410000.0
+cog_m = [0.0, 0.0, 1.5]
+radii_of_gyration_m = [3.5, 6.0, 6.5]
+reference_point_m = [0.0, 0.0, 2.0]
+shell_thickness_m = 0.0
+
+[[compartment]]
+name = \"hold\"
+box = { x_m = [-2.0, 2.0], y_m = [-5.0, 5.0], z_m = [0.0, 4.0] }
+permeability = 1.0
+
+[[opening]]
+name = \"side\"
+polygon_m = [[-1.0, -5.0, 0.5], [1.0, -5.0, 0.5], [1.0, -5.0, 1.5], [-1.0, -5.0, 1.5]]
+
+[bem]
+omega_rad_s = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]
+headings_deg = [90.0, 180.0]
+")
+file(WRITE ${WORK}/case.toml "${case_text}
+[database]
+heel_deg = [0.0, 5.0]
+")
+expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ship.h5 --quiet)
+expect_text("${last_err}" "db: wrote")
+if(NOT EXISTS ${WORK}/ship.h5 OR EXISTS ${WORK}/ship.h5.parts)
+  message(FATAL_ERROR "db build: expected ship.h5 and no parts folder left")
+endif()
+expect_status(0 ${BREACH} bem ${WORK}/case.toml --json --quiet)
+file(WRITE ${WORK}/plain.json "${last_out}")
+expect_status(0 ${PY} ${CHECK} ${WORK}/ship.h5 ${WORK}/plain.json)
+expect_text("${last_out}" "check_database: ok")
+
+# Killed mid-build (SIGKILL after 2 s of about 6 s), the same command resumes from the parts and
+# writes the same database bit for bit.
+file(REMOVE_RECURSE ${WORK}/again.h5 ${WORK}/again.h5.parts)
+execute_process(COMMAND timeout -s KILL 2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/again.h5 --quiet RESULT_VARIABLE rc_kill OUTPUT_QUIET ERROR_QUIET)
+if(rc_kill EQUAL 0)
+  message(STATUS "db build finished before the kill: the resume is not exercised on this machine")
+elseif(EXISTS ${WORK}/again.h5)
+  message(FATAL_ERROR "db build killed: a database file appeared anyway")
+endif()
+expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/again.h5 --quiet)
+expect_status(0 ${PY} ${CHECK} ${WORK}/again.h5 ${WORK}/plain.json ${WORK}/ship.h5)
+expect_text("${last_out}" "every variable equals")
+
+# Bad input: one message each, exit 2.
+file(WRITE ${WORK}/bad-key.toml "${case_text}
+[database]
+heel_deg = [0.0, 5.0]
+heels = [1.0]
+")
+expect_status(2 ${BREACH} db build ${WORK}/bad-key.toml -o ${WORK}/bad.h5)
+expect_text("${last_err}" "heels")
+file(WRITE ${WORK}/bad-cond.toml "${case_text}
+[database]
+conditions = [\"intact\", \"damaged:nosuch\"]
+")
+expect_status(2 ${BREACH} db build ${WORK}/bad-cond.toml -o ${WORK}/bad.h5)
+expect_text("${last_err}" "no shell opening 'nosuch'")
+file(WRITE ${WORK}/bad-heel.toml "${case_text}
+[database]
+heel_deg = [5.0, 0.0]
+")
+expect_status(2 ${BREACH} db build ${WORK}/bad-heel.toml -o ${WORK}/bad.h5)
+expect_text("${last_err}" "increasing heel angles")
+expect_status(2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ship.nc)
+expect_text("${last_err}" "-o must name an .h5 file")
