@@ -23,6 +23,7 @@ add_executable(breach_tests
   test_bem_thin.cpp
   test_bem_damaged.cpp
   test_bem_moonpool.cpp
+  test_database_heel.cpp
   test_sws.cpp
   test_roll.cpp
   test_linear_motion.cpp
