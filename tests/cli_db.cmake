@@ -49,6 +49,16 @@ file(WRITE ${WORK}/plain.json "${last_out}")
 expect_status(0 ${PY} ${CHECK} ${WORK}/ship.h5 ${WORK}/plain.json)
 expect_text("${last_out}" "check_database: ok")
 
+# The damaged condition's waterplanes: the lid covers the intact part only (200 - 40 m^2; the
+# compartment spans the full breadth, so its waterline shares the hull's: the lid once covered it),
+# the flooded free surface is in the fluid domain (40 m^2).
+expect_status(0 ${BREACH} hrm ${WORK}/case.toml -o ${WORK}/damaged.vtp --json)
+string(JSON lid_area GET "${last_out}" lid area_m2)
+string(JSON fs_area GET "${last_out}" free_surface area_m2)
+if(lid_area LESS 159.999 OR lid_area GREATER 160.001 OR fs_area LESS 39.999 OR fs_area GREATER 40.001)
+  message(FATAL_ERROR "damaged barge: lid ${lid_area} m^2 (expected 160), free surface ${fs_area} m^2 (expected 40)")
+endif()
+
 # Killed mid-build (SIGKILL after 2 s of about 6 s), the same command resumes from the parts and
 # writes the same database bit for bit.
 file(REMOVE_RECURSE ${WORK}/again.h5 ${WORK}/again.h5.parts)

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -235,4 +236,46 @@ TEST_CASE("Thin-walled tank afloat: its water sloshes at the closed tank's frequ
   CHECK(err[1] > 0.0);
   CHECK(test::ObservedOrder(err[0], err[1]) > 0.8);
   CHECK(std::abs(2.0 * err[1] - err[0]) < 0.005);
+}
+
+namespace {
+// The thin tank's walls given a thickness t about the same mid-surfaces: an outer open box and an
+// inner one facing the water inside, panels of about h.
+core::Mesh ThickTank(double l, double b, double d, double t, double h) {
+  core::Mesh outer = ThinTank(l + t, b + t, d + 0.5 * t, h);
+  core::Mesh inner = ThinTank(l - t, b - t, d - 0.5 * t, h);
+  inner.FlipAll();
+  outer.Append(inner);
+  return outer;
+}
+}  // namespace
+
+TEST_CASE("Thin-walled tank against a thick-walled one as the wall thins: the two agree", "[verification][bem]") {
+  // The thick tank (the potential formulation on both faces of walls t thick about the thin
+  // tank's mid-surfaces, panels of t, planes of symmetry) at t = 0.5, 0.25, 0.125 m moves towards
+  // the thin (dipole) tank at first order in t; extrapolated to t = 0 and to zero panel size
+  // (Richardson, p = 1, from the two finest of each), the two agree within 4 % at 2 rad/s
+  // (measured: A11 76430 / 75414, A33 10664 / 10355, B11 35344 / 35030, B33 5907 / 6114: 1.3, 2.9,
+  // 0.9, 3.4 %), and the thick one's distance to the thin's limit halves with t for A11, A33, B11.
+  bem::BemOptions o;
+  o.headings_rad = {0.0};
+  const double w = 2.0;
+  auto pick = [](const bem::FrequencyResult& r) {
+    return std::array<double, 4>{r.added_mass(0, 0), r.added_mass(2, 2), r.damping(0, 0), r.damping(2, 2)};
+  };
+  const auto thin_coarse = pick(bem::BemSolver(core::Mesh{}, o, core::Mesh{}, std::nullopt, ThinTank(4, 4, 2, 0.5)).Solve(w));
+  const auto thin = pick(bem::BemSolver(core::Mesh{}, o, core::Mesh{}, std::nullopt, ThinTank(4, 4, 2, 0.25)).Solve(w));
+  std::vector<std::array<double, 4>> thick;
+  for (double t : {0.5, 0.25, 0.125}) thick.push_back(pick(bem::BemSolver(ThickTank(4, 4, 2, t, t), o).Solve(w)));
+  const char* names[4] = {"A11", "A33", "B11", "B33"};
+  for (int q = 0; q < 4; ++q) {
+    const double thin_limit = 2.0 * thin[q] - thin_coarse[q], thick_limit = 2.0 * thick[2][q] - thick[1][q];
+    INFO(names[q] << ": thin " << thin_coarse[q] << ", " << thin[q] << " -> " << thin_limit << "; thick " << thick[0][q] << ", " << thick[1][q] << ", "
+                  << thick[2][q] << " -> " << thick_limit);
+    CHECK(std::abs(thick_limit / thin_limit - 1.0) < 0.04);
+    if (q < 3) {  // measured ratios 0.42-0.57 (B33 0.62, 0.69: slower)
+      CHECK(std::abs(thick[1][q] - thin_limit) < 0.6 * std::abs(thick[0][q] - thin_limit));
+      CHECK(std::abs(thick[2][q] - thin_limit) < 0.6 * std::abs(thick[1][q] - thin_limit));
+    }
+  }
 }
