@@ -24,6 +24,7 @@ add_executable(breach_tests
   test_bem_damaged.cpp
   test_bem_moonpool.cpp
   test_database_heel.cpp
+  test_interpolation.cpp
   test_sws.cpp
   test_roll.cpp
   test_linear_motion.cpp
