@@ -182,11 +182,22 @@ file(WRITE ${WORK}/nan.gdf "nan\n1 9.81\n0 0\n1\n0 0 -1\n1 0 -1\nnan 1 -1\n0 1 -
 expect_status(2 ${BREACH} bem ${WORK}/nan.gdf --omega 1)
 expect_text("${last_err}" "vertex 2 has non-finite coordinates")
 # Ctrl-C in a sweep with -o stops after the frequency in progress and says that rerunning resumes
-# (issue 16); the second run takes the checkpoint's frequencies and finishes. (SIGINT after 3 s of
-# a 120-frequency sweep that takes about 8 s alone on this machine.)
+# (issue 16); the second run takes the checkpoint's frequencies and finishes (a 120-frequency
+# sweep of about 8 s).
 file(REMOVE ${WORK}/sig.json ${WORK}/sig.json.checkpoint)
 set(sig_sweep ${BREACH} bem ${CYL} --omega 0.5:3:120 --quiet -o ${WORK}/sig.json)
-expect_status(5 timeout --preserve-status -s INT 1 ${sig_sweep})
+# SIGINT once the first frequency is in the checkpoint (not at a fixed time: under load the sweep
+# may not have started, and on an idle machine it may have finished; `set -m`: a background job
+# of a non-interactive shell would ignore SIGINT).
+string(JOIN " " sig_cmd ${sig_sweep})
+# (Newlines, not semicolons, between the script's commands: a semicolon splits a CMake list.)
+expect_status(5 bash -c "set -m
+${sig_cmd} & pid=$!
+while [ ! -s ${WORK}/sig.json.checkpoint ]
+do sleep 0.05
+done
+kill -INT $pid
+wait $pid")
 expect_text("${last_err}" "stopped by Ctrl-C")
 expect_text("${last_err}" "rerun the same command to continue")
 if(NOT EXISTS ${WORK}/sig.json.checkpoint OR EXISTS ${WORK}/sig.json)
