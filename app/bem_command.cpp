@@ -33,6 +33,43 @@ std::string DamageOpeningOf(const std::string& condition) {
   throw InputError("--condition must be intact, damaged or damaged:NAME (a shell opening of the case), found '" + condition + "'");
 }
 
+// Runs a built sweep with its observers (progress; with -o the result file and the checkpoint,
+// and Ctrl-C stopping after the frequency in progress) and reports it: the sanity warnings, the
+// pictures, the JSON or the table. `title` names the pictures.
+int RunAndReport(const BemRequest& a, const bem::Sweep& sweep, const database::BemRunInfo& info, std::size_t unknowns, const std::string& title) {
+  const bem::SweepSpec& spec = sweep.spec();
+  BemProgress progress(a.quiet, a.time_limit_s, unknowns);
+  std::vector<bem::SweepObserver*> observers{&progress};
+  std::optional<database::BemResultWriter> writer;
+  std::optional<database::BemCheckpoint> checkpoint;
+  if (!a.output.empty()) {
+    writer.emplace(a.output, sweep, info);
+    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart);
+    observers.insert(observers.end(), {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
+    TellResume(*checkpoint);
+  }
+  std::optional<InterruptToStop> interrupt;
+  if (checkpoint) interrupt.emplace();  // Ctrl-C stops after the frequency in progress, kept
+  const bem::SweepResult result = sweep.Run(observers);
+  if (!result.complete) {
+    char why[64] = "Ctrl-C";
+    if (!Interrupted() && a.time_limit_s) std::snprintf(why, sizeof why, "--time-limit %g s", *a.time_limit_s);
+    std::fprintf(stderr, "bem: stopped by %s with %zu of %zu frequencies solved; %s holds them: rerun the same command to continue\n", why,
+                 result.frequencies.size(), spec.omega_rad_s.size(), checkpoint->path().c_str());
+    return kExitIncomplete;
+  }
+  TellSanity(result);
+  if (!a.plot.empty()) {
+    const std::string rao_png = report::PlotBemSweep(a.plot, title, result, spec.options.headings_rad.front());
+    std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
+  }
+  if (a.json)
+    PrintJson(database::BemResultJson(sweep, result, info));
+  else if (a.table)
+    PrintBemTable(a.input, sweep, result);
+  return kExitOk;
+}
+
 int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
 
 int RunDamagedBem(const BemRequest& a) {
@@ -54,34 +91,7 @@ int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const lo
   TellMeshJudgement(wet, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
   const bem::Sweep sweep(wet, lid, spec, bem::SymmetryPlanes{}, dmg.plating);
   const database::BemRunInfo info{a.input + " (" + a.condition + ")", BREACH_VERSION};
-  BemProgress progress(a.quiet, a.time_limit_s, wet.num_panels() + dmg.plating.num_panels());
-  std::vector<bem::SweepObserver*> observers{&progress};
-  std::optional<database::BemResultWriter> writer;
-  std::optional<database::BemCheckpoint> checkpoint;
-  if (!a.output.empty()) {
-    writer.emplace(a.output, sweep, info);
-    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart);
-    observers.insert(observers.end(), {&*writer, &*checkpoint});
-    TellResume(*checkpoint);
-  }
-  std::optional<InterruptToStop> interrupt;
-  if (checkpoint) interrupt.emplace();
-  const bem::SweepResult result = sweep.Run(observers);
-  if (!result.complete) {
-    std::fprintf(stderr, "bem: stopped with %zu of %zu frequencies solved; %s holds them: rerun the same command to continue\n", result.frequencies.size(),
-                 spec.omega_rad_s.size(), checkpoint->path().c_str());
-    return kExitIncomplete;
-  }
-  TellSanity(result);
-  if (!a.plot.empty()) {
-    const std::string rao_png = report::PlotBemSweep(a.plot, PlotTitle(a.input) + " " + a.condition, result, spec.options.headings_rad.front());
-    std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
-  }
-  if (a.json)
-    PrintJson(database::BemResultJson(sweep, result, info));
-  else if (a.table)
-    PrintBemTable(a.input, sweep, result);
-  return kExitOk;
+  return RunAndReport(a, sweep, info, wet.num_panels() + dmg.plating.num_panels(), PlotTitle(a.input) + " " + a.condition);
 }
 
 int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr) {
@@ -103,42 +113,7 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
   const bem::Sweep sweep(wet.mesh, lid, spec, planes);
   TellSolver(sweep, a.formulation == "source");
   const database::BemRunInfo info{a.input, BREACH_VERSION};
-  BemProgress progress(a.quiet, a.time_limit_s, wet.mesh.num_panels());
-  std::vector<bem::SweepObserver*> observers{&progress};
-  std::optional<database::BemResultWriter> writer;
-  std::optional<database::BemCheckpoint> checkpoint;
-  if (!a.output.empty()) {
-    writer.emplace(a.output, sweep, info);
-    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION),
-                       a.restart);
-    observers.insert(observers.end(),
-                     {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
-    TellResume(*checkpoint);
-  }
-  std::optional<InterruptToStop> interrupt;
-  if (checkpoint) interrupt.emplace();  // Ctrl-C stops after the frequency in progress, kept
-  const bem::SweepResult result = sweep.Run(observers);
-  if (!result.complete) {
-    const std::size_t done = result.frequencies.size();
-    char why[64] = "Ctrl-C";
-    if (!Interrupted()) std::snprintf(why, sizeof why, "--time-limit %g s", *a.time_limit_s);
-    std::fprintf(stderr,
-                 "bem: stopped by %s with %zu of %zu frequencies solved; %s holds them: rerun the same command to "
-                 "continue\n",
-                 why, done, spec.omega_rad_s.size(), checkpoint->path().c_str());
-    return kExitIncomplete;
-  }
-  TellSanity(result);
-  if (!a.plot.empty()) {
-    const std::string rao_png =
-        report::PlotBemSweep(a.plot, PlotTitle(a.input), result, spec.options.headings_rad.front());
-    std::fprintf(stderr, "bem: picture %s%s%s\n", a.plot.c_str(), rao_png.empty() ? "" : ", ", rao_png.c_str());
-  }
-  if (a.json)
-    PrintJson(database::BemResultJson(sweep, result, info));
-  else if (a.table)
-    PrintBemTable(a.input, sweep, result);
-  return kExitOk;
+  return RunAndReport(a, sweep, info, wet.mesh.num_panels(), PlotTitle(a.input));
 }
 
 }  // namespace
