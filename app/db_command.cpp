@@ -139,6 +139,40 @@ int BuildDatabase(const DbArgs& a) {
   return kExitOk;
 }
 
+int DatabaseInfo(const std::string& path, bool json) {
+  const database::DatabaseSummary d = database::ReadDatabaseSummary(path);
+  std::vector<double> heel_deg, heading_deg;
+  for (double h : d.axes.heel_rad) heel_deg.push_back(core::RadToDeg(h));
+  for (double h : d.axes.headings_rad) heading_deg.push_back(core::RadToDeg(h));
+  const std::size_t nh = heel_deg.size();
+  if (json) {
+    nlohmann::json j{{"file", path},         {"schema", d.schema}, {"program", d.program}, {"case", d.case_path}, {"mesh_hash", d.mesh_hash},
+                     {"rho_kg_m3", d.rho_kg_m3}, {"g_m_s2", d.g_m_s2}, {"water_depth_m", d.depth_m}, {"conditions", d.axes.conditions},
+                     {"heel_deg", heel_deg}, {"omega_rad_s", d.axes.omega_rad_s}, {"headings_deg", heading_deg}};
+    for (std::size_t c = 0; c < d.axes.conditions.size(); ++c)
+      for (std::size_t h = 0; h < nh; ++h) {
+        const std::size_t k = c * nh + h;
+        j["entries"].push_back({{"condition", d.axes.conditions[c]}, {"heel_deg", heel_deg[h]}, {"z_m", d.z_m[k]}, {"trim_deg", core::RadToDeg(d.trim_rad[k])},
+                                {"body_panels", d.body_panels[k]}, {"thin_panels", d.thin_panels[k]}, {"lid_panels", d.lid_panels[k]},
+                                {"frequencies_failing_sanity", d.sanity_failures[k]}});
+      }
+    PrintJson(j);
+    return kExitOk;
+  }
+  std::printf("%s: %s, written by %s from %s (hull %s)\n", path.c_str(), d.schema.c_str(), d.program.c_str(), d.case_path.c_str(), d.mesh_hash.c_str());
+  std::printf("  rho %.6g kg/m^3, g %.6g m/s^2, water depth %s\n", d.rho_kg_m3, d.g_m_s2, d.depth_m < 0 ? "infinite" : (std::to_string(d.depth_m) + " m").c_str());
+  std::printf("  %zu condition(s) x %zu heel(s) x %zu frequencies (%.4g to %.4g rad/s) x %zu heading(s)\n", d.axes.conditions.size(), nh, d.axes.omega_rad_s.size(),
+              d.axes.omega_rad_s.front(), d.axes.omega_rad_s.back(), heading_deg.size());
+  std::printf("  %-18s %9s %10s %9s %8s %8s %8s %s\n", "condition", "heel deg", "z m", "trim deg", "body", "thin", "lid", "failing sanity");
+  for (std::size_t c = 0; c < d.axes.conditions.size(); ++c)
+    for (std::size_t h = 0; h < nh; ++h) {
+      const std::size_t k = c * nh + h;
+      std::printf("  %-18s %9.3f %10.4f %9.4f %8.0f %8.0f %8.0f %.0f of %zu\n", d.axes.conditions[c].c_str(), heel_deg[h], d.z_m[k], core::RadToDeg(d.trim_rad[k]), d.body_panels[k],
+                  d.thin_panels[k], d.lid_panels[k], d.sanity_failures[k], d.axes.omega_rad_s.size());
+    }
+  return kExitOk;
+}
+
 }  // namespace
 
 void AddDatabaseCommands(CLI::App& app, Runner* run) {
@@ -152,6 +186,12 @@ void AddDatabaseCommands(CLI::App& app, Runner* run) {
   b->add_flag("--restart", args->restart, "Discard the finished parts of an earlier, unfinished build (OUTPUT.parts/) instead of resuming");
   b->add_option("--max-panels", args->max_panels, "Damaged conditions: refuse more panels than this (default 40000)");
   b->callback([run, args] { *run = [args] { return BuildDatabase(*args); }; });
+  auto info_path = std::make_shared<std::string>();
+  auto info_json = std::make_shared<bool>(false);
+  auto* i = db->add_subcommand("info", "What a database file holds: axes, provenance, per condition and heel the equilibrium, size and sanity");
+  i->add_option("database", *info_path, "Database (.h5, from breach db build)")->required();
+  i->add_flag("--json", *info_json, "Print one JSON object on stdout");
+  i->callback([run, info_path, info_json] { *run = [info_path, info_json] { return DatabaseInfo(*info_path, *info_json); }; });
 }
 
 }  // namespace breach::app

@@ -59,6 +59,25 @@ if(lid_area LESS 159.999 OR lid_area GREATER 160.001 OR fs_area LESS 39.999 OR f
   message(FATAL_ERROR "damaged barge: lid ${lid_area} m^2 (expected 160), free surface ${fs_area} m^2 (expected 40)")
 endif()
 
+# breach db info: what the file holds, as text and JSON; a file that is not a database is named.
+expect_status(0 ${BREACH} db info ${WORK}/ship.h5)
+expect_text("${last_out}" "2 condition(s) x 2 heel(s) x 6 frequencies")
+expect_text("${last_out}" "damaged")
+expect_status(0 ${BREACH} db info ${WORK}/ship.h5 --json)
+string(JSON n_entries LENGTH "${last_out}" entries)
+string(JSON z_damaged GET "${last_out}" entries 2 z_m)
+if(NOT n_entries EQUAL 4 OR z_damaged LESS 2.499 OR z_damaged GREATER 2.501)
+  message(FATAL_ERROR "db info --json: ${n_entries} entries, damaged draft ${z_damaged} m (expected 4 and 2.5 m: lost buoyancy of 40 of 200 m^2)")
+endif()
+expect_status(2 ${BREACH} db info ${WORK}/case.toml)
+expect_text("${last_err}" "not an HDF5 file")
+execute_process(COMMAND head -c 4000 ${WORK}/ship.h5 OUTPUT_FILE ${WORK}/truncated.h5)
+expect_status(2 ${BREACH} db info ${WORK}/truncated.h5)
+expect_text("${last_err}" "truncated.h5")
+expect_status(0 ${BREACH} bem ${WORK}/case.toml --omega 1 --quiet -o ${WORK}/plain.h5)
+expect_status(2 ${BREACH} db info ${WORK}/plain.h5)
+expect_text("${last_err}" "not a breach database")
+
 # Killed mid-build (SIGKILL after 2 s of about 6 s), the same command resumes from the parts and
 # writes the same database bit for bit.
 file(REMOVE_RECURSE ${WORK}/again.h5 ${WORK}/again.h5.parts)

@@ -134,7 +134,7 @@ hid_t OpenRead(const std::string& file) {
   Quiet();
   if (!std::filesystem::exists(file)) Fail(file, "no such file");
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) Fail(file, "not an HDF5 file");
+  if (f < 0) Fail(file, "not an HDF5 file (or a truncated one)");
   return f;
 }
 

@@ -150,4 +150,50 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   f.Commit();
 }
 
+DatabaseSummary ReadDatabaseSummary(const std::string& path) {
+  DatabaseSummary d;
+  try {
+    d.schema = ReadStringAttribute(path, "/", "schema");
+  } catch (const core::InputError& e) {
+    const std::string what = e.what();
+    if (what.find("no attribute") == std::string::npos && what.find("schema") == std::string::npos) throw;  // no file, not HDF5, truncated
+    throw core::InputError("database " + path + ": not a breach database (no 'schema' attribute; `breach db build` writes one)");
+  }
+  if (d.schema != "breach database 1")
+    throw core::InputError("database " + path + ": schema '" + d.schema + "', this breach reads 'breach database 1'");
+  d.program = ReadStringAttribute(path, "/", "program");
+  d.case_path = ReadStringAttribute(path, "/", "case_path");
+  d.mesh_hash = ReadStringAttribute(path, "/", "mesh_hash");
+  d.rho_kg_m3 = ReadDoubleAttribute(path, "/", "rho");
+  d.g_m_s2 = ReadDoubleAttribute(path, "/", "g");
+  d.depth_m = ReadDoubleAttribute(path, "/", "water_depth");
+  const std::string names = ReadStringAttribute(path, "/condition", "names");
+  for (std::size_t start = 0; start <= names.size();) {
+    const std::size_t end = std::min(names.find(',', start), names.size());
+    d.axes.conditions.push_back(names.substr(start, end - start));
+    start = end + 1;
+  }
+  d.axes.heel_rad = ReadDataset(path, "/heel").data;
+  d.axes.omega_rad_s = ReadDataset(path, "/omega").data;
+  d.axes.headings_rad = ReadDataset(path, "/heading").data;
+  const std::size_t nc = d.axes.conditions.size(), nh = d.axes.heel_rad.size(), nw = d.axes.omega_rad_s.size();
+  auto per_heel = [&](const std::string& name) {
+    const H5Array a = ReadDataset(path, "/" + name);
+    if (a.shape != std::vector<std::uint64_t>{nc, nh})
+      throw core::InputError("database " + path + ": variable '" + name + "' is not (condition, heel) = (" + std::to_string(nc) + ", " + std::to_string(nh) + ")");
+    return a.data;
+  };
+  d.z_m = per_heel("equilibrium_z");
+  d.trim_rad = per_heel("equilibrium_trim");
+  d.body_panels = per_heel("body_panels");
+  d.thin_panels = per_heel("thin_panels");
+  d.lid_panels = per_heel("lid_panels");
+  const H5Array ok = ReadDataset(path, "/sanity_ok");
+  if (ok.shape != std::vector<std::uint64_t>{nc, nh, nw}) throw core::InputError("database " + path + ": variable 'sanity_ok' is not (condition, heel, omega)");
+  d.sanity_failures.assign(nc * nh, 0.0);
+  for (std::size_t k = 0; k < nc * nh; ++k)
+    for (std::size_t w = 0; w < nw; ++w) d.sanity_failures[k] += ok.data[k * nw + w] > 0.5 ? 0.0 : 1.0;
+  return d;
+}
+
 }  // namespace breach::database

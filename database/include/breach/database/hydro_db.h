@@ -35,4 +35,16 @@ struct DatabaseProvenance {
 // InputError naming what is missing otherwise.
 void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std::vector<DatabaseEntry>& entries, const DatabaseProvenance& provenance);
 
+// What a database file holds (`breach db info`): its axes, provenance and per (condition, heel)
+// the equilibrium, the problem's size and how many frequencies fail their sanity figures.
+// InputError naming the file when it is not an HDF5 file or not a breach database (no schema),
+// or a variable is missing or of the wrong shape.
+struct DatabaseSummary {
+  std::string schema, program, case_path, mesh_hash;
+  double rho_kg_m3 = 0.0, g_m_s2 = 0.0, depth_m = 0.0;  // depth -1: deep water
+  DatabaseAxes axes;
+  std::vector<double> z_m, trim_rad, body_panels, thin_panels, lid_panels, sanity_failures;  // [condition][heel] flattened
+};
+DatabaseSummary ReadDatabaseSummary(const std::string& path);
+
 }  // namespace breach::database
