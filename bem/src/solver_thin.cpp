@@ -105,6 +105,8 @@ void BemSolver::SolveWithThin(double omega, const WaveTerm& wave, const Eigen::M
   const double depth = options_.depth_m, far = kThinFar * options_.far_ratio;
   // Body-body pairs: W(x_i, q_k) is symmetric and both are centroids, so one evaluation serves
   // (i, k) and (k, i), as in SolveSystem; row k's sources go to a per-thread right-hand side.
+  // (The pair's arithmetic repeats SolveSystem's inner loop on purpose: moved into a shared
+  // member function it cost the intact solver's assembly 25-40 % in bench_bem.)
 #pragma omp parallel
   {
     Eigen::MatrixXcd local = Eigen::MatrixXcd::Zero(nb, m);

@@ -73,9 +73,13 @@ IntactCondition AnalyseIntact(const LoadingCondition& s) {
 }
 
 FloatingBody BodyAtEquilibrium(const LoadingCondition& s, const meshtool::Equilibrium& eq) {
+  return BodyWithWetted(s, eq, meshtool::ExtractWettedSurface(s.hull, eq.position, s.options));
+}
+
+FloatingBody BodyWithWetted(const LoadingCondition& s, const meshtool::Equilibrium& eq, meshtool::WettedSurface wet) {
   const core::Case& c = *s.case_file;
   FloatingBody b;
-  b.wet = meshtool::ExtractWettedSurface(s.hull, eq.position, s.options);
+  b.wet = std::move(wet);
   b.reference_point_m = Vec3(0, 0, -b.wet.waterplane_z_earth_m);
   b.rho_kg_m3 = c.environment.rho_kg_m3;
   b.g_m_s2 = c.environment.g_m_s2;

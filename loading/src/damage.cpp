@@ -182,14 +182,7 @@ DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition
     x.z() = 0.0;
     out.free_surface_points.push_back(x);
   }
-  FloatingBody& b = out.body;
-  b.wet = std::move(body);
-  b.reference_point_m = Vec3(0, 0, -h);
-  b.rho_kg_m3 = c.environment.rho_kg_m3;
-  b.g_m_s2 = c.environment.g_m_s2;
-  b.depth_m = c.environment.water_depth_m;
-  b.stiffness = eq.hydrostatics.stiffness;
-  b.mass = dynamics::RigidBodyMass(*intact.options.mass_kg, eq.hydrostatics.cog_earth_m, c.ship.radii_of_gyration_m);
+  out.body = BodyWithWetted(intact, eq, std::move(body));
   return out;
 }
 

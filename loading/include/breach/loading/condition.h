@@ -59,6 +59,8 @@ struct FloatingBody {
 // A case's hull at the free-floating intact equilibrium `eq` (the reference point is the
 // waterplane point above the pivot; radii of gyration from the case).
 FloatingBody BodyAtEquilibrium(const LoadingCondition& condition, const meshtool::Equilibrium& eq);
+// The same with a wetted surface already cut at `eq` (e.g. the damaged ship's reshaped body).
+FloatingBody BodyWithWetted(const LoadingCondition& condition, const meshtool::Equilibrium& eq, meshtool::WettedSurface wet);
 // The same at the equilibrium solved from the design draft.
 FloatingBody BodyOfCase(const std::string& path);
 // A mesh as it lies: its z = 0 is the waterplane; no mass.
