@@ -72,6 +72,28 @@ int RunAndReport(const BemRequest& a, const bem::Sweep& sweep, const database::B
 
 int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged);
 
+// --write-mesh: the body, thin-wall and lid panels in one file, a VTK cell field "part" telling
+// them apart (the panels of a symmetric body are the solved half or quarter).
+void WriteSolvedPanels(const std::string& path, const core::Mesh& body, const core::Mesh& thin, const core::Mesh& lid) {
+  if (path.empty()) return;
+  core::Mesh all = body;
+  all.tags.clear();
+  std::vector<double> part(body.num_panels(), 0.0);
+  for (const auto& [mesh, code] : {std::pair<const core::Mesh*, double>{&thin, 1.0}, {&lid, 2.0}}) {
+    core::Mesh m = *mesh;
+    m.tags.clear();
+    all.Append(m);
+    part.insert(part.end(), m.num_panels(), code);
+  }
+  all.tags.clear();
+  meshtool::WriteOptions options;
+  const std::string ext = core::FileExtension(path);
+  if (ext == "vtp" || ext == "vtk") options.fields.push_back({"part", part});
+  meshtool::WriteMesh(path, all, options);
+  std::fprintf(stderr, "bem: panels solved written to %s (%zu body, %zu thin-wall, %zu lid)\n", path.c_str(), body.num_panels(), thin.num_panels(),
+               lid.num_panels());
+}
+
 int RunDamagedBem(const BemRequest& a) {
   CheckBemRequest(a);
   if (core::FileExtension(a.input) != "toml") throw InputError("bem: --condition " + a.condition + " needs a case file (.toml) with compartments and openings");
@@ -80,15 +102,20 @@ int RunDamagedBem(const BemRequest& a) {
 }
 
 int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged) {
-  const loading::DamagedBody dmg = loading::DamagedBodyOf(intact, damaged, a.panel_size_m, a.max_panels);
+  if (intact.case_file && intact.case_file->bem) {  // the case's sizes unless given on the command line
+    if (a.panel_size_m <= 0.0) a.panel_size_m = intact.case_file->bem->damaged_panel_size_m;
+    if (a.fine_panel_size_m <= 0.0) a.fine_panel_size_m = intact.case_file->bem->damaged_fine_panel_size_m;
+  }
+  const loading::DamagedBody dmg = loading::DamagedBodyOf(intact, damaged, a.panel_size_m, a.max_panels, nullptr, a.fine_panel_size_m);
   if (a.field_points_m.empty()) a.field_points_m = dmg.free_surface_points;
   const bem::SweepSpec spec = SweepSpecOf(a, dmg.body);
   const core::Mesh& wet = dmg.body.wet.mesh;
   const core::Mesh lid = LidMode(a) == "none" ? core::Mesh{} : dmg.lid;
-  std::fprintf(stderr, "bem: damaged (%s): the reshaped hull remeshed to %.3g m panels: %zu body panels, %zu thin-wall panels (plating), %zu free-surface points\n",
-               a.condition.c_str(), dmg.panel_size_m, wet.num_panels(), dmg.plating.num_panels(), a.field_points_m.size());
+  std::fprintf(stderr, "bem: damaged (%s): the reshaped hull remeshed to %.3g m panels (%.3g m over the flooded compartments): %zu body panels, %zu thin-wall panels (plating), %zu free-surface points\n",
+               a.condition.c_str(), dmg.panel_size_m, dmg.fine_panel_size_m, wet.num_panels(), dmg.plating.num_panels(), a.field_points_m.size());
   CheckMemory(spec, wet.num_panels() + dmg.plating.num_panels(), lid.num_panels());
   TellMeshJudgement(wet, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
+  WriteSolvedPanels(a.write_mesh, wet, dmg.plating, lid);
   const bem::Sweep sweep(wet, lid, spec, bem::SymmetryPlanes{}, dmg.plating);
   const database::BemRunInfo info{a.input + " (" + a.condition + ")", BREACH_VERSION};
   return RunAndReport(a, sweep, info, wet.num_panels() + dmg.plating.num_panels(), PlotTitle(a.input) + " " + a.condition);
@@ -110,6 +137,7 @@ int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr)
   const bem::SymmetryPlanes planes = lid_sym.planes;
   CheckMemory(spec, wet.mesh.num_panels(), lid.num_panels());
   TellMeshJudgement(wet.mesh, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
+  WriteSolvedPanels(a.write_mesh, wet.mesh, core::Mesh{}, lid);
   const bem::Sweep sweep(wet.mesh, lid, spec, planes);
   TellSolver(sweep, a.formulation == "source");
   const database::BemRunInfo info{a.input, BREACH_VERSION};
@@ -182,10 +210,16 @@ void AddBemCommand(CLI::App& app, Runner* run) {
                 "intact (default), damaged (the case's damage: the reshaped hull, its plating as thin walls, the lid of "
                 "the intact part, field points on the flooded free surface) or damaged:NAME (through the shell opening NAME alone)");
   c->add_option("--panel-size", args->panel_size_m,
-                "With --condition damaged: the remeshing panel size in m (default 1.3 times the square root of the hull "
-                "mesh's mean panel area)");
+                "With --condition damaged: the remeshing panel size in m (default: the case's [bem] damaged_panel_size_m, "
+                "else 1.3 times the square root of the hull mesh's mean panel area)");
+  c->add_option("--fine-panel-size", args->fine_panel_size_m,
+                "With --condition damaged: the panel size over the flooded compartments, one panel around them and on "
+                "their plating (default: the case's [bem] damaged_fine_panel_size_m, else the panel size)");
   c->add_option("--max-panels", args->max_panels, "With --condition damaged: refuse more panels than this (default 40000, "
                 "about what a dense solve fits in 24 GiB)");
+  c->add_option("--write-mesh", args->write_mesh,
+                "Write the panels solved before solving (.vtp, .vtk, .gdf, .stl; VTK files carry a cell field 'part': "
+                "0 body, 1 thin wall, 2 lid)");
   c->add_flag("--json", args->json, "Print the results as JSON on stdout");
   c->add_flag("--quiet", args->quiet, "No progress line");
   c->add_flag("--no-symmetry", args->no_symmetry, "Solve the whole body even if it has planes of symmetry (a check)");

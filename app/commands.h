@@ -52,7 +52,11 @@ struct BemRequest {
   // plating as thin walls (loading::DamagedBodyOf).
   std::string condition = "intact";
   double panel_size_m = 0.0;  // damaged: the remeshing panel size (0: from the hull mesh)
+  double fine_panel_size_m = 0.0;  // damaged: over the flooded compartments (0: the default rule)
   std::size_t max_panels = 40'000;
+  // The panels solved (body, thin walls, lid, tagged "part"), written before the solve (.vtp,
+  // .vtk, .gdf, .stl): what the panel method was given, for a look in ParaView.
+  std::string write_mesh;
 };
 // `body`: the case's hull already at its equilibrium (breach run), else prepared from `input`.
 void RunBemSweep(const BemRequest& request, const loading::FloatingBody* body = nullptr);

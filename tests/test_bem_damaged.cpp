@@ -12,6 +12,7 @@
 #include "breach/bem/sanity.h"
 #include "breach/bem/solver.h"
 #include "breach/core/case_file.h"
+#include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/hrm/damage.h"
 #include "breach/hrm/remesh.h"
@@ -121,5 +122,30 @@ TEST_CASE("Damaged box barge, thin plating: geometry, low-frequency heave agains
     const auto r = solver.Solve(w);
     INFO("omega " << w);
     for (int j = 0; j < 6; ++j) CHECK(r.damping(j, j) >= -1e-6 * r.damping.diagonal().cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("Damaged box barge: a wall thinner than the panels is named, not solved silently", "[unit][bem]") {
+  // The compartment stops 5 cm short of the port side: a 5 cm wall of hull between it and the
+  // sea, at 0.7 m panels.
+  const std::string text = "[ship]\nmesh = \"barge.gdf\"\nmass_kg = " + std::to_string(kRho * kL * kB * kT) +
+                           "\ncog_m = [10.0, 0.0, 2.0]\nlength_m = 20.0\nbeam_m = 10.0\ndepth_m = 4.0\nshell_thickness_m = 0.0\n"
+                           "[[compartment]]\nname = \"hold\"\nbox = { x_m = [8.0, 12.0], y_m = [-5.0, 4.95], z_m = [0.0, 4.0] }\npermeability = 1.0\n"
+                           "[[opening]]\nname = \"side\"\npolygon_m = [[9.0, -5.0, 0.5], [11.0, -5.0, 0.5], [11.0, -5.0, 1.5], [9.0, -5.0, 1.5]]\n";
+  const core::Case c = core::ParseCase(text, "/cases/barge/case.toml");
+  const core::Mesh hull = meshtool::GenerateBox({0, -kB / 2, 0}, {kL, kB / 2, kD}, 20, 10, 4);
+  const hrm::DamageModel model = hrm::BuildDamageModel(loading::DamageSpecOf(c), hull);
+  const hrm::ThinReshapedHull r = hrm::ReshapeHullThin(hull, model);
+  meshtool::HydrostaticsOptions options;
+  options.reference_point_m = options.pivot_m = {kL / 2, 0, 0};
+  meshtool::FloatingPosition position;
+  position.z_m = kT;
+  const core::Mesh wet = meshtool::ExtractWettedSurface(r.body, position, options).mesh;
+  try {
+    const core::Mesh m = hrm::RemeshForPanels(wet, 0.7, "body");
+    FAIL("remeshed without a word: " << m.num_panels() << " panels");
+  } catch (const core::InputError& e) {
+    INFO(e.what());
+    CHECK_THAT(e.what(), Catch::Contains("thinner than"));
   }
 }

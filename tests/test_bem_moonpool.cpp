@@ -73,72 +73,77 @@ core::Mesh MoonpoolBarge(double L, double B, double T, double l, double b, doubl
   return m;
 }
 
-// The piston frequency: the peak of |eta| at the moonpool's centre (barge fixed, head waves),
-// by a scan and golden-section refinement.
-double PistonPeak(const bem::BemSolver& solver, double w_lo, double w_hi, int scan) {
-  auto eta = [&](double w) {
-    const auto r = solver.Solve(w);
-    const auto f = solver.Field(r, {Vec3(0, 0, 0)});
-    return std::abs(w / 9.80665 * (f.incident(0, 0) + f.scattered(0, 0)));
+// The interior elevation |eta| / A at the moonpool's centre (barge fixed, head waves).
+double Eta(const bem::BemSolver& solver, double w) {
+  const auto r = solver.Solve(w);
+  const auto f = solver.Field(r, {Vec3(0, 0, 0)});
+  return std::abs(w / 9.80665 * (f.incident(0, 0) + f.scattered(0, 0)));
+}
+
+// The piston frequency: near a resonance |eta|^2 ~ C / ((w - wp)^2 + gamma^2), so 1 / |eta|^2 is
+// a parabola in w whose vertex is wp, however narrow the peak: the parabola through the largest
+// sample and its two neighbours on a grid of `step` (moved until the largest is inside).
+double PistonPeak(const bem::BemSolver& solver, double guess, double step) {
+  std::map<int, double> eta;
+  auto at = [&](int k) {
+    auto it = eta.find(k);
+    return it != eta.end() ? it->second : eta[k] = Eta(solver, guess + k * step);
   };
-  double best = w_lo, best_eta = -1.0;
-  const double step = (w_hi - w_lo) / scan;
-  for (int i = 0; i <= scan; ++i) {
-    const double w = w_lo + i * step, e = eta(w);
+  int best = 0;
+  for (int moves = 0; moves < 20; ++moves) {
+    if (at(best - 1) > at(best)) --best;
+    else if (at(best + 1) > at(best)) ++best;
+    else break;
+  }
+  const double y0 = 1.0 / std::pow(at(best - 1), 2), y1 = 1.0 / std::pow(at(best), 2), y2 = 1.0 / std::pow(at(best + 1), 2);
+  return guess + step * (best + 0.5 * (y0 - y2) / (y0 - 2.0 * y1 + y2));
+}
+
+// The largest |eta| of a scan of n + 1 frequencies over [lo, hi]: where the search starts.
+double Scan(const bem::BemSolver& solver, double lo, double hi, int n) {
+  double best = lo, best_eta = -1.0;
+  for (int i = 0; i <= n; ++i) {
+    const double w = lo + (hi - lo) * i / n, e = Eta(solver, w);
     if (e > best_eta) {
       best_eta = e;
       best = w;
     }
   }
-  double a = best - step, c = best + step;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = c - g * (c - a), x2 = a + g * (c - a), f1 = eta(x1), f2 = eta(x2);
-  for (int it = 0; it < 10; ++it) {
-    if (f1 > f2) {
-      c = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = c - g * (c - a);
-      f1 = eta(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + g * (c - a);
-      f2 = eta(x2);
-    }
-  }
-  return 0.5 * (a + c);
+  return best;
 }
 
 }  // namespace
 
-TEST_CASE("Moonpool piston mode: the interior elevation peak within 3 % of Molin's formula, two aspect ratios", "[verification][bem]") {
+TEST_CASE("Moonpool piston mode: the interior elevation peak within 3 % of Molin's formula, two aspect ratios, converging", "[verification][bem]") {
   // b = 10 m, draft 10 m, barge 60 x 60 m (so the first irregular frequency, about 1.07 rad/s,
-  // stays above the scan). Measured: b/l = 1 (Molin 0.8159 rad/s): +0.53 %, +0.87 %, +1.27 % at
-  // 5, 2.5, 1.25 m panels; b/l = 0.5 (0.7709 rad/s): +1.90 % at 2.5 m (+2.31 % at 1.25 m). The
-  // formula's outer flow is that of a hull of infinite extent; the barge is 6 breadths wide.
+  // stays above the scan). The formula's outer flow is that of a hull of infinite extent; the
+  // barge is 6 breadths wide. Measured, b/l = 1 (Molin 0.81589 rad/s): 0.82291, 0.82603, 0.82801
+  // rad/s at 2.5, 1.25, 0.625 m panels (+0.86, +1.24, +1.49 %): differences 3.12e-3, 1.99e-3,
+  // observed order 0.65, the 2/3 of the flow round the moonpool's square lower edges (the
+  // potential goes as r^(2/3) there); extrapolated 0.8315 (+1.9 %). b/l = 0.5 (0.77089 rad/s):
+  // +1.90 % at 2.5 m.
   const double g = 9.80665, b = 10.0, draft = 10.0;
-  std::vector<double> peaks;
   for (double r : {1.0, 0.5}) {
     const double l = b / r, w0 = std::sqrt(g / (draft + b * MolinF(r)));
-    const std::vector<double> sizes = r == 1.0 ? std::vector<double>{5.0, 2.5, 1.25} : std::vector<double>{2.5};
+    const std::vector<double> sizes = r == 1.0 ? std::vector<double>{2.5, 1.25, 0.625} : std::vector<double>{2.5};
     std::vector<double> w;
     for (double p : sizes) {
       bem::BemOptions o;
       o.keep_potentials = true;
       const bem::BemSolver solver(MoonpoolBarge(6 * b, 6 * b, draft, l, b, p), o);
-      w.push_back(PistonPeak(solver, 0.8 * w0, 1.2 * w0, 8));
+      const double guess = w.empty() ? Scan(solver, 0.8 * w0, 1.2 * w0, 16) : w.back();
+      w.push_back(PistonPeak(solver, guess, 0.005 * w0));
       INFO("b/l " << r << ", panels " << p << " m: Molin " << w0 << " rad/s, BEM " << w.back() << " (" << 100 * (w.back() / w0 - 1) << " %)");
       CHECK(std::abs(w.back() / w0 - 1.0) < 0.03);
     }
     if (w.size() == 3) {
-      // Mesh-independent within 0.5 %: measured 0.82023, 0.82304, 0.82626 rad/s at 5, 2.5 and
-      // 1.25 m (changes of 0.34 % and 0.39 %: not yet in the asymptotic range, whose order these
-      // meshes do not show; the moonpool's sharp lower edges make it slow).
-      INFO("peaks " << w[0] << ", " << w[1] << ", " << w[2]);
-      CHECK(std::abs(w[2] - w[1]) < 0.005 * w0);
-      CHECK(std::abs(w[1] - w[0]) < 0.005 * w0);
+      const double d1 = w[1] - w[0], d2 = w[2] - w[1], order = std::log2(d1 / d2);
+      const double extrapolated = w[2] + d2 / (d1 / d2 - 1.0);
+      INFO("peaks " << w[0] << ", " << w[1] << ", " << w[2] << ": order " << order << ", extrapolated " << extrapolated);
+      CHECK(std::abs(d2) < std::abs(d1));
+      CHECK(order > 0.5);
+      CHECK(order < 0.85);
+      CHECK(std::abs(extrapolated / w0 - 1.0) < 0.03);
     }
   }
 }

@@ -4,9 +4,16 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <cstdio>
+#include <iterator>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -19,16 +26,86 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
+std::string Figure(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+bool Inside(const RemeshRegion& r, const core::Vec3& x) {
+  return x.x() >= r.lo.x() && x.x() <= r.hi.x() && x.y() >= r.lo.y() && x.y() <= r.hi.y() && x.z() >= r.lo.z() && x.z() <= r.hi.z();
+}
+
+// Two skins of one wall kept by the remesher closer than a tenth of the panel size: panels whose
+// normals are opposite within 5 deg, each facing the other (its centroid in front of the other
+// panel and over it) across less than `max_gap`. A wedge's faces meet at a larger angle; the
+// double bottom a panel or so thick is only a warning of the mesh check. Returns the closest
+// gap and where (infinite gap: none).
+struct ThinWall {
+  double gap = std::numeric_limits<double>::infinity();
+  core::Vec3 at = core::Vec3::Zero();
+  std::size_t panels = 0;
+};
+
+ThinWall FindThinWall(const core::Mesh& m, double max_gap, double cell) {
+  ThinWall out;
+  std::vector<core::PanelGeometry> geo(m.num_panels());
+  for (std::size_t i = 0; i < m.num_panels(); ++i) geo[i] = m.Geometry(i);
+  auto key = [&](const core::Vec3& c) {
+    return std::array<long, 3>{static_cast<long>(std::floor(c.x() / cell)), static_cast<long>(std::floor(c.y() / cell)), static_cast<long>(std::floor(c.z() / cell))};
+  };
+  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+  for (std::size_t i = 0; i < geo.size(); ++i)
+    if (geo[i].area > 0.0) grid[key(geo[i].centroid)].push_back(i);
+  const double parallel = std::cos(5.0 * 3.14159265358979323846 / 180.0);
+  for (std::size_t i = 0; i < geo.size(); ++i) {
+    const auto& gi = geo[i];
+    if (!(gi.area > 0.0)) continue;
+    const auto c = key(gi.centroid);
+    bool found = false;
+    for (long dx = -1; dx <= 1 && !found; ++dx)
+      for (long dy = -1; dy <= 1 && !found; ++dy)
+        for (long dz = -1; dz <= 1 && !found; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second) {
+            const auto& gj = geo[j];
+            if (j == i || gi.normal.dot(gj.normal) > -parallel) continue;
+            const core::Vec3 d = gj.centroid - gi.centroid;
+            const double gap = std::abs(gi.normal.dot(d));
+            if (gap >= max_gap || (d - gi.normal.dot(d) * gi.normal).norm() > 0.5 * std::max(gi.diameter, gj.diameter)) continue;
+            found = true;
+            if (gap < out.gap) {
+              out.gap = gap;
+              out.at = gi.centroid;
+            }
+            break;
+          }
+        }
+    if (found) ++out.panels;
+  }
+  return out;
+}
+
 }  // namespace
 
-core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string& what, double sharp_angle_deg, std::size_t max_panels) {
+core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string& what, double sharp_angle_deg, std::size_t max_panels,
+                           const std::vector<RemeshRegion>& finer) {
   if (!(target > 0.0) || !std::isfinite(target))
     throw core::InputError(what + ": the remeshing panel size must be positive and finite (got " + std::to_string(target) + " m)");
   if (m.num_panels() == 0) return m;
   // The panel count the target gives, estimated before remeshing: area / (sqrt(3)/4 target^2).
-  double area = 0.0;
-  for (std::size_t i = 0; i < m.num_panels(); ++i) area += m.Geometry(i).area;
-  const double estimate = area / (0.4330127 * target * target);
+  double estimate = 0.0;
+  for (std::size_t i = 0; i < m.num_panels(); ++i) {
+    const auto g = m.Geometry(i);
+    double t = target;
+    for (const auto& r : finer) {
+      if (!(r.target_edge_m > 0.0) || !std::isfinite(r.target_edge_m))
+        throw core::InputError(what + ": a refined region's panel size must be positive and finite (got " + std::to_string(r.target_edge_m) + " m)");
+      if (Inside(r, g.centroid)) t = std::min(t, r.target_edge_m);
+    }
+    estimate += g.area / (0.4330127 * t * t);
+  }
   if (estimate > static_cast<double>(max_panels))
     throw core::InputError(what + ": remeshing to " + std::to_string(target) + " m panels would give about " + std::to_string(static_cast<long long>(estimate)) +
                            " panels, more than the cap of " + std::to_string(max_panels) + " (raise --max-panels or the panel size)");
@@ -77,6 +154,40 @@ core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string
                                .relax_constraints(true)
                                .number_of_relaxation_steps(2));
   sm.collect_garbage();
+  for (const auto& r : finer) {
+    if (!(r.target_edge_m < target)) continue;
+    std::vector<SurfaceMesh::Face_index> patch;
+    for (auto f : sm.faces()) {
+      Kernel::Vector_3 c(0, 0, 0);
+      for (auto vi : CGAL::vertices_around_face(sm.halfedge(f), sm)) c = c + (sm.point(vi) - CGAL::ORIGIN);
+      c = c / 3.0;
+      if (Inside(r, core::Vec3(c.x(), c.y(), c.z()))) patch.push_back(f);
+    }
+    if (patch.empty()) continue;
+    PMP::isotropic_remeshing(patch, r.target_edge_m, sm,
+                             CGAL::parameters::number_of_iterations(3)
+                                 .edge_is_constrained_map(ecm)
+                                 .vertex_is_constrained_map(vcm)
+                                 .protect_constraints(false)
+                                 .relax_constraints(true)
+                                 .number_of_relaxation_steps(2));
+    sm.collect_garbage();
+  }
+  // A wall or a double bottom thinner than the panels: the remesher's vertices, projected back on
+  // the surface, land on the wall's other skin and the two cross. Refuse it, with a place.
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> crossing;
+  PMP::self_intersections(faces(sm), sm, std::back_inserter(crossing));
+  if (!crossing.empty()) {
+    Kernel::Vector_3 c(0, 0, 0);
+    for (auto vi : CGAL::vertices_around_face(sm.halfedge(crossing.front().first), sm)) c = c + (sm.point(vi) - CGAL::ORIGIN);
+    c = c / 3.0;
+    char where[96];
+    std::snprintf(where, sizeof where, "(%.3g, %.3g, %.3g) m", c.x(), c.y(), c.z());
+    throw core::InputError(what + ": remeshed to " + Figure(target) + " m panels" + (finer.empty() ? "" : " (finer near the damage)") +
+                           ", the surface crosses itself in " + std::to_string(crossing.size()) + " pairs of panels, the first near " + where +
+                           ": a wall or a double bottom thinner than the remesher can keep at this size. Give smaller panels there, or "
+                           "move the compartment's boundary onto the shell (it is then plating, modelled as a thin wall) or clear of it");
+  }
   core::Mesh out;
   std::vector<std::int32_t> index(sm.number_of_vertices(), -1);
   for (auto vi : sm.vertices()) {
@@ -92,6 +203,18 @@ core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string
       ++k;
     }
     if (k == 3) out.panels.push_back(core::Panel::Triangle(t[0], t[1], t[2]));
+  }
+  double smallest = target;
+  for (const auto& r : finer) smallest = std::min(smallest, r.target_edge_m);
+  const ThinWall wall = FindThinWall(out, 0.1 * smallest, 2.0 * target);
+  if (wall.panels > 0) {
+    char where[160];
+    std::snprintf(where, sizeof where, "%zu panels face the other skin of their wall, %.3g m away at the closest (near (%.3g, %.3g, %.3g) m)", wall.panels, wall.gap,
+                  wall.at.x(), wall.at.y(), wall.at.z());
+    throw core::InputError(what + ": remeshed to " + Figure(smallest) + " m panels, " + where +
+                           ": a wall thinner than the remesher can keep at this size (constant panels need to be smaller than the gap). "
+                           "Move the compartment's boundary onto the shell (it is then plating, a thin wall of the panel method) or clear of "
+                           "it, or give panels smaller than the gap there");
   }
   return out;
 }

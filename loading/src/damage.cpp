@@ -122,7 +122,7 @@ DamagedWaterplanes WaterplanesOf(const DamagedCondition& d, const LoadingConditi
 }
 
 DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m, std::size_t max_panels,
-                          const meshtool::Equilibrium* at) {
+                          const meshtool::Equilibrium* at, double fine_panel_size_m) {
   if (!intact.case_file) throw core::InputError("the damaged panel method needs a case file", {intact.name, 0, 0, -1});
   const core::Case& c = *intact.case_file;
   const meshtool::Equilibrium& eq = at ? *at : d.lost_buoyancy;
@@ -157,12 +157,6 @@ DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition
   const hrm::ThinReshapedHull reshaped = hrm::ReshapeHullThin(intact.hull, d.model);
   meshtool::WettedSurface body = meshtool::ExtractWettedSurface(reshaped.body, position, d.options);
   const meshtool::WettedSurface plating = meshtool::ExtractWettedSurface(reshaped.plating, position, d.options);
-  body.mesh = hrm::RemeshForPanels(body.mesh, panel_size_m, "the damaged hull's wetted body", 30.0, max_panels);
-  out.plating = hrm::RemeshForPanels(plating.mesh, panel_size_m, "the damaged hull's wetted plating", 30.0, max_panels);
-  if (body.mesh.num_panels() + out.plating.num_panels() > max_panels)
-    throw core::InputError("the damaged hull needs " + std::to_string(body.mesh.num_panels() + out.plating.num_panels()) + " panels at " +
-                               std::to_string(panel_size_m) + " m, more than the cap of " + std::to_string(max_panels) + " (raise --max-panels or the panel size)",
-                           {c.path, 0, 0, -1});
   // Ship frame to the earth-aligned frame of the wetted surfaces: x = R (x_ship - ref) - h e_z.
   const core::Mat3 r = meshtool::AttitudeRotation(position);
   const double h = body.waterplane_z_earth_m;
@@ -171,6 +165,30 @@ DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition
     e.z() -= h;
     return e;
   };
+  // Finer panels over each flooded compartment and one coarse panel around it (earth frame): the
+  // box of its corners there.
+  if (fine_panel_size_m <= 0.0 || fine_panel_size_m > panel_size_m) fine_panel_size_m = panel_size_m;
+  out.fine_panel_size_m = fine_panel_size_m;
+  std::vector<hrm::RemeshRegion> finer;
+  if (fine_panel_size_m < panel_size_m)
+    for (const auto& comp : d.model.compartments) {
+      if (!comp.flooded || comp.mesh.vertices.empty()) continue;
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      hrm::RemeshRegion reg{Vec3::Constant(kInf), Vec3::Constant(-kInf), fine_panel_size_m};
+      for (const auto& v : comp.mesh.vertices) {
+        reg.lo = reg.lo.cwiseMin(earth(v));
+        reg.hi = reg.hi.cwiseMax(earth(v));
+      }
+      reg.lo -= Vec3::Constant(panel_size_m);
+      reg.hi += Vec3::Constant(panel_size_m);
+      finer.push_back(reg);
+    }
+  body.mesh = hrm::RemeshForPanels(body.mesh, panel_size_m, "the damaged hull's wetted body", 30.0, max_panels, finer);
+  out.plating = hrm::RemeshForPanels(plating.mesh, fine_panel_size_m, "the damaged hull's wetted plating", 30.0, max_panels);
+  if (body.mesh.num_panels() + out.plating.num_panels() > max_panels)
+    throw core::InputError("the damaged hull needs " + std::to_string(body.mesh.num_panels() + out.plating.num_panels()) + " panels at " +
+                               std::to_string(panel_size_m) + " m, more than the cap of " + std::to_string(max_panels) + " (raise --max-panels or the panel size)",
+                           {c.path, 0, 0, -1});
   const DamagedWaterplanes planes = WaterplanesOf(d, intact, &eq);
   out.lid = planes.lid;
   for (auto& v : out.lid.vertices) {

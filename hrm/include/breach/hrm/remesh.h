@@ -4,6 +4,9 @@
 // wide), which constant-panel collocation cannot use.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "breach/core/mesh.h"
 
 namespace breach::hrm {
@@ -15,7 +18,16 @@ namespace breach::hrm {
 // waterline stays on z = 0. Open or closed surfaces, quads split on the way in; tags are dropped.
 // InputError naming `what` for a non-manifold mesh, a target not positive and finite, or a
 // result over max_panels.
+//
+// `finer`: boxes (axis-aligned in the mesh's frame) remeshed again, after the whole, to their own
+// smaller edge length: the faces whose centroid lies inside; the panels just outside are split
+// where the two sizes meet. The damaged ship's compartment and its neighbourhood, where walls
+// and double bottoms thinner than the hull's panels need panels smaller than their thickness.
+struct RemeshRegion {
+  core::Vec3 lo, hi;
+  double target_edge_m = 0.0;
+};
 core::Mesh RemeshForPanels(const core::Mesh& mesh, double target_edge_m, const std::string& what, double sharp_angle_deg = 30.0,
-                           std::size_t max_panels = 2'000'000);
+                           std::size_t max_panels = 2'000'000, const std::vector<RemeshRegion>& finer = {});
 
 }  // namespace breach::hrm

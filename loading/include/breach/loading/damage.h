@@ -49,11 +49,15 @@ struct DamagedBody {
   FloatingBody body;  // body.wet.mesh: the wetted body part
   core::Mesh plating, lid;
   std::vector<core::Vec3> free_surface_points;
-  double panel_size_m = 0.0;  // the one used
+  double panel_size_m = 0.0;       // the one used
+  double fine_panel_size_m = 0.0;  // the one used over the flooded compartments (<= panel_size_m)
 };
 // `at`: the damaged ship at another equilibrium (a fixed heel, database) instead of d.lost_buoyancy.
+// `fine_panel_size_m` (0: panel_size_m): over each flooded compartment and one panel around it,
+// and on the plating; its double bottoms, wing tanks and bilge wedges are thinner than the hull's
+// panels.
 DamagedBody DamagedBodyOf(const LoadingCondition& intact, const DamagedCondition& d, double panel_size_m = 0.0, std::size_t max_panels = 40'000,
-                          const meshtool::Equilibrium* at = nullptr);
+                          const meshtool::Equilibrium* at = nullptr, double fine_panel_size_m = 0.0);
 
 // The equilibrium at a fixed heel (sinkage and trim free, the displacement kept) of the intact
 // ship (`damaged` null) or of the damaged one (lost buoyancy): the database's conditions.
