@@ -3,7 +3,11 @@
 // body for the panel method (intact: the wetted hull and its lid; damaged: the reshaped hull with
 // its plating as thin walls) and a sweep whose checkpoint is kept in OUTPUT.parts/ until the
 // database is written (a rerun recomputes nothing finished); then one file (docs/database.md).
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,7 +18,10 @@
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/database/bem_checkpoint.h"
+#include "breach/database/export.h"
 #include "breach/database/hydro_db.h"
+#include "breach/database/refine.h"
+#include "breach/runtime/radiation.h"
 #include "breach/loading/damage.h"
 #include "commands.h"
 
@@ -53,6 +60,15 @@ int BuildDatabase(const DbArgs& a) {
   const std::string parts = a.output + ".parts";
   std::filesystem::create_directories(parts);
   std::vector<database::DatabaseEntry> entries;
+  // What each entry's panel problem is, kept for the refinement's further frequencies.
+  struct Problem {
+    loading::FloatingBody body;
+    core::Mesh lid, thin;
+    bem::SymmetryPlanes planes;
+    bem::SweepSpec spec;
+    std::string part;
+  };
+  std::vector<Problem> problems;
   const std::size_t total = axes.conditions.size() * axes.heel_rad.size();
   std::size_t done = 0;
   loading::LoadingCondition first = loading::LoadCondition(a.case_path);
@@ -82,7 +98,9 @@ int BuildDatabase(const DbArgs& a) {
       core::Mesh lid, thin;
       bem::SymmetryPlanes planes;
       if (damaged) {
-        body = loading::DamagedBodyOf(st, *dmg, spec.panel_size_m, a.max_panels, &eq);
+        const double size = spec.panel_size_m > 0.0 ? spec.panel_size_m : cs.bem ? cs.bem->damaged_panel_size_m : 0.0;
+        const double fine = spec.fine_panel_size_m > 0.0 ? spec.fine_panel_size_m : cs.bem ? cs.bem->damaged_fine_panel_size_m : 0.0;
+        body = loading::DamagedBodyOf(st, *dmg, size, a.max_panels, &eq, fine);
         lid = LidMode(req) == "none" ? core::Mesh{} : body->lid;
         thin = body->plating;
       } else {
@@ -115,8 +133,90 @@ int BuildDatabase(const DbArgs& a) {
       e.body_panels = fb.wet.mesh.num_panels();
       e.thin_panels = thin.num_panels();
       e.lid_panels = lid.num_panels();
+      e.centre_of_buoyancy_m = eq.hydrostatics.centre_of_buoyancy_earth_m;
+      e.displaced_volume_m3 = eq.hydrostatics.volume_m3;
       entries.push_back(std::move(e));
+      problems.push_back({fb, lid, thin, planes, sspec, parts + part});
     }
+  }
+  // Frequency refinement where a diagonal damping or a roll RAO is peaked: the new frequencies
+  // are solved for every entry (one omega axis), from and into the same parts.
+  if (spec.refine) {
+    struct Stopped {};
+    auto solve = [&](const std::vector<double>& mids) {
+      std::fprintf(stderr, "db: refining: %zu more frequencies (%.5g to %.5g rad/s) for each of %zu entries\n", mids.size(), mids.front(), mids.back(), entries.size());
+      for (std::size_t k = 0; k < entries.size(); ++k) {
+        Problem& p = problems[k];
+        bem::SweepSpec more = p.spec;
+        more.omega_rad_s = mids;
+        const bem::Sweep sweep(p.body.wet.mesh, p.lid, more, p.planes, p.thin);
+        database::BemCheckpoint checkpoint(p.part, database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), false, true);
+        BemProgress progress(true, std::nullopt, p.body.wet.mesh.num_panels() + p.thin.num_panels());
+        std::vector<bem::SweepObserver*> observers{&progress, &checkpoint};
+        InterruptToStop interrupt;
+        const bem::SweepResult r = sweep.Run(observers);
+        if (!r.complete) throw Stopped{};
+        auto& f = entries[k].result.frequencies;
+        f.insert(f.end(), r.frequencies.begin(), r.frequencies.end());
+        std::sort(f.begin(), f.end(), [](const bem::FrequencyRecord& x, const bem::FrequencyRecord& y) { return x.result.omega_rad_s < y.result.omega_rad_s; });
+      }
+    };
+    auto series = [&](const std::vector<double>&) {
+      std::vector<database::Series> out;
+      // Floors: 1 % of the same quantity's largest value over every entry (and heading).
+      std::array<double, 6> b_max{};
+      double roll_max = 0.0;
+      for (const auto& e : entries)
+        for (const auto& f : e.result.frequencies) {
+          for (int j = 0; j < 6; ++j) b_max[static_cast<std::size_t>(j)] = std::max(b_max[static_cast<std::size_t>(j)], std::abs(f.result.damping(j, j)));
+          if (f.rao) roll_max = std::max(roll_max, f.rao->row(3).cwiseAbs().maxCoeff());
+        }
+      for (const auto& e : entries) {
+        char where[96];
+        std::snprintf(where, sizeof where, " of %s at %g deg", axes.conditions[e.condition].c_str(), spec.heel_deg[e.heel]);
+        for (int j = 0; j < 6; ++j) {
+          database::Series s{std::string("B") + char('1' + j) + char('1' + j) + where, {}, 0.01 * b_max[static_cast<std::size_t>(j)]};
+          for (const auto& f : e.result.frequencies) s.values.push_back(f.result.damping(j, j));
+          out.push_back(std::move(s));
+        }
+        for (std::size_t b = 0; b < axes.headings_rad.size(); ++b) {
+          char name[64];
+          std::snprintf(name, sizeof name, "roll RAO (heading %g deg)", spec.headings_deg[b]);
+          database::Series s{name + std::string(where), {}, 0.01 * roll_max};
+          for (const auto& f : e.result.frequencies) s.values.push_back(f.rao ? std::abs((*f.rao)(3, static_cast<Eigen::Index>(b))) : 0.0);
+          out.push_back(std::move(s));
+        }
+      }
+      return out;
+    };
+    database::RefineOptions ro;
+    ro.tolerance = spec.refine_tolerance;
+    ro.max_added = spec.refine_max_added;
+    database::RefineResult refined;
+    try {
+      refined = database::RefineAtPeaks(axes.omega_rad_s, solve, series, ro);
+    } catch (const Stopped&) {
+      std::fprintf(stderr, "db: stopped by Ctrl-C while refining; %s keeps every finished frequency: rerun the same command to continue\n", parts.c_str());
+      return kExitIncomplete;
+    }
+    axes.omega_added_reason.assign(axes.omega_rad_s.size(), "");
+    for (const auto& f : refined.added) {
+      axes.omega_rad_s.push_back(f.omega_rad_s);
+      axes.omega_added_reason.push_back(f.reason);
+    }
+    std::vector<std::size_t> order(axes.omega_rad_s.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return axes.omega_rad_s[x] < axes.omega_rad_s[y]; });
+    std::vector<double> w;
+    std::vector<std::string> why;
+    for (std::size_t k : order) {
+      w.push_back(axes.omega_rad_s[k]);
+      why.push_back(axes.omega_added_reason[k]);
+    }
+    axes.omega_rad_s = w;
+    axes.omega_added_reason = why;
+    std::fprintf(stderr, "db: refinement added %zu frequencies (largest remaining midpoint error %.3g %% of a peak, tolerance %.3g %%)%s\n", refined.added.size(),
+                 100.0 * refined.worst_error, 100.0 * ro.tolerance, refined.capped ? "; capped by refine_max_added: raise it for the rest" : "");
   }
   database::DatabaseProvenance prov;
   prov.program = std::string("breach ") + BREACH_VERSION;
@@ -173,6 +273,69 @@ int DatabaseInfo(const std::string& path, bool json) {
   return kExitOk;
 }
 
+struct ExportArgs {
+  std::string database, format, output, condition;
+  std::optional<double> heel_deg;
+  double irf_duration_s = 100.0;
+  std::size_t irf_samples = 1001;
+};
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A file-name stem for one (condition, heel): "damaged:side" at 5 deg -> "damaged-side_heel5".
+std::string StemOf(const std::string& condition, double heel_deg) {
+  std::string c = condition;
+  for (char& ch : c)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '-';
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "_heel%g", heel_deg);
+  return c + buf;
+}
+
+int ExportDatabase(const ExportArgs& a) {
+  if (a.format != "bemio" && a.format != "wamit" && a.format != "csv")
+    throw InputError("db export: --format must be bemio, wamit or csv, found '" + a.format + "'");
+  if (!(a.irf_duration_s > 0.0) || a.irf_samples < 2) throw InputError("db export: --irf-duration must be positive and --irf-samples at least 2");
+  const database::DatabaseSummary d = database::ReadDatabaseSummary(a.database);
+  std::vector<std::string> conditions = d.axes.conditions;
+  if (!a.condition.empty()) conditions = {a.condition};  // ReadDatabaseSlice names what the file holds
+  std::vector<std::size_t> heels;
+  for (std::size_t h = 0; h < d.axes.heel_rad.size(); ++h)
+    if (!a.heel_deg || std::abs(core::RadToDeg(d.axes.heel_rad[h]) - *a.heel_deg) < 1e-9) heels.push_back(h);
+  if (heels.empty()) {
+    std::string list;
+    for (double h : d.axes.heel_rad) list += (list.empty() ? "" : ", ") + Fmt(core::RadToDeg(h));
+    throw InputError("db export: " + a.database + " has no heel of " + Fmt(*a.heel_deg) + " deg (its heels: " + list + " deg)");
+  }
+  std::filesystem::create_directories(a.output);
+  std::size_t files = 0;
+  for (const auto& c : conditions)
+    for (std::size_t h : heels) {
+      const database::DatabaseSlice s = database::ReadDatabaseSlice(a.database, c, h);
+      const std::string stem = (std::filesystem::path(a.output) / StemOf(c, core::RadToDeg(s.heel_rad))).string();
+      std::vector<std::string> written;
+      if (a.format == "bemio") {
+        database::RadiationIrf irf;
+        for (std::size_t k = 0; k < a.irf_samples; ++k) irf.t_s.push_back(a.irf_duration_s * static_cast<double>(k) / static_cast<double>(a.irf_samples - 1));
+        irf.k = runtime::ImpulseResponse(s.omega_rad_s, s.damping, irf.t_s);
+        database::WriteBemio(stem + ".h5", s, database::BodyPropertiesOf(s, c), &irf);
+        written.push_back(stem + ".h5");
+      } else if (a.format == "wamit") {
+        written = database::WriteWamit(stem, s);
+      } else {
+        written = database::WriteCsv(stem, s);
+      }
+      for (const auto& w : written) std::fprintf(stderr, "db export: %s\n", w.c_str());
+      files += written.size();
+    }
+  std::fprintf(stderr, "db export: %zu files (%s) in %s\n", files, a.format.c_str(), a.output.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 void AddDatabaseCommands(CLI::App& app, Runner* run) {
@@ -192,6 +355,16 @@ void AddDatabaseCommands(CLI::App& app, Runner* run) {
   i->add_option("database", *info_path, "Database (.h5, from breach db build)")->required();
   i->add_flag("--json", *info_json, "Print one JSON object on stdout");
   i->callback([run, info_path, info_json] { *run = [info_path, info_json] { return DatabaseInfo(*info_path, *info_json); }; });
+  auto ex = std::make_shared<ExportArgs>();
+  auto* e = db->add_subcommand("export", "One file set per condition and heel in the formats users already have: WEC-Sim's BEMIO HDF5, WAMIT's .1 .3 .4 .hst (OpenFAST HydroDyn), CSV");
+  e->add_option("database", ex->database, "Database (.h5, from breach db build)")->required();
+  e->add_option("--format", ex->format, "bemio, wamit or csv")->required();
+  e->add_option("-o,--output", ex->output, "Folder for the files (CONDITION_heelDEG.h5, .1, ..., -radiation.csv)")->required();
+  e->add_option("--condition", ex->condition, "Only this condition (default: all)");
+  e->add_option("--heel", ex->heel_deg, "Only this heel, deg (default: all)");
+  e->add_option("--irf-duration", ex->irf_duration_s, "bemio: the radiation impulse response K(t) to this time, s (default 100, WEC-Sim's)");
+  e->add_option("--irf-samples", ex->irf_samples, "bemio: samples of K(t) (default 1001, WEC-Sim's)");
+  e->callback([run, ex] { *run = [ex] { return ExportDatabase(*ex); }; });
 }
 
 }  // namespace breach::app

@@ -38,6 +38,7 @@ headings_deg = [90.0, 180.0]
 file(WRITE ${WORK}/case.toml "${case_text}
 [database]
 heel_deg = [0.0, 5.0]
+refine = false
 ")
 expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ship.h5 --quiet)
 expect_text("${last_err}" "db: wrote")
@@ -78,6 +79,42 @@ expect_status(0 ${BREACH} bem ${WORK}/case.toml --omega 1 --quiet -o ${WORK}/pla
 expect_status(2 ${BREACH} db info ${WORK}/plain.h5)
 expect_text("${last_err}" "not a breach database")
 
+# Frequency refinement (docs/database.md): the intact barge in beam seas on six frequencies
+# 0.4-2.4 rad/s; the roll resonance near 1.35 rad/s gets frequencies added, each with its reason,
+# and at the midpoints of the final intervals around the peak a plain `breach bem` run agrees with
+# linear interpolation of the database within 2 % of the peak (tests/support/check_refinement.py).
+string(REPLACE "omega_rad_s = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]" "omega_rad_s = [0.4, 0.8, 1.2, 1.6, 2.0, 2.4]" refine_text "${case_text}")
+string(REPLACE "headings_deg = [90.0, 180.0]" "headings_deg = [90.0]" refine_text "${refine_text}")
+file(WRITE ${WORK}/refine.toml "${refine_text}
+[database]
+heel_deg = [0.0]
+conditions = [\"intact\"]
+refine_max_added = 400
+")
+file(REMOVE_RECURSE ${WORK}/refined.h5 ${WORK}/refined.h5.parts)
+expect_status(0 ${BREACH} db build ${WORK}/refine.toml -o ${WORK}/refined.h5 --quiet)
+expect_text("${last_err}" "db: refinement added")
+expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_refinement.py ${BREACH} ${WORK}/refine.toml ${WORK}/refined.h5)
+expect_text("${last_out}" "check_refinement: ok")
+
+# breach db export: BEMIO, WAMIT and CSV for every condition and heel, read back with h5py and
+# text parsers against the database (tests/support/check_exports.py) and the BEMIO structure
+# against HydroChrono's sphere file; a heel or condition not in the file is named.
+foreach(fmt bemio wamit csv)
+  file(REMOVE_RECURSE ${WORK}/export-${fmt})
+  expect_status(0 ${BREACH} db export ${WORK}/ship.h5 --format ${fmt} -o ${WORK}/export-${fmt})
+  expect_text("${last_err}" "db export: ")
+endforeach()
+expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_exports.py ${WORK}/ship.h5 ${WORK}/export-bemio ${WORK}/export-wamit ${WORK}/export-csv
+              ${CMAKE_CURRENT_LIST_DIR}/data/runtime/bemio-sphere.h5)
+expect_text("${last_out}" "check_exports: ok")
+expect_status(2 ${BREACH} db export ${WORK}/ship.h5 --format wamit -o ${WORK}/export-x --heel 3)
+expect_text("${last_err}" "no heel of 3 deg (its heels: 0, 5 deg)")
+expect_status(2 ${BREACH} db export ${WORK}/ship.h5 --format wamit -o ${WORK}/export-x --condition flooded)
+expect_text("${last_err}" "no condition 'flooded' (the file holds: intact, damaged)")
+expect_status(2 ${BREACH} db export ${WORK}/ship.h5 --format nemoh -o ${WORK}/export-x)
+expect_text("${last_err}" "--format must be bemio, wamit or csv")
+
 # Killed mid-build (SIGKILL after 2 s of about 6 s), the same command resumes from the parts and
 # writes the same database bit for bit.
 file(REMOVE_RECURSE ${WORK}/again.h5 ${WORK}/again.h5.parts)
@@ -99,6 +136,18 @@ heels = [1.0]
 ")
 expect_status(2 ${BREACH} db build ${WORK}/bad-key.toml -o ${WORK}/bad.h5)
 expect_text("${last_err}" "heels")
+file(WRITE ${WORK}/bad-refine.toml "${case_text}
+[database]
+refine_tolerance = 2.0
+")
+expect_status(2 ${BREACH} db build ${WORK}/bad-refine.toml -o ${WORK}/bad.h5)
+expect_text("${last_err}" "refine_tolerance")
+file(WRITE ${WORK}/bad-refine2.toml "${case_text}
+[database]
+refine = \"yes\"
+")
+expect_status(2 ${BREACH} db build ${WORK}/bad-refine2.toml -o ${WORK}/bad.h5)
+expect_text("${last_err}" "expected true or false")
 file(WRITE ${WORK}/bad-cond.toml "${case_text}
 [database]
 conditions = [\"intact\", \"damaged:nosuch\"]

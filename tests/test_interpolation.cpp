@@ -2,6 +2,7 @@
 // analytic field at third order in omega and in heel (asserted above 2.7), no overshoot in heel
 // across a step, and the table's edges (an error, or a clamp that warns once).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -97,9 +98,64 @@ TEST_CASE("Database interpolation: nodes exactly, third order in heel and omega,
   CHECK(a == edge);
 }
 
+#include <complex>
 #include <filesystem>
 
 #include "breach/database/hydro_db.h"
+
+namespace {
+
+// A smooth complex field for the excitation table: real and imaginary parts of different shape,
+// monotone in heel (at a heel extremum the monotone slopes are zero by design, second order there).
+std::complex<double> XField(double heel, double w, int k, int b) {
+  return {(1.0 + 0.2 * k + b) * std::cos(1.0 + 1.5 * w) * (1.0 + 0.5 * heel + 0.2 * heel * heel * heel), (0.5 - 0.1 * k) * std::exp(-w) * std::sin(0.3 + 2.0 * heel)};
+}
+
+database::ExcitationTable XTable(int nh, int nw) {
+  std::vector<double> heel, omega, headings{0.0, 1.0};
+  for (int h = 0; h < nh; ++h) heel.push_back(-0.5 + 1.0 * h / (nh - 1));
+  for (int w = 0; w < nw; ++w) omega.push_back(0.2 + 1.8 / (nw - 1) * (w + 0.2 * std::sin(3.0 * w)));
+  std::vector<std::vector<core::Matrix6Xcd>> x(heel.size(), std::vector<core::Matrix6Xcd>(omega.size(), core::Matrix6Xcd(6, 2))), rao = x;
+  for (std::size_t h = 0; h < heel.size(); ++h)
+    for (std::size_t w = 0; w < omega.size(); ++w)
+      for (int k = 0; k < 6; ++k)
+        for (int b = 0; b < 2; ++b) {
+          x[h][w](k, b) = XField(heel[h], omega[w], k, b);
+          rao[h][w](k, b) = 2.0 * std::conj(XField(heel[h], omega[w], 5 - k, 1 - b));
+        }
+  return database::ExcitationTable(heel, omega, headings, x, rao);
+}
+
+}  // namespace
+
+TEST_CASE("Excitation and RAO interpolation: nodes exactly, third order in heel and omega together", "[unit][database]") {
+  const auto t = XTable(7, 11);
+  REQUIRE(t.has_rao());
+  core::Matrix6Xcd x, r;
+  t.At(t.heel_rad()[3], t.omega_rad_s()[4], x, &r);
+  CHECK(x(2, 1) == XField(t.heel_rad()[3], t.omega_rad_s()[4], 2, 1));
+  CHECK(r(4, 0) == 2.0 * std::conj(XField(t.heel_rad()[3], t.omega_rad_s()[4], 1, 1)));
+  std::vector<double> err;
+  for (int n : {1, 2, 4}) {
+    const auto tn = XTable(4 * n + 1, 6 * n + 1);
+    double worst = 0.0;
+    for (int i = 0; i < 37; ++i)
+      for (int m = 0; m < 41; ++m) {
+        const double heel = -0.5 + 1.0 * i / 36.0, w = std::clamp(0.2 + 1.8 * m / 40.0, tn.omega_rad_s().front(), tn.omega_rad_s().back());
+        tn.At(heel, w, x, &r);
+        for (int k = 0; k < 6; ++k)
+          for (int b = 0; b < 2; ++b) {
+            worst = std::max(worst, std::abs(x(k, b) - XField(heel, w, k, b)));
+            worst = std::max(worst, std::abs(r(k, b) - 2.0 * std::conj(XField(heel, w, 5 - k, 1 - b))));
+          }
+      }
+    err.push_back(worst);
+  }
+  const auto p = test::ObservedOrders(err);
+  INFO("errors " << err[0] << ", " << err[1] << ", " << err[2] << "; orders " << p[0] << ", " << p[1]);
+  CHECK(p[1] > 2.7);
+  CHECK_THROWS_WITH(t.At(0.0, 5.0, x), Catch::Contains("omega 5 rad/s lies outside the table"));
+}
 
 TEST_CASE("Database file: written, read back by the interpolation at its nodes exactly, conditions by name", "[unit][database]") {
   database::DatabaseAxes axes;
@@ -124,6 +180,7 @@ TEST_CASE("Database file: written, read back by the interpolation at its nodes e
             r.result.damping(j, k) = -value(c, h, w, j, k);
           }
         r.result.excitation = r.result.froude_krylov = r.result.diffraction = core::Matrix6Xcd::Zero(6, 2);
+        for (int k = 0; k < 6; ++k) r.result.excitation(k, 1) = {value(c, h, w, k, 1), -value(c, h, w, k, 2)};
         e.result.frequencies.push_back(r);
       }
       entries.push_back(e);
@@ -136,6 +193,13 @@ TEST_CASE("Database file: written, read back by the interpolation at its nodes e
   CHECK(a(2, 4) == value(1, 1, 2, 2, 4));
   CHECK(b(5, 0) == -value(1, 1, 2, 5, 0));
   CHECK_THROWS_WITH(database::HydroTable::Read(path, "flooded"), Catch::Contains("no condition 'flooded'") && Catch::Contains("intact,damaged"));
+  // The excitation from the same file, at a node: exactly; no RAOs in this file.
+  const auto x = database::ExcitationTable::Read(path, "damaged");
+  CHECK_FALSE(x.has_rao());
+  core::Matrix6Xcd xv, rv;
+  x.At(0.1, 0.9, xv, &rv);
+  CHECK(xv(3, 1) == std::complex<double>(value(1, 1, 2, 3, 1), -value(1, 1, 2, 3, 2)));
+  CHECK(xv(3, 0) == std::complex<double>(0.0, 0.0));
   entries.pop_back();
   CHECK_THROWS_WITH(database::WriteDatabase(path + "2", axes, entries, {}), Catch::Contains("condition 'damaged' at heel") && Catch::Contains("is missing"));
   CHECK_FALSE(std::filesystem::exists(path + "2"));

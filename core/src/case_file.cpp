@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
+#include <utility>
 
 #include "breach/core/error.h"
 
@@ -66,6 +67,13 @@ class TableReader {
     return v;
   }
   double NumberOr(std::string_view key, double fallback) { return OptNumber(key).value_or(fallback); }
+  bool BoolOr(std::string_view key, bool fallback) {
+    const toml::node* n = Find(key);
+    if (!n) return fallback;
+    const auto b = n->value_exact<bool>();
+    if (!b) Fail(*n, key, "expected true or false, found " + TypeName(*n));
+    return *b;
+  }
   double Positive(std::string_view key, double fallback) {
     const toml::node* n = table_.get(key);
     const double v = NumberOr(key, fallback);
@@ -189,11 +197,7 @@ void ParseShip(TableReader& r, Case& c) {
   s.draft_m = r.OptNumber("draft_m");
   s.heel_deg = r.NumberOr("heel_deg", 0.0);
   s.trim_deg = r.NumberOr("trim_deg", 0.0);
-  if (const toml::node* n = r.Find("open_deck")) {
-    auto b = n->value_exact<bool>();
-    if (!b) r.Fail(*n, "open_deck", "expected true or false, found " + TypeName(*n));
-    s.open_deck = *b;
-  }
+  s.open_deck = r.BoolOr("open_deck", s.open_deck);
   s.downflooding_points_m = r.Points("downflooding_points_m", 0);
   s.shell_thickness_m = r.NumberOr("shell_thickness_m", 0.02);
   if (s.shell_thickness_m < 0.0 || s.shell_thickness_m > 1.0)
@@ -324,6 +328,10 @@ Case ParseCase(const std::string& text, const std::string& path) {
       if (!(w > 0.0)) r.Fail(*bem->get("omega_rad_s"), "omega_rad_s", "expected positive frequencies");
     s.headings_deg = r.Numbers("headings_deg");
     s.lid = r.OneOf("lid", "auto", {"auto", "none"});
+    for (auto [key, value] : {std::pair{"damaged_panel_size_m", &s.damaged_panel_size_m}, {"damaged_fine_panel_size_m", &s.damaged_fine_panel_size_m}}) {
+      *value = r.NumberOr(key, 0.0);
+      if (!(*value >= 0.0) || !std::isfinite(*value)) r.Fail(*bem->get(key), key, "expected a positive panel size in m (or 0: the default)");
+    }
     r.RejectUnknown();
     c.bem = s;
   }
@@ -345,8 +353,16 @@ Case ParseCase(const std::string& text, const std::string& path) {
     for (const auto& name : s.conditions)
       if (name != "intact" && name != "damaged" && name.rfind("damaged:", 0) != 0)
         r.Fail(*db->get("conditions"), "conditions", "expected \"intact\", \"damaged\" or \"damaged:OPENING\", found \"" + name + "\"");
-    s.panel_size_m = r.NumberOr("panel_size_m", 0.0);
-    if (s.panel_size_m < 0.0) r.Fail(*db->get("panel_size_m"), "panel_size_m", "expected a positive panel size (or 0: from the hull mesh)");
+    for (auto [key, value] : {std::pair{"panel_size_m", &s.panel_size_m}, {"fine_panel_size_m", &s.fine_panel_size_m}}) {
+      *value = r.NumberOr(key, 0.0);
+      if (!(*value >= 0.0) || !std::isfinite(*value)) r.Fail(*db->get(key), key, "expected a positive panel size in m (or 0: the default)");
+    }
+    s.refine = r.BoolOr("refine", true);
+    s.refine_tolerance = r.NumberOr("refine_tolerance", 0.02);
+    if (!(s.refine_tolerance > 0.0 && s.refine_tolerance < 1.0)) r.Fail(*db->get("refine_tolerance"), "refine_tolerance", "expected a fraction of the peak in (0, 1), e.g. 0.02");
+    const double cap = r.NumberOr("refine_max_added", 48.0);
+    if (!(cap >= 0.0 && cap <= 10000.0 && cap == std::floor(cap))) r.Fail(*db->get("refine_max_added"), "refine_max_added", "expected a whole number of frequencies from 0 to 10000");
+    s.refine_max_added = static_cast<std::size_t>(cap);
     r.RejectUnknown();
     c.database = s;
   }

@@ -33,9 +33,9 @@ BemioBody ReadBemio(const std::string& path) {
   BemioBody b;
   b.file = path;
   try {
-    b.code = ReadStringAttribute(path, "/bem_data", "code");
+    b.code = ReadStringDataset(path, "/bem_data/code");
   } catch (const core::InputError&) {
-    b.code = "unknown";  // stored as a dataset by most writers: not needed for the numbers
+    b.code = "unknown";  // a variable-length string or absent: not needed for the numbers
   }
   b.rho_kg_m3 = Read(path, "simulation_parameters/rho", 1, "one value").data[0];
   b.g_m_s2 = Read(path, "simulation_parameters/g", 1, "one value").data[0];

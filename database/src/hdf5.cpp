@@ -91,6 +91,18 @@ void H5Writer::Dataset(const std::string& path, const std::vector<std::uint64_t>
   Attribute(path, "units", units);
 }
 
+void H5Writer::StringDataset(const std::string& path, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.id, std::max<std::size_t>(1, value.size()));
+  H5Tset_strpad(type.id, H5T_STR_NULLPAD);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.id, 1);
+  Handle d(H5Dcreate2(impl_->file, path.c_str(), type.id, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (d.id < 0 || H5Dwrite(d.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()) < 0)
+    Fail(impl_->path, "cannot write dataset '" + path + "'");
+}
+
 void H5Writer::Dimension(const std::string& name, const std::vector<double>& values, const std::string& units) {
   const std::string path = "/" + name;
   Dataset(path, {values.size()}, values, units);
@@ -140,6 +152,11 @@ hid_t OpenRead(const std::string& file) {
 
 }  // namespace
 
+bool HasDataset(const std::string& file, const std::string& path) {
+  Handle f(OpenRead(file), H5Fclose);
+  return H5Lexists(f.id, path.c_str(), H5P_DEFAULT) > 0;
+}
+
 H5Array ReadDataset(const std::string& file, const std::string& path) {
   Handle f(OpenRead(file), H5Fclose);
   if (H5Lexists(f.id, path.c_str(), H5P_DEFAULT) <= 0) Fail(file, "no dataset '" + path + "'");
@@ -162,6 +179,25 @@ H5Array ReadDataset(const std::string& file, const std::string& path) {
     Fail(file, "cannot read dataset '" + path + "'");
   if (H5Aexists(d.id, "units") > 0) out.units = ReadStringAttribute(file, path, "units");
   return out;
+}
+
+std::string ReadStringDataset(const std::string& file, const std::string& path) {
+  Handle f(OpenRead(file), H5Fclose);
+  if (H5Lexists(f.id, path.c_str(), H5P_DEFAULT) <= 0) Fail(file, "no dataset '" + path + "'");
+  Handle d(H5Dopen2(f.id, path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (d.id < 0) Fail(file, "'" + path + "' is not a dataset");
+  Handle type(H5Dget_type(d.id), H5Tclose);
+  if (H5Tget_class(type.id) != H5T_STRING || H5Tis_variable_str(type.id) > 0) Fail(file, "dataset '" + path + "': expected a fixed-length string");
+  Handle space(H5Dget_space(d.id), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id) != 1) Fail(file, "dataset '" + path + "': expected one string");
+  const std::size_t size = H5Tget_size(type.id);
+  std::string value(size, '\0');
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem.id, size);
+  H5Tset_strpad(mem.id, H5T_STR_NULLPAD);
+  if (H5Dread(d.id, mem.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()) < 0) Fail(file, "cannot read dataset '" + path + "'");
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
 }
 
 std::string ReadStringAttribute(const std::string& file, const std::string& object, const std::string& name) {

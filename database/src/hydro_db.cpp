@@ -1,6 +1,9 @@
 #include "breach/database/hydro_db.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <functional>
 #include <string>
 
@@ -46,6 +49,7 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   f.Dimension("radiating_dof", dofs, "1");
   f.Dimension("influenced_dof", dofs, "1");
   f.Dimension("complex", {0.0, 1.0}, "1");
+  f.Dimension("xyz", {0.0, 1.0, 2.0}, "1");
   std::string names;
   for (const auto& c : axes.conditions) names += (names.empty() ? "" : ",") + c;
   f.Attribute("/condition", "names", names);
@@ -56,6 +60,7 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   f.Attribute("/radiating_dof", "long_name", "motion DOF: 1 surge, 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw");
   f.Attribute("/influenced_dof", "long_name", "force DOF: 1 surge, 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw");
   f.Attribute("/complex", "long_name", "0: real part, 1: imaginary part");
+  f.Attribute("/xyz", "long_name", "0: x, 1: y, 2: z (earth-aligned)");
 
   // Fill helpers: value(c, h, ...) in C order over the named dimensions.
   auto per_pair = [&](const std::string& name, const std::function<core::Matrix66(const DatabaseEntry&, std::size_t)>& m, bool with_omega,
@@ -121,6 +126,14 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   scalar("body_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.body_panels); }, "1");
   scalar("thin_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.thin_panels); }, "1");
   scalar("lid_panels", [](const DatabaseEntry& e) { return static_cast<double>(e.lid_panels); }, "1");
+  scalar("displaced_volume", [](const DatabaseEntry& e) { return e.displaced_volume_m3; }, "m^3");
+  {
+    std::vector<double> data;
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t h = 0; h < nh; ++h)
+        for (int k = 0; k < 3; ++k) data.push_back(at[c * nh + h]->centre_of_buoyancy_m[k]);
+    f.Variable("/centre_of_buoyancy", {"condition", "heel", "xyz"}, data, "m (earth-aligned, from the reference point)");
+  }
   auto per_omega = [&](const std::string& name, const std::function<double(const bem::FrequencyRecord&)>& v, const std::string& units) {
     std::vector<double> data;
     for (std::size_t c = 0; c < nc; ++c)
@@ -132,6 +145,22 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   per_omega("sanity_energy_error", [](const bem::FrequencyRecord& r) { return r.sanity.energy_error; }, "1");
   per_omega("sanity_haskind_error", [](const bem::FrequencyRecord& r) { return r.sanity.haskind_error; }, "1");
   per_omega("sanity_damping_asymmetry", [](const bem::FrequencyRecord& r) { return r.sanity.damping_asymmetry; }, "1");
+  // Which frequencies the refinement added, and why (all the user's when none were).
+  {
+    std::vector<double> added(nw, 0.0);
+    std::string reasons;
+    if (axes.omega_added_reason.size() == nw)
+      for (std::size_t w = 0; w < nw; ++w)
+        if (!axes.omega_added_reason[w].empty()) {
+          added[w] = 1.0;
+          char head[48];
+          std::snprintf(head, sizeof head, "%.9g rad/s: ", axes.omega_rad_s[w]);
+          reasons += (reasons.empty() ? "" : "\n") + std::string(head) + axes.omega_added_reason[w];
+        }
+    f.Variable("/omega_added", {"omega"}, added, "1");
+    f.Attribute("/omega_added", "long_name", "1: added by the frequency refinement at a peak (database/refine.h), 0: from the case");
+    f.Attribute("/omega_added", "reasons", reasons.empty() ? "none added" : reasons);
+  }
   // Provenance.
   f.Attribute("/", "schema", "breach database 1");
   f.Attribute("/", "program", prov.program);
@@ -194,6 +223,76 @@ DatabaseSummary ReadDatabaseSummary(const std::string& path) {
   for (std::size_t k = 0; k < nc * nh; ++k)
     for (std::size_t w = 0; w < nw; ++w) d.sanity_failures[k] += ok.data[k * nw + w] > 0.5 ? 0.0 : 1.0;
   return d;
+}
+
+DatabaseSlice ReadDatabaseSlice(const std::string& path, const std::string& condition, std::size_t heel_index) {
+  const DatabaseSummary d = ReadDatabaseSummary(path);
+  const auto& names = d.axes.conditions;
+  const auto found = std::find(names.begin(), names.end(), condition);
+  if (found == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw core::InputError("database " + path + ": no condition '" + condition + "' (the file holds: " + list + ")");
+  }
+  const std::size_t nc = names.size(), nh = d.axes.heel_rad.size(), nw = d.axes.omega_rad_s.size(), nb = d.axes.headings_rad.size();
+  if (heel_index >= nh) throw core::InputError("database " + path + ": heel index " + std::to_string(heel_index) + " out of range (the file has " + std::to_string(nh) + " heels)");
+  const std::size_t c = static_cast<std::size_t>(found - names.begin()), ch = c * nh + heel_index;
+  DatabaseSlice s;
+  s.file = path;
+  s.condition = condition;
+  s.program = d.program;
+  s.case_path = d.case_path;
+  s.heel_rad = d.axes.heel_rad[heel_index];
+  s.z_m = d.z_m[ch];
+  s.trim_rad = d.trim_rad[ch];
+  s.rho_kg_m3 = d.rho_kg_m3;
+  s.g_m_s2 = d.g_m_s2;
+  s.depth_m = d.depth_m < 0.0 ? std::numeric_limits<double>::infinity() : d.depth_m;
+  s.omega_rad_s = d.axes.omega_rad_s;
+  s.headings_rad = d.axes.headings_rad;
+  auto read = [&](const std::string& name, const std::vector<std::uint64_t>& shape) {
+    H5Array a = ReadDataset(path, "/" + name);
+    if (a.shape != shape) {
+      std::string want;
+      for (auto n : shape) want += (want.empty() ? "" : " x ") + std::to_string(n);
+      throw core::InputError("database " + path + ": variable '" + name + "' is not " + want);
+    }
+    return a.data;
+  };
+  // [radiating j][influenced k] = M(k, j).
+  auto matrix = [](const double* p) {
+    core::Matrix66 m;
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k) m(k, j) = p[j * 6 + k];
+    return m;
+  };
+  const auto a = read("added_mass", {nc, nh, nw, 6, 6}), b = read("radiation_damping", {nc, nh, nw, 6, 6});
+  for (std::size_t w = 0; w < nw; ++w) {
+    s.added_mass.push_back(matrix(a.data() + (ch * nw + w) * 36));
+    s.damping.push_back(matrix(b.data() + (ch * nw + w) * 36));
+  }
+  s.added_mass_zero = matrix(read("added_mass_zero_frequency", {nc, nh, 6, 6}).data() + ch * 36);
+  s.added_mass_infinite = matrix(read("added_mass_infinite_frequency", {nc, nh, 6, 6}).data() + ch * 36);
+  s.mass = matrix(read("mass_matrix", {nc, nh, 6, 6}).data() + ch * 36);
+  s.stiffness = matrix(read("hydrostatic_stiffness", {nc, nh, 6, 6}).data() + ch * 36);
+  auto complex = [&](const std::string& name, std::vector<core::Matrix6Xcd>& out) {
+    const auto x = read(name, {nc, nh, nw, nb, 6, 2});
+    for (std::size_t w = 0; w < nw; ++w) {
+      core::Matrix6Xcd m(6, static_cast<Eigen::Index>(nb));
+      const double* p = x.data() + (ch * nw + w) * nb * 12;
+      for (std::size_t h = 0; h < nb; ++h)
+        for (int k = 0; k < 6; ++k) m(k, static_cast<Eigen::Index>(h)) = {p[(h * 6 + static_cast<std::size_t>(k)) * 2], p[(h * 6 + static_cast<std::size_t>(k)) * 2 + 1]};
+      out.push_back(m);
+    }
+  };
+  s.displaced_volume_m3 = read("displaced_volume", {nc, nh})[ch];
+  const auto cb = read("centre_of_buoyancy", {nc, nh, 3});
+  s.centre_of_buoyancy_m = core::Vec3(cb[ch * 3], cb[ch * 3 + 1], cb[ch * 3 + 2]);
+  complex("excitation_force", s.excitation);
+  complex("froude_krylov_force", s.froude_krylov);
+  complex("diffraction_force", s.diffraction);
+  if (HasDataset(path, "/rao")) complex("rao", s.rao);
+  return s;
 }
 
 }  // namespace breach::database

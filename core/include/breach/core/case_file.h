@@ -67,6 +67,10 @@ struct BemSpec {
   std::vector<double> omega_rad_s;
   std::vector<double> headings_deg;
   std::string lid = "auto";  // "auto" or "none"
+  // The damaged condition's remeshing (breach bem --condition damaged, breach run): the panel
+  // size (0: from the hull mesh) and the finer one over the flooded compartments (0: the same).
+  double damaged_panel_size_m = 0.0;
+  double damaged_fine_panel_size_m = 0.0;
 };
 
 // [database] (docs/case-file.md): the hydrodynamic database's axes.
@@ -76,7 +80,12 @@ struct DatabaseSpec {
   std::vector<double> headings_deg;     // empty: the [bem] list, else 0
   // "intact", "damaged" (the case's damage), "damaged:NAME" (through the shell opening NAME alone).
   std::vector<std::string> conditions;  // empty: intact, and damaged when the case has a damage
-  double panel_size_m = 0.0;            // damaged conditions' remeshing (0: from the hull mesh)
+  double panel_size_m = 0.0;            // damaged conditions' remeshing (0: [bem] damaged_panel_size_m)
+  double fine_panel_size_m = 0.0;       // over the flooded compartments (0: [bem] damaged_fine_panel_size_m)
+  // Frequencies added where a diagonal damping or a roll RAO is peaked (database/refine.h).
+  bool refine = true;
+  double refine_tolerance = 0.02;       // of the peak
+  std::size_t refine_max_added = 48;
   int line = 0;
 };
 

@@ -24,6 +24,8 @@ class H5Writer {
   void Attribute(const std::string& object, const std::string& name, double value);
   // data in C order (last index fastest), size the product of shape.
   void Dataset(const std::string& path, const std::vector<std::uint64_t>& shape, const std::vector<double>& data, const std::string& units);
+  // A scalar fixed-length string (no units attribute): names and codes of other formats.
+  void StringDataset(const std::string& path, const std::string& value);
   // netCDF-4 conventions (what xarray and h5netcdf read as labelled axes): a dimension is a 1-D
   // dataset at "/name" marked as an HDF5 dimension scale; a variable names its dimensions (each
   // written by Dimension first, its shape theirs) and is attached to their scales.
@@ -43,6 +45,10 @@ struct H5Array {
 };
 // Throw InputError naming the file and the object if either is missing or of another type.
 H5Array ReadDataset(const std::string& file, const std::string& path);
+// Whether `path` (one level below the root, or a full path whose groups exist) names an object.
+bool HasDataset(const std::string& file, const std::string& path);
+// A scalar fixed-length string dataset (as StringDataset writes and BEMIO files hold).
+std::string ReadStringDataset(const std::string& file, const std::string& path);
 std::string ReadStringAttribute(const std::string& file, const std::string& object, const std::string& name);
 double ReadDoubleAttribute(const std::string& file, const std::string& object, const std::string& name);
 

@@ -17,12 +17,18 @@ struct DatabaseEntry {
   double z_m = 0.0, trim_rad = 0.0;     // equilibrium: ship-frame waterplane height at the pivot, trim
   core::Matrix66 mass = core::Matrix66::Zero(), stiffness = core::Matrix66::Zero();
   std::size_t body_panels = 0, thin_panels = 0, lid_panels = 0;
+  // The centre of buoyancy (m, earth-aligned, from the reference point) and the displaced volume.
+  core::Vec3 centre_of_buoyancy_m = core::Vec3::Zero();
+  double displaced_volume_m3 = 0.0;
   bem::SweepResult result;  // complete, frequencies in DatabaseAxes::omega_rad_s order
 };
 
 struct DatabaseAxes {
   std::vector<std::string> conditions;  // "intact", "damaged", "damaged:NAME"
   std::vector<double> heel_rad, omega_rad_s, headings_rad;
+  // Per omega: empty for the user's frequencies, else why refinement added it (empty vector: none
+  // added).
+  std::vector<std::string> omega_added_reason;
 };
 
 struct DatabaseProvenance {
@@ -46,5 +52,23 @@ struct DatabaseSummary {
   std::vector<double> z_m, trim_rad, body_panels, thin_panels, lid_panels, sanity_failures;  // [condition][heel] flattened
 };
 DatabaseSummary ReadDatabaseSummary(const std::string& path);
+
+// One (condition, heel) of a database file, dimensional, in breach's conventions: what the
+// exporters (database/export.h) and the pictures take. `rao` is empty when the file has none.
+struct DatabaseSlice {
+  std::string file, condition, program, case_path;
+  double heel_rad = 0.0, z_m = 0.0, trim_rad = 0.0;
+  double rho_kg_m3 = 0.0, g_m_s2 = 0.0, depth_m = 0.0;  // depth: infinity for deep water
+  std::vector<double> omega_rad_s, headings_rad;
+  std::vector<core::Matrix66> added_mass, damping;     // per omega; M(k, j): force k, motion j
+  core::Matrix66 added_mass_zero = core::Matrix66::Zero(), added_mass_infinite = core::Matrix66::Zero();
+  core::Matrix66 mass = core::Matrix66::Zero(), stiffness = core::Matrix66::Zero();
+  core::Vec3 centre_of_buoyancy_m = core::Vec3::Zero();
+  double displaced_volume_m3 = 0.0;
+  std::vector<core::Matrix6Xcd> excitation, froude_krylov, diffraction, rao;  // per omega: 6 x headings
+};
+// InputError naming the file for what ReadDatabaseSummary refuses, a condition not in the file
+// (listing those that are), a heel index out of range, or a variable of the wrong shape.
+DatabaseSlice ReadDatabaseSlice(const std::string& path, const std::string& condition, std::size_t heel_index);
 
 }  // namespace breach::database

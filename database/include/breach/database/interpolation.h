@@ -1,8 +1,9 @@
-// The runtime's view of a database (docs/database.md): A and B at any heel and omega inside the
-// table of one condition, interpolated monotone cubic in heel (Fritsch and Butland's slopes: no
-// overshoot between heel nodes) and cubic in omega (Hermite with the three-point slopes: third
-// order on smooth data), nodes reproduced exactly. Outside the table: an error, or (Outside::kClamp)
-// the nearest edge with a warning printed once.
+// The runtime's view of a database (docs/database.md): A and B (HydroTable), X and the RAOs
+// (ExcitationTable) at any heel and omega inside the table of one condition, interpolated
+// monotone cubic in heel (Fritsch and Butland's slopes: no overshoot between heel nodes) and cubic
+// in omega (Hermite with the three-point slopes: third order on smooth data), nodes reproduced
+// exactly. Outside the table: an error, or (Outside::kClamp) the nearest edge with a warning
+// printed once.
 #pragma once
 
 #include <array>
@@ -13,9 +14,38 @@
 
 namespace breach::database {
 
+enum class Outside { kError, kClamp };
+
+// n values per (heel, omega) node, interpolated as above; the engine of both tables.
+class HeelOmegaGrid {
+ public:
+  // values[(h * omega.size() + w) * n + k]; both axes increasing, at least two frequencies.
+  HeelOmegaGrid(std::vector<double> heel_rad, std::vector<double> omega_rad_s, std::size_t n, const std::vector<double>& values, Outside outside);
+  // out[0 .. n): the values at (heel, omega); InputError outside the table unless clamping.
+  void Evaluate(double heel_rad, double omega_rad_s, double* out) const;
+  const std::vector<double>& heel_rad() const { return heel_; }
+  const std::vector<double>& omega_rad_s() const { return omega_; }
+  std::size_t size() const { return n_; }
+  // The three-point slope at an omega node: weights of nodes first .. first + 2.
+  struct SlopeRule {
+    std::size_t first = 0;
+    std::array<double, 3> w{};
+  };
+
+ private:
+  std::vector<double> heel_, omega_;
+  std::size_t n_ = 0;
+  // Per (heel node, omega node): n values and their heel slopes; per heel cell and omega node the
+  // values and slopes of both ends side by side (a query reads four contiguous blocks).
+  std::vector<double> values_, heel_slopes_, cells_;
+  std::vector<SlopeRule> omega_slopes_;
+  Outside outside_;
+  mutable bool warned_ = false;
+};
+
 class HydroTable {
  public:
-  enum class Outside { kError, kClamp };
+  using Outside = database::Outside;
   // From values on the grid: a[h][w] and b[h][w] the 6 x 6 matrices at heel_rad[h], omega[w]
   // (both increasing, at least two nodes each). InputError for grids that do not fit.
   HydroTable(std::vector<double> heel_rad, std::vector<double> omega_rad_s, const std::vector<std::vector<core::Matrix66>>& a,
@@ -27,21 +57,33 @@ class HydroTable {
   // A and B at (heel, omega); InputError outside the table unless clamping.
   void AddedMassDamping(double heel_rad, double omega_rad_s, core::Matrix66& a, core::Matrix66& b) const;
 
-  const std::vector<double>& heel_rad() const { return heel_; }
-  // The three-point slope at an omega node: weights of nodes first .. first + 2.
-  struct SlopeRule {
-    std::size_t first = 0;
-    std::array<double, 3> w{};
-  };
-  const std::vector<double>& omega_rad_s() const { return omega_; }
+  const std::vector<double>& heel_rad() const { return grid_.heel_rad(); }
+  const std::vector<double>& omega_rad_s() const { return grid_.omega_rad_s(); }
 
  private:
-  std::vector<double> heel_, omega_;
-  // Per (heel node, omega node): 72 values (A then B, column-major 6 x 6), and their heel slopes.
-  std::vector<double> values_, heel_slopes_, cells_;
-  std::vector<SlopeRule> omega_slopes_;
-  Outside outside_;
-  mutable bool warned_ = false;
+  HeelOmegaGrid grid_;  // 72 values per node: A then B, column-major 6 x 6
+};
+
+// The excitation force and (when the file has them) the motion RAOs at the database's headings.
+class ExcitationTable {
+ public:
+  // x[h][w], rao[h][w] (rao empty: none): 6 x headings, complex, at heel_rad[h], omega[w].
+  ExcitationTable(std::vector<double> heel_rad, std::vector<double> omega_rad_s, std::vector<double> headings_rad,
+                  const std::vector<std::vector<core::Matrix6Xcd>>& x, const std::vector<std::vector<core::Matrix6Xcd>>& rao,
+                  Outside outside = Outside::kError);
+  static ExcitationTable Read(const std::string& path, const std::string& condition, Outside outside = Outside::kError);
+  // X (N/m, N m/m) and, when held and `rao` is given, the RAOs (m/m, rad/m) at (heel, omega) for
+  // every stored heading. InputError outside the table unless clamping.
+  void At(double heel_rad, double omega_rad_s, core::Matrix6Xcd& x, core::Matrix6Xcd* rao = nullptr) const;
+  bool has_rao() const { return has_rao_; }
+  const std::vector<double>& headings_rad() const { return headings_; }
+  const std::vector<double>& heel_rad() const { return grid_.heel_rad(); }
+  const std::vector<double>& omega_rad_s() const { return grid_.omega_rad_s(); }
+
+ private:
+  std::vector<double> headings_;
+  bool has_rao_ = false;
+  HeelOmegaGrid grid_;  // per node: re, im of X (6 x headings, column-major), then of the RAOs
 };
 
 }  // namespace breach::database
