@@ -36,6 +36,12 @@ struct DbArgs {
   std::size_t max_panels = 40'000;
 };
 
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 int BuildDatabase(const DbArgs& a) {
   if (core::FileExtension(a.case_path) != "toml") throw InputError("db build: expected a case file (.toml), found '" + a.case_path + "'");
   if (core::FileExtension(a.output) != "h5") throw InputError("db build: -o must name an .h5 file, found '" + a.output + "'");
@@ -218,6 +224,43 @@ int BuildDatabase(const DbArgs& a) {
     std::fprintf(stderr, "db: refinement added %zu frequencies (largest remaining midpoint error %.3g %% of a peak, tolerance %.3g %%)%s\n", refined.added.size(),
                  100.0 * refined.worst_error, 100.0 * ro.tolerance, refined.capped ? "; capped by refine_max_added: raise it for the rest" : "");
   }
+  // K(t) per entry, its state-space realisation and the consistency figures (docs/database.md).
+  {
+    const double w_max = axes.omega_rad_s.back();
+    axes.irf_dt_s = spec.irf_step_s > 0.0 ? spec.irf_step_s : std::min(0.25, core::kPi / (4.0 * w_max));
+    std::vector<double> t;
+    for (std::size_t n = 0; axes.irf_dt_s * static_cast<double>(n) <= spec.irf_duration_s * (1.0 + 1e-12); ++n) t.push_back(axes.irf_dt_s * static_cast<double>(n));
+    constexpr double kFit = 0.02;  // the state space within 2 %: R^2 >= 1 - 0.02^2
+    for (auto& e : entries) {
+      std::vector<core::Matrix66> a, b;
+      for (const auto& f : e.result.frequencies) {
+        a.push_back(f.result.added_mass);
+        b.push_back(f.result.damping);
+      }
+      e.irf = runtime::ImpulseResponse(axes.omega_rad_s, b, t);
+      const runtime::StateSpaceMemory ss = runtime::FitStateSpace(e.irf, 1.0 - kFit * kFit, 30, false);
+      for (const auto& p : ss.pairs) e.state_space.push_back({p.i, p.j, p.a, p.b, p.c, p.r2});
+      const runtime::OgilvieCheck og = runtime::CheckOgilvie(axes.omega_rad_s, a, b, e.result.limits.infinite, axes.irf_dt_s, e.irf);
+      e.ogilvie_added_mass_error = og.added_mass_error;
+      e.ogilvie_damping_error = og.damping_error;
+      // The response at the frequency of the largest diagonal damping.
+      double w_peak = axes.omega_rad_s.front(), b_peak = -1.0;
+      for (std::size_t q = 0; q < b.size(); ++q)
+        if (b[q].diagonal().maxCoeff() > b_peak) {
+          b_peak = b[q].diagonal().maxCoeff();
+          w_peak = axes.omega_rad_s[q];
+        }
+      e.state_space_response_error = runtime::StateSpaceResponseError(ss, e.irf, axes.irf_dt_s, w_peak);
+      const std::string where = axes.conditions[e.condition] + " at " + Fmt(spec.heel_deg[e.heel]) + " deg";
+      std::fprintf(stderr, "db: K(t) of %s (%zu samples, %.3g s step): Ogilvie's relations rebuild A within %.3g %%, B within %.3g %% of their peaks; state space of order <= %d, "
+                   "its response within %.3g %% of the convolution's%s\n",
+                   where.c_str(), t.size(), axes.irf_dt_s, 100.0 * og.added_mass_error, 100.0 * og.damping_error, ss.max_order(), 100.0 * e.state_space_response_error,
+                   ss.unfitted.empty() ? "" : (", " + std::to_string(ss.unfitted.size()) + " pairs left to the convolution").c_str());
+      if (og.added_mass_error > 0.02 || og.damping_error > 0.02)
+        std::fprintf(stderr, "db: warning: %s: K(t) and A(inf) do not rebuild A and B within 2 %% (worst A%d%d at %.4g rad/s, B%d%d at %.4g rad/s): the frequency list ends where B is not yet small, or K(t) is cut before it decays (irf_duration_s)\n",
+                     where.c_str(), og.added_mass_dof + 1, og.added_mass_dof + 1, og.added_mass_omega, og.damping_dof + 1, og.damping_dof + 1, og.damping_omega);
+    }
+  }
   database::DatabaseProvenance prov;
   prov.program = std::string("breach ") + BREACH_VERSION;
   prov.case_path = a.case_path;
@@ -279,12 +322,6 @@ struct ExportArgs {
   double irf_duration_s = 100.0;
   std::size_t irf_samples = 1001;
 };
-
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // A file-name stem for one (condition, heel): "damaged:side" at 5 deg -> "damaged-side_heel5".
 std::string StemOf(const std::string& condition, double heel_deg) {

@@ -121,3 +121,39 @@ TEST_CASE("Cummins: the state-space memory agrees with the direct convolution on
   INFO("largest difference " << worst << " m of a 1 m release");
   CHECK(worst < 0.01);
 }
+
+TEST_CASE("Ogilvie: the BEMIO sphere's A and B rebuilt from our K(t) and WAMIT's A(inf), and the state-space response", "[verification][runtime]") {
+  // An independent consistency (Kramers-Kronig): WAMIT's A(w) for the sphere against A(inf) -
+  // (1/w) int K sin(w t) dt with K from WAMIT's B(w) alone (240 frequencies to 12 rad/s); B against
+  // int K cos(w t) dt. K to 60 s every 0.05 s; the frequencies from 0.5 rad/s. Measured: A within
+  // 1.16 %, B within 1.15 % of their peaks, both worst at the last frequency, where the zero tail
+  // begins; the state space of order 6 responds within 0.33 % of the direct sum.
+  const database::BemioBody body = database::ReadBemio(kSphere);
+  const double dt = 0.05;
+  std::vector<double> t;
+  for (int n = 0; n * dt <= 60.0 + 1e-9; ++n) t.push_back(n * dt);
+  const auto k = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  std::vector<double> w;
+  std::vector<core::Matrix66> a, b;
+  for (std::size_t q = 0; q < body.omega_rad_s.size(); ++q)
+    if (body.omega_rad_s[q] >= 0.5) {
+      w.push_back(body.omega_rad_s[q]);
+      a.push_back(body.added_mass[q]);
+      b.push_back(body.damping[q]);
+    }
+  const runtime::OgilvieCheck c = runtime::CheckOgilvie(w, a, b, body.added_mass_infinite, dt, k);
+  INFO("A: " << c.added_mass_error << " (DOF " << c.added_mass_dof + 1 << ", " << c.added_mass_omega << " rad/s); B: " << c.damping_error << " (DOF "
+             << c.damping_dof + 1 << ", " << c.damping_omega << " rad/s)");
+  CHECK(c.added_mass_error < 0.02);
+  CHECK(c.damping_error < 0.02);
+  // A wrong A(inf) is seen (the check can fail).
+  core::Matrix66 wrong = body.added_mass_infinite;
+  wrong(2, 2) *= 1.1;
+  CHECK(runtime::CheckOgilvie(w, a, b, wrong, dt, k).added_mass_error > 0.05);
+  // The state-space realisation's response to a sine at the heave resonance against the sum.
+  const auto ss = runtime::FitStateSpace(k, 1.0 - 0.02 * 0.02, 30, false);
+  CHECK(ss.unfitted.empty());
+  const double e = runtime::StateSpaceResponseError(ss, k, dt, 1.5);
+  INFO("state-space response error " << e << ", order " << ss.max_order());
+  CHECK(e < 0.02);
+}

@@ -363,6 +363,10 @@ Case ParseCase(const std::string& text, const std::string& path) {
     const double cap = r.NumberOr("refine_max_added", 48.0);
     if (!(cap >= 0.0 && cap <= 10000.0 && cap == std::floor(cap))) r.Fail(*db->get("refine_max_added"), "refine_max_added", "expected a whole number of frequencies from 0 to 10000");
     s.refine_max_added = static_cast<std::size_t>(cap);
+    s.irf_duration_s = r.Positive("irf_duration_s", 60.0);
+    s.irf_step_s = r.NumberOr("irf_step_s", 0.0);
+    if (!(s.irf_step_s >= 0.0) || s.irf_step_s > 0.1 * s.irf_duration_s)
+      r.Fail(*db->get("irf_step_s"), "irf_step_s", "expected a step in s, positive and at most a tenth of irf_duration_s (or 0: from the frequencies)");
     r.RejectUnknown();
     c.database = s;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <functional>
 #include <string>
@@ -145,6 +146,57 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
   per_omega("sanity_energy_error", [](const bem::FrequencyRecord& r) { return r.sanity.energy_error; }, "1");
   per_omega("sanity_haskind_error", [](const bem::FrequencyRecord& r) { return r.sanity.haskind_error; }, "1");
   per_omega("sanity_damping_asymmetry", [](const bem::FrequencyRecord& r) { return r.sanity.damping_asymmetry; }, "1");
+  // K(t), its state-space realisations (padded to the largest order; order 0: none) and checks.
+  if (axes.irf_dt_s > 0.0) {
+    const std::size_t nt = at[0]->irf.size();
+    std::vector<double> t(nt);
+    for (std::size_t n = 0; n < nt; ++n) t[n] = axes.irf_dt_s * static_cast<double>(n);
+    for (const auto* e : at)
+      if (e->irf.size() != nt) throw core::InputError("database: every entry's K(t) must have the same samples");
+    f.Dimension("irf_time", t, "s");
+    f.Attribute("/irf_time", "long_name", "time of the radiation impulse response samples");
+    std::vector<double> k;
+    k.reserve(nc * nh * nt * 36);
+    for (const auto* e : at)  // at: condition-major, heel-minor, as the dimensions
+      for (std::size_t n = 0; n < nt; ++n)
+        for (int j = 0; j < 6; ++j)
+          for (int i = 0; i < 6; ++i) k.push_back(e->irf[n](i, j));
+    f.Variable("/radiation_irf", {"condition", "heel", "irf_time", "radiating_dof", "influenced_dof"}, k, PairUnits("damping") + " per s");
+    f.Attribute("/radiation_irf", "long_name", "K(t) = (2/pi) integral of B(w) cos(w t) dw, B linear between the frequencies and zero beyond them");
+    std::size_t order = 1;
+    for (const auto* e : at)
+      for (const auto& p : e->state_space) order = std::max<std::size_t>(order, static_cast<std::size_t>(p.a.rows()));
+    std::vector<double> state(order);
+    for (std::size_t q = 0; q < order; ++q) state[q] = static_cast<double>(q);
+    f.Dimension("state", state, "1");
+    f.Dimension("state_from", state, "1");  // A's second index (netCDF dimensions of a variable are distinct)
+    std::vector<double> ord(nc * nh * 36, 0.0), r2(nc * nh * 36, 0.0), sa(nc * nh * 36 * order * order, 0.0), sb(nc * nh * 36 * order, 0.0), sc(sb.size(), 0.0);
+    for (std::size_t ch = 0; ch < at.size(); ++ch)
+      for (const auto& p : at[ch]->state_space) {
+        const std::size_t pair = ch * 36 + static_cast<std::size_t>(p.j * 6 + p.i), m = static_cast<std::size_t>(p.a.rows());
+        ord[pair] = static_cast<double>(m);
+        r2[pair] = p.r2;
+        for (std::size_t r = 0; r < m; ++r) {
+          sb[pair * order + r] = p.b[static_cast<Eigen::Index>(r)];
+          sc[pair * order + r] = p.c[static_cast<Eigen::Index>(r)];
+          for (std::size_t q = 0; q < m; ++q) sa[(pair * order + r) * order + q] = p.a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(q));
+        }
+      }
+    const std::vector<std::string> pair_dims{"condition", "heel", "radiating_dof", "influenced_dof"};
+    f.Variable("/state_space_order", pair_dims, ord, "1");
+    f.Attribute("/state_space_order", "long_name", "order of the discrete realisation K(m dt) = c A^(m-1) b (m >= 1, dt the irf_time step); 0: none (the convolution serves)");
+    f.Variable("/state_space_r2", pair_dims, r2, "1");
+    auto with = [&](std::vector<std::string> d, std::initializer_list<const char*> more) {
+      for (const char* m : more) d.push_back(m);
+      return d;
+    };
+    f.Variable("/state_space_a", with(pair_dims, {"state", "state_from"}), sa, "1");
+    f.Variable("/state_space_b", with(pair_dims, {"state"}), sb, "1");
+    f.Variable("/state_space_c", with(pair_dims, {"state"}), sc, "kg/s^2, kg m/s^2, kg m^2/s^2 (by DOF pair)");
+    scalar("irf_check_added_mass_error", [](const DatabaseEntry& e) { return e.ogilvie_added_mass_error; }, "1");
+    scalar("irf_check_damping_error", [](const DatabaseEntry& e) { return e.ogilvie_damping_error; }, "1");
+    scalar("state_space_response_error", [](const DatabaseEntry& e) { return e.state_space_response_error; }, "1");
+  }
   // Which frequencies the refinement added, and why (all the user's when none were).
   {
     std::vector<double> added(nw, 0.0);

@@ -146,25 +146,9 @@ core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string
     }
     if (corner) put(vcm, vi, true);
   }
-  PMP::isotropic_remeshing(faces(sm), target, sm,
-                           CGAL::parameters::number_of_iterations(3)
-                               .edge_is_constrained_map(ecm)
-                               .vertex_is_constrained_map(vcm)
-                               .protect_constraints(false)
-                               .relax_constraints(true)
-                               .number_of_relaxation_steps(2));
-  sm.collect_garbage();
-  for (const auto& r : finer) {
-    if (!(r.target_edge_m < target)) continue;
-    std::vector<SurfaceMesh::Face_index> patch;
-    for (auto f : sm.faces()) {
-      Kernel::Vector_3 c(0, 0, 0);
-      for (auto vi : CGAL::vertices_around_face(sm.halfedge(f), sm)) c = c + (sm.point(vi) - CGAL::ORIGIN);
-      c = c / 3.0;
-      if (Inside(r, core::Vec3(c.x(), c.y(), c.z()))) patch.push_back(f);
-    }
-    if (patch.empty()) continue;
-    PMP::isotropic_remeshing(patch, r.target_edge_m, sm,
+  // Three passes over `patch` to edges near `edge`, the constraints kept as above.
+  auto remesh = [&](const auto& patch, double edge) {
+    PMP::isotropic_remeshing(patch, edge, sm,
                              CGAL::parameters::number_of_iterations(3)
                                  .edge_is_constrained_map(ecm)
                                  .vertex_is_constrained_map(vcm)
@@ -172,15 +156,27 @@ core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string
                                  .relax_constraints(true)
                                  .number_of_relaxation_steps(2));
     sm.collect_garbage();
+  };
+  auto centroid = [&](SurfaceMesh::Face_index f) {
+    Kernel::Vector_3 c(0, 0, 0);
+    for (auto vi : CGAL::vertices_around_face(sm.halfedge(f), sm)) c = c + (sm.point(vi) - CGAL::ORIGIN);
+    c = c / 3.0;
+    return core::Vec3(c.x(), c.y(), c.z());
+  };
+  remesh(faces(sm), target);
+  for (const auto& r : finer) {
+    if (!(r.target_edge_m < target)) continue;
+    std::vector<SurfaceMesh::Face_index> patch;
+    for (auto f : sm.faces())
+      if (Inside(r, centroid(f))) patch.push_back(f);
+    if (!patch.empty()) remesh(patch, r.target_edge_m);
   }
   // A wall or a double bottom thinner than the panels: the remesher's vertices, projected back on
   // the surface, land on the wall's other skin and the two cross. Refuse it, with a place.
   std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> crossing;
   PMP::self_intersections(faces(sm), sm, std::back_inserter(crossing));
   if (!crossing.empty()) {
-    Kernel::Vector_3 c(0, 0, 0);
-    for (auto vi : CGAL::vertices_around_face(sm.halfedge(crossing.front().first), sm)) c = c + (sm.point(vi) - CGAL::ORIGIN);
-    c = c / 3.0;
+    const core::Vec3 c = centroid(crossing.front().first);
     char where[96];
     std::snprintf(where, sizeof where, "(%.3g, %.3g, %.3g) m", c.x(), c.y(), c.z());
     throw core::InputError(what + ": remeshed to " + Figure(target) + " m panels" + (finer.empty() ? "" : " (finer near the damage)") +

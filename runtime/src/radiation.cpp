@@ -37,7 +37,7 @@ int StateSpaceMemory::max_order() const {
   return r;
 }
 
-StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min, int max_order) {
+StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min, int max_order, bool throw_if_unfitted) {
   if (irf.size() < 8) throw core::InputError("state-space memory: at least 8 samples of K are needed, found " + std::to_string(irf.size()));
   StateSpaceMemory out;
   double scale = 0.0;  // the largest |K| of any pair: pairs below 1e-6 of it are left out
@@ -85,6 +85,10 @@ StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2
           out.pairs.push_back(std::move(p));
           done = true;
         }
+      }
+      if (!done && !throw_if_unfitted) {
+        out.unfitted.push_back({i, j});
+        continue;
       }
       if (!done)
         throw core::NumericalError("state-space memory: no realisation of order <= " + std::to_string(max_order) + " fits K_" +
@@ -205,6 +209,67 @@ MotionSeries SimulateCummins(const CumminsModel& model, const Vector6& x0, const
     record(t);
   }
   return out;
+}
+
+OgilvieCheck CheckOgilvie(const std::vector<double>& w, const std::vector<core::Matrix66>& a, const std::vector<core::Matrix66>& b, const core::Matrix66& a_inf,
+                          double dt, const std::vector<core::Matrix66>& k) {
+  if (w.empty() || a.size() != w.size() || b.size() != w.size() || k.size() < 2 || !(dt > 0.0))
+    throw core::InputError("Ogilvie check: need frequencies with A and B each, two samples of K or more and a positive step");
+  OgilvieCheck out;
+  double b_all = 0.0;
+  for (const auto& m : b) b_all = std::max(b_all, m.diagonal().cwiseAbs().maxCoeff());
+  for (int j = 0; j < 6; ++j) {
+    double a_peak = 0.0, b_peak = 0.0;
+    for (std::size_t q = 0; q < w.size(); ++q) {
+      a_peak = std::max(a_peak, std::abs(a[q](j, j)));
+      b_peak = std::max(b_peak, std::abs(b[q](j, j)));
+    }
+    if (!(b_peak > 1e-6 * b_all)) continue;
+    for (std::size_t q = 0; q < w.size(); ++q) {
+      double ic = 0.0, is = 0.0;
+      for (std::size_t n = 0; n < k.size(); ++n) {
+        const double weight = (n == 0 || n + 1 == k.size()) ? 0.5 * dt : dt, t = dt * static_cast<double>(n);
+        ic += weight * k[n](j, j) * std::cos(w[q] * t);
+        is += weight * k[n](j, j) * std::sin(w[q] * t);
+      }
+      const double eb = std::abs(ic - b[q](j, j)) / b_peak;
+      const double ea = a_peak > 0.0 ? std::abs(a_inf(j, j) - is / w[q] - a[q](j, j)) / a_peak : 0.0;
+      if (eb > out.damping_error) {
+        out.damping_error = eb;
+        out.damping_dof = j;
+        out.damping_omega = w[q];
+      }
+      if (ea > out.added_mass_error) {
+        out.added_mass_error = ea;
+        out.added_mass_dof = j;
+        out.added_mass_omega = w[q];
+      }
+    }
+  }
+  return out;
+}
+
+double StateSpaceResponseError(const StateSpaceMemory& ss, const std::vector<core::Matrix66>& k, double dt, double omega) {
+  const std::size_t n = k.size() * 2;
+  std::vector<double> v(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const double t = dt * static_cast<double>(s), ramp = std::min(1.0, t / (0.25 * dt * static_cast<double>(n)));
+    v[s] = ramp * std::sin(omega * t);
+  }
+  double worst = 0.0, scale = 0.0;
+  for (const auto& p : ss.pairs) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(p.a.rows());
+    for (std::size_t s = 0; s < n; ++s) {
+      // y_s = sum_{m=1}^{s} K_m v_{s-m}: the state after v_0 .. v_{s-1}.
+      double direct = 0.0;
+      for (std::size_t m = 1; m <= s && m < k.size(); ++m) direct += k[m](p.i, p.j) * v[s - m];
+      const double model = s == 0 ? 0.0 : p.c.dot(x);
+      worst = std::max(worst, std::abs(model - direct) * dt);
+      scale = std::max(scale, std::abs(direct) * dt);
+      x = s == 0 ? Eigen::VectorXd(p.b * v[0]) : Eigen::VectorXd(p.a * x + p.b * v[s]);
+    }
+  }
+  return scale > 0.0 ? worst / scale : 0.0;
 }
 
 }  // namespace breach::runtime

@@ -63,10 +63,41 @@ print("check_database: intact 0 deg against the plain run: largest difference %.
 if not worst < 1e-8:
     fail("the intact 0 deg entry differs from the plain bem run by %.3g of the peak" % worst)
 
+# K(t): K(0) = (2/pi) integral of B dw, B linear from 0 at w = 0 and zero beyond the last
+# frequency (docs/database.md); the state-space realisations reproduce the samples they fit.
+if "radiation_irf" in ds.data_vars:
+    omega = ds["omega"].values
+    wq = np.concatenate(([0.0], omega))
+    B = ds["radiation_damping"].values  # (c, h, w, radiating, influenced)
+    K = ds["radiation_irf"].values      # (c, h, t, radiating, influenced)
+    k0 = 2.0 / np.pi * np.trapz(np.concatenate((np.zeros(B.shape[:2] + (1, 6, 6)), B), axis=2), wq, axis=2)
+    d = np.abs(K[:, :, 0] - k0).max() / np.abs(k0).max()
+    print("check_database: K(0) against (2/pi) integral of B: %.3g of the peak" % d)
+    if not d < 1e-9:
+        fail("K(0) differs from the integral of B by %.3g of its peak" % d)
+    order = ds["state_space_order"].values.astype(int)
+    A, Bs, Cs = ds["state_space_a"].values, ds["state_space_b"].values, ds["state_space_c"].values
+    fitted = 0
+    for idx in zip(*np.nonzero(order)):
+        m = order[idx]
+        a, b, c = A[idx][:m, :m], Bs[idx][:m], Cs[idx][:m]
+        x, err, energy = b.copy(), 0.0, 0.0
+        ks = K[idx[0], idx[1], 1:, idx[2], idx[3]]
+        for kv in ks:
+            err += (c @ x - kv) ** 2
+            energy += kv ** 2
+            x = a @ x
+        if not 1.0 - err / energy >= 0.9995:
+            fail("state space of pair %s does not reproduce its K samples (R^2 %.6f)" % (idx, 1.0 - err / energy))
+        fitted += 1
+    print("check_database: %d state-space realisations reproduce their K samples" % fitted)
+
 if len(sys.argv) > 3:
     other = xr.open_dataset(sys.argv[3], engine="h5netcdf")
     worst = 0.0
     for name in ds.data_vars:
+        if name.startswith("state_space_") and name != "state_space_order":
+            continue  # a realisation is unique up to a change of state basis: K's samples are compared
         a, b = ds[name].values, other[name].values
         if a.shape != b.shape:
             fail("variable '%s' has shape %s, %s has %s" % (name, a.shape, sys.argv[3], b.shape))

@@ -86,6 +86,10 @@ struct DatabaseSpec {
   bool refine = true;
   double refine_tolerance = 0.02;       // of the peak
   std::size_t refine_max_added = 48;
+  // The radiation impulse response K(t) and its state-space realisation: to this time, at this step
+  // (0: pi / (4 omega_max), at most 0.25 s).
+  double irf_duration_s = 60.0;
+  double irf_step_s = 0.0;
   int line = 0;
 };
 

@@ -3,6 +3,7 @@
 // trailing `complex` = [re, im] dimension for complex arrays), readable by xarray without our code.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,19 @@ struct DatabaseEntry {
   // The centre of buoyancy (m, earth-aligned, from the reference point) and the displaced volume.
   core::Vec3 centre_of_buoyancy_m = core::Vec3::Zero();
   double displaced_volume_m3 = 0.0;
-  bem::SweepResult result;  // complete, frequencies in DatabaseAxes::omega_rad_s order
+  bem::SweepResult result;
+  // The radiation impulse response K(t) at t = 0, dt, ... (DatabaseAxes::irf_dt_s; empty: none),
+  // M(k, j) as the other matrices, and its state-space realisation per DOF pair (K_ij(m dt) ~
+  // c A^(m-1) b, m >= 1), with the consistency figures of docs/database.md.
+  std::vector<core::Matrix66> irf;
+  struct StateSpacePair {
+    int i = 0, j = 0;  // force DOF i, motion DOF j
+    Eigen::MatrixXd a;
+    Eigen::VectorXd b, c;
+    double r2 = 0.0;
+  };
+  std::vector<StateSpacePair> state_space;
+  double ogilvie_added_mass_error = 0.0, ogilvie_damping_error = 0.0, state_space_response_error = 0.0;  // complete, frequencies in DatabaseAxes::omega_rad_s order
 };
 
 struct DatabaseAxes {
@@ -29,6 +42,7 @@ struct DatabaseAxes {
   // Per omega: empty for the user's frequencies, else why refinement added it (empty vector: none
   // added).
   std::vector<std::string> omega_added_reason;
+  double irf_dt_s = 0.0;  // K(t)'s step (0: no K in the file); every entry's irf of one length
 };
 
 struct DatabaseProvenance {

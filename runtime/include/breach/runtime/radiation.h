@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "breach/runtime/linear_motion.h"
@@ -33,11 +34,31 @@ struct StateSpaceMemory {
     double r2 = 0.0;  // 1 - sum (K - K_fit)^2 / sum K^2 over the samples
   };
   std::vector<Pair> pairs;
+  // Pairs (i, j) with a K worth fitting that no order up to max_order fitted (only when the fit
+  // was asked not to throw): the convolution must serve them.
+  std::vector<std::pair<int, int>> unfitted;
   int max_order() const;
 };
 // InputError for fewer than 8 samples; NumericalError naming the pair if no order up to
-// max_order meets r2_min.
-StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min = 0.999, int max_order = 30);
+// max_order meets r2_min (or, with throw_if_unfitted false, the pair listed in `unfitted`).
+StateSpaceMemory FitStateSpace(const std::vector<core::Matrix66>& irf, double r2_min = 0.999, int max_order = 30, bool throw_if_unfitted = true);
+
+// Ogilvie's relations from K sampled at t_s = 0, dt, 2 dt, ... (trapezoidal rule to the last
+// sample): B(w) = int K(t) cos(w t) dt and A(w) = A_inf - (1/w) int K(t) sin(w t) dt, against the
+// A and B given at omega. Errors are of each diagonal DOF's largest |A_jj| (|B_jj|) over the
+// frequencies, the worst over omega and the DOFs whose B is not negligible (1e-6 of the largest).
+struct OgilvieCheck {
+  double added_mass_error = 0.0, damping_error = 0.0;
+  int added_mass_dof = -1, damping_dof = -1;      // 0..5
+  double added_mass_omega = 0.0, damping_omega = 0.0;  // where the worst is
+};
+OgilvieCheck CheckOgilvie(const std::vector<double>& omega_rad_s, const std::vector<core::Matrix66>& added_mass, const std::vector<core::Matrix66>& damping,
+                          const core::Matrix66& added_mass_infinite, double dt_s, const std::vector<core::Matrix66>& irf);
+
+// The state-space memory against the direct sum sum_m K(m dt) v((n - m) dt) dt for a test
+// velocity (a sine at omega_rad_s growing in over a quarter of the record, on every DOF): the
+// largest difference over the record and the pairs, of the largest direct response.
+double StateSpaceResponseError(const StateSpaceMemory& ss, const std::vector<core::Matrix66>& irf, double dt_s, double omega_rad_s);
 
 struct CumminsModel {
   core::Matrix66 mass = core::Matrix66::Zero();       // M + A_inf
