@@ -21,6 +21,7 @@
 #include "breach/database/export.h"
 #include "breach/database/hydro_db.h"
 #include "breach/database/refine.h"
+#include "breach/report/database_plots.h"
 #include "breach/runtime/radiation.h"
 #include "breach/loading/damage.h"
 #include "commands.h"
@@ -373,6 +374,26 @@ int ExportDatabase(const ExportArgs& a) {
   return kExitOk;
 }
 
+int PlotDatabase(const std::string& path, const std::string& dir, std::optional<double> heading_deg) {
+  const database::DatabaseSummary d = database::ReadDatabaseSummary(path);
+  std::size_t heading = 0;
+  if (heading_deg) {
+    heading = d.axes.headings_rad.size();
+    std::string list;
+    for (std::size_t b = 0; b < d.axes.headings_rad.size(); ++b) {
+      if (std::abs(core::RadToDeg(d.axes.headings_rad[b]) - *heading_deg) < 1e-9) heading = b;
+      list += (list.empty() ? "" : ", ") + Fmt(core::RadToDeg(d.axes.headings_rad[b]));
+    }
+    if (heading == d.axes.headings_rad.size())
+      throw InputError("db plot: " + path + " has no heading of " + Fmt(*heading_deg) + " deg (its headings: " + list + " deg)");
+  }
+  std::vector<database::DatabaseSlice> slices;
+  for (const auto& c : d.axes.conditions)
+    for (std::size_t h = 0; h < d.axes.heel_rad.size(); ++h) slices.push_back(database::ReadDatabaseSlice(path, c, h));
+  for (const auto& f : report::PlotDatabase(dir, slices, heading)) std::fprintf(stderr, "db plot: %s\n", f.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 void AddDatabaseCommands(CLI::App& app, Runner* run) {
@@ -402,6 +423,16 @@ void AddDatabaseCommands(CLI::App& app, Runner* run) {
   e->add_option("--irf-duration", ex->irf_duration_s, "bemio: the radiation impulse response K(t) to this time, s (default 100, WEC-Sim's)");
   e->add_option("--irf-samples", ex->irf_samples, "bemio: samples of K(t) (default 1001, WEC-Sim's)");
   e->callback([run, ex] { *run = [ex] { return ExportDatabase(*ex); }; });
+  struct PlotArgs {
+    std::string database, output;
+    std::optional<double> heading_deg;
+  };
+  auto pl = std::make_shared<PlotArgs>();
+  auto* p = db->add_subcommand("plot", "Pictures of a database: A, B, |X|, RAO against omega (a curve per condition and heel) and K(t)");
+  p->add_option("database", pl->database, "Database (.h5, from breach db build)")->required();
+  p->add_option("-o,--output", pl->output, "Folder for the pictures (added-mass.png, damping.png, excitation.png, rao.png, irf.png)")->required();
+  p->add_option("--heading", pl->heading_deg, "The heading of the excitation and RAO pictures, deg (default: the file's first)");
+  p->callback([run, pl] { *run = [pl] { return PlotDatabase(pl->database, pl->output, pl->heading_deg); }; });
 }
 
 }  // namespace breach::app

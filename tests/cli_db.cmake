@@ -79,6 +79,18 @@ expect_status(0 ${BREACH} bem ${WORK}/case.toml --omega 1 --quiet -o ${WORK}/pla
 expect_status(2 ${BREACH} db info ${WORK}/plain.h5)
 expect_text("${last_err}" "not a breach database")
 
+# breach db plot: the five pictures (PNG signature), a heading not in the file named.
+file(REMOVE_RECURSE ${WORK}/plots)
+expect_status(0 ${BREACH} db plot ${WORK}/ship.h5 -o ${WORK}/plots --heading 90)
+foreach(png added-mass damping excitation rao irf)
+  file(READ ${WORK}/plots/${png}.png png_head LIMIT 8 HEX)
+  if(NOT png_head STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "db plot: ${png}.png is not a PNG file (${png_head})")
+  endif()
+endforeach()
+expect_status(2 ${BREACH} db plot ${WORK}/ship.h5 -o ${WORK}/plots --heading 45)
+expect_text("${last_err}" "no heading of 45 deg (its headings: 90, 180 deg)")
+
 # Frequency refinement (docs/database.md): the intact barge in beam seas on six frequencies
 # 0.4-2.4 rad/s; the roll resonance near 1.35 rad/s gets frequencies added, each with its reason,
 # and at the midpoints of the final intervals around the peak a plain `breach bem` run agrees with

@@ -344,6 +344,12 @@ DatabaseSlice ReadDatabaseSlice(const std::string& path, const std::string& cond
   complex("froude_krylov_force", s.froude_krylov);
   complex("diffraction_force", s.diffraction);
   if (HasDataset(path, "/rao")) complex("rao", s.rao);
+  if (HasDataset(path, "/radiation_irf")) {
+    s.irf_t_s = ReadDataset(path, "/irf_time").data;
+    const std::size_t nt = s.irf_t_s.size();
+    const auto k = read("radiation_irf", {nc, nh, nt, 6, 6});
+    for (std::size_t t = 0; t < nt; ++t) s.irf.push_back(matrix(k.data() + (ch * nt + t) * 36));
+  }
   return s;
 }
 

@@ -80,6 +80,8 @@ struct DatabaseSlice {
   core::Vec3 centre_of_buoyancy_m = core::Vec3::Zero();
   double displaced_volume_m3 = 0.0;
   std::vector<core::Matrix6Xcd> excitation, froude_krylov, diffraction, rao;  // per omega: 6 x headings
+  std::vector<double> irf_t_s;             // K(t)'s times, empty when the file has none
+  std::vector<core::Matrix66> irf;         // K(t), M(k, j)
 };
 // InputError naming the file for what ReadDatabaseSummary refuses, a condition not in the file
 // (listing those that are), a heel index out of range, or a variable of the wrong shape.
