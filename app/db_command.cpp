@@ -158,7 +158,7 @@ int BuildDatabase(const DbArgs& a) {
         more.omega_rad_s = mids;
         const bem::Sweep sweep(p.body.wet.mesh, p.lid, more, p.planes, p.thin);
         database::BemCheckpoint checkpoint(p.part, database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), false, true);
-        BemProgress progress(true, std::nullopt, p.body.wet.mesh.num_panels() + p.thin.num_panels());
+        BemProgress progress(a.quiet, std::nullopt, p.body.wet.mesh.num_panels() + p.thin.num_panels());
         std::vector<bem::SweepObserver*> observers{&progress, &checkpoint};
         InterruptToStop interrupt;
         const bem::SweepResult r = sweep.Run(observers);

@@ -157,6 +157,38 @@ TEST_CASE("Excitation and RAO interpolation: nodes exactly, third order in heel 
   CHECK_THROWS_WITH(t.At(0.0, 5.0, x), Catch::Contains("omega 5 rad/s lies outside the table"));
 }
 
+TEST_CASE("Impulse-response interpolation in heel: nodes exactly, third order between them", "[unit][database]") {
+  auto kf = [](double heel, double t, int i, int j) { return (1.0 + 0.1 * i + 0.05 * j) * std::exp(-0.3 * t) * std::cos(1.2 * t) * (1.0 + 0.8 * heel + 0.3 * heel * heel * heel); };
+  auto table = [&](int nh) {
+    std::vector<double> heel, t;
+    for (int h = 0; h < nh; ++h) heel.push_back(-0.5 + 1.0 * h / (nh - 1));
+    for (int n = 0; n <= 200; ++n) t.push_back(0.1 * n);
+    std::vector<std::vector<core::Matrix66>> k(heel.size(), std::vector<core::Matrix66>(t.size()));
+    for (std::size_t h = 0; h < heel.size(); ++h)
+      for (std::size_t n = 0; n < t.size(); ++n)
+        for (int i = 0; i < 6; ++i)
+          for (int j = 0; j < 6; ++j) k[h][n](i, j) = kf(heel[h], t[n], i, j);
+    return database::IrfTable(heel, t, k);
+  };
+  const auto t5 = table(5);
+  CHECK(t5.Samples(t5.heel_rad()[1])[37](2, 4) == kf(t5.heel_rad()[1], t5.t_s()[37], 2, 4));
+  std::vector<double> err;
+  for (int n : {1, 2, 4}) {
+    const auto tn = table(4 * n + 1);
+    double worst = 0.0;
+    for (int q = 0; q <= 40; ++q) {
+      const double heel = -0.5 + q / 40.0;
+      const auto s = tn.Samples(heel);
+      for (std::size_t m = 0; m < s.size(); m += 7) worst = std::max(worst, std::abs(s[m](1, 3) - kf(heel, tn.t_s()[m], 1, 3)));
+    }
+    err.push_back(worst);
+  }
+  const auto p = test::ObservedOrders(err);
+  INFO("errors " << err[0] << ", " << err[1] << ", " << err[2] << "; orders " << p[0] << ", " << p[1]);
+  CHECK(p[1] > 2.7);
+  CHECK_THROWS_WITH(t5.At(0.0, 30.0), Catch::Contains("time 30 s lies outside the table"));
+}
+
 TEST_CASE("Database file: written, read back by the interpolation at its nodes exactly, conditions by name", "[unit][database]") {
   database::DatabaseAxes axes;
   axes.conditions = {"intact", "damaged"};
@@ -185,8 +217,18 @@ TEST_CASE("Database file: written, read back by the interpolation at its nodes e
       }
       entries.push_back(e);
     }
+  // K(t) on three samples per entry, the value encoding (c, h, sample).
+  axes.irf_dt_s = 0.5;
+  for (auto& e : entries)
+    for (int n = 0; n < 3; ++n) e.irf.push_back(core::Matrix66::Constant(value(e.condition, e.heel, static_cast<std::size_t>(n), 1, 1)));
   const std::string path = (std::filesystem::temp_directory_path() / "breach-test-db.h5").string();
   database::WriteDatabase(path, axes, entries, {});
+  const auto k = database::IrfTable::Read(path, "damaged");
+  REQUIRE(k.t_s().size() == 3);
+  CHECK(k.t_s()[2] == 1.0);
+  CHECK(k.At(0.2, 0.5)(3, 4) == value(1, 2, 1, 1, 1));
+  CHECK(k.Samples(0.1)[2](0, 0) == value(1, 1, 2, 1, 1));
+  CHECK_THROWS_WITH(k.At(0.1, 2.0), Catch::Contains("time 2 s lies outside the table"));
   const auto t = database::HydroTable::Read(path, "damaged");
   core::Matrix66 a, b;
   t.AddedMassDamping(0.1, 0.9, a, b);

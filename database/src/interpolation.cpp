@@ -120,7 +120,7 @@ void HeelOmegaGrid::Evaluate(double heel, double omega, double* out) const {
     v = std::clamp(v, x.front(), x.back());
   };
   range(heel_, heel, "heel", "deg", 180.0 / core::kPi);
-  range(omega_, omega, "omega", "rad/s", 1.0);
+  range(omega_, omega, second_what_.c_str(), second_unit_.c_str(), 1.0);
   const std::size_t nw = omega_.size(), iw = Cell(omega_, omega);
   // Weights of the omega nodes iw-1 .. iw+2: cubic Hermite on [w_i, w_i+1] with the three-point
   // slopes (third order on smooth data); linear in the data, so one set serves all 72 values.
@@ -301,4 +301,55 @@ void ExcitationTable::At(double heel, double omega, core::Matrix6Xcd& x, core::M
     }
 }
 
+namespace {
+
+std::vector<double> IrfValues(std::size_t nh, std::size_t nt, const std::vector<std::vector<core::Matrix66>>& k) {
+  if (k.size() != nh) throw core::InputError("interpolation: one row of K(t) per heel expected");
+  std::vector<double> v;
+  v.reserve(nh * nt * 36);
+  for (const auto& row : k) {
+    if (row.size() != nt) throw core::InputError("interpolation: one K per time expected");
+    for (const auto& m : row) v.insert(v.end(), m.data(), m.data() + 36);
+  }
+  return v;
+}
+
+}  // namespace
+
+IrfTable::IrfTable(std::vector<double> heel, std::vector<double> t, const std::vector<std::vector<core::Matrix66>>& k, Outside outside)
+    : grid_(heel, t, 36, IrfValues(heel.size(), t.size(), k), outside) {
+  grid_.NameSecondAxis("time", "s");
+}
+
+IrfTable IrfTable::Read(const std::string& path, const std::string& condition, Outside outside) {
+  if (!HasDataset(path, "/radiation_irf"))
+    throw core::InputError("database " + path + ": no radiation_irf (K(t)); rebuild it with this breach's `db build`");
+  const H5Array heel = ReadDataset(path, "/heel"), t = ReadDataset(path, "/irf_time");
+  std::size_t nc = 0;
+  const std::size_t c = ConditionIndex(path, condition, &nc);
+  const std::size_t nh = heel.data.size(), nt = t.data.size();
+  const H5Array k = ReadDataset(path, "/radiation_irf");
+  if (k.shape != std::vector<std::uint64_t>{nc, nh, nt, 6, 6})
+    throw core::InputError("database " + path + ": radiation_irf is not (condition, heel, irf_time, 6, 6)");
+  std::vector<std::vector<core::Matrix66>> m(nh, std::vector<core::Matrix66>(nt));
+  for (std::size_t h = 0; h < nh; ++h)
+    for (std::size_t n = 0; n < nt; ++n)
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i) m[h][n](i, j) = k.data[(((c * nh + h) * nt + n) * 6 + static_cast<std::size_t>(j)) * 6 + static_cast<std::size_t>(i)];
+  return IrfTable(heel.data, t.data, m, outside);
+}
+
+core::Matrix66 IrfTable::At(double heel, double t) const {
+  core::Matrix66 k;
+  grid_.Evaluate(heel, t, k.data());
+  return k;
+}
+
+std::vector<core::Matrix66> IrfTable::Samples(double heel) const {
+  std::vector<core::Matrix66> out;
+  for (double t : grid_.omega_rad_s()) out.push_back(At(heel, t));
+  return out;
+}
+
 }  // namespace breach::database
+

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "breach/core/dof.h"
@@ -26,6 +27,11 @@ class HeelOmegaGrid {
   const std::vector<double>& heel_rad() const { return heel_; }
   const std::vector<double>& omega_rad_s() const { return omega_; }
   std::size_t size() const { return n_; }
+  // What the second axis is, for the messages ("omega", "rad/s" unless told).
+  void NameSecondAxis(std::string what, std::string unit) {
+    second_what_ = std::move(what);
+    second_unit_ = std::move(unit);
+  }
   // The three-point slope at an omega node: weights of nodes first .. first + 2.
   struct SlopeRule {
     std::size_t first = 0;
@@ -40,6 +46,7 @@ class HeelOmegaGrid {
   std::vector<double> values_, heel_slopes_, cells_;
   std::vector<SlopeRule> omega_slopes_;
   Outside outside_;
+  std::string second_what_ = "omega", second_unit_ = "rad/s";
   mutable bool warned_ = false;
 };
 
@@ -86,4 +93,24 @@ class ExcitationTable {
   HeelOmegaGrid grid_;  // per node: re, im of X (6 x headings, column-major), then of the RAOs
 };
 
+// The radiation impulse response K(t) of one condition at any heel inside the table: monotone cubic
+// in heel at each stored time, cubic between the times (the same engine, time as its second
+// axis). The state-space realisations are not interpolated (two realisations of nearby K share no
+// basis): the runtime refits one from the interpolated K, or takes a heel node's.
+class IrfTable {
+ public:
+  IrfTable(std::vector<double> heel_rad, std::vector<double> t_s, const std::vector<std::vector<core::Matrix66>>& k, Outside outside = Outside::kError);
+  // InputError naming the file for a database without K(t), or a condition not in it.
+  static IrfTable Read(const std::string& path, const std::string& condition, Outside outside = Outside::kError);
+  core::Matrix66 At(double heel_rad, double t_s) const;
+  // K at every stored time for this heel (what CumminsModel::irf takes, step t_s()[1]).
+  std::vector<core::Matrix66> Samples(double heel_rad) const;
+  const std::vector<double>& t_s() const { return grid_.omega_rad_s(); }
+  const std::vector<double>& heel_rad() const { return grid_.heel_rad(); }
+
+ private:
+  HeelOmegaGrid grid_;  // 36 values per node, column-major K
+};
+
 }  // namespace breach::database
+
