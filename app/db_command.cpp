@@ -292,13 +292,16 @@ int DatabaseInfo(const std::string& path, bool json) {
   if (json) {
     nlohmann::json j{{"file", path},         {"schema", d.schema}, {"program", d.program}, {"case", d.case_path}, {"mesh_hash", d.mesh_hash},
                      {"rho_kg_m3", d.rho_kg_m3}, {"g_m_s2", d.g_m_s2}, {"water_depth_m", d.depth_m}, {"conditions", d.axes.conditions},
-                     {"heel_deg", heel_deg}, {"omega_rad_s", d.axes.omega_rad_s}, {"headings_deg", heading_deg}};
+                     {"heel_deg", heel_deg}, {"omega_rad_s", d.axes.omega_rad_s}, {"headings_deg", heading_deg}, {"omega_added", d.omega_added}};
     for (std::size_t c = 0; c < d.axes.conditions.size(); ++c)
       for (std::size_t h = 0; h < nh; ++h) {
         const std::size_t k = c * nh + h;
-        j["entries"].push_back({{"condition", d.axes.conditions[c]}, {"heel_deg", heel_deg[h]}, {"z_m", d.z_m[k]}, {"trim_deg", core::RadToDeg(d.trim_rad[k])},
-                                {"body_panels", d.body_panels[k]}, {"thin_panels", d.thin_panels[k]}, {"lid_panels", d.lid_panels[k]},
-                                {"frequencies_failing_sanity", d.sanity_failures[k]}});
+        nlohmann::json e{{"condition", d.axes.conditions[c]}, {"heel_deg", heel_deg[h]}, {"z_m", d.z_m[k]}, {"trim_deg", core::RadToDeg(d.trim_rad[k])},
+                         {"body_panels", d.body_panels[k]}, {"thin_panels", d.thin_panels[k]}, {"lid_panels", d.lid_panels[k]},
+                         {"frequencies_failing_sanity", d.sanity_failures[k]}};
+        if (!d.irf_added_mass_error.empty())
+          e["irf_check"] = {{"added_mass_error", d.irf_added_mass_error[k]}, {"damping_error", d.irf_damping_error[k]}, {"state_space_response_error", d.state_space_error[k]}};
+        j["entries"].push_back(e);
       }
     PrintJson(j);
     return kExitOk;
@@ -307,12 +310,17 @@ int DatabaseInfo(const std::string& path, bool json) {
   std::printf("  rho %.6g kg/m^3, g %.6g m/s^2, water depth %s\n", d.rho_kg_m3, d.g_m_s2, d.depth_m < 0 ? "infinite" : (std::to_string(d.depth_m) + " m").c_str());
   std::printf("  %zu condition(s) x %zu heel(s) x %zu frequencies (%.4g to %.4g rad/s) x %zu heading(s)\n", d.axes.conditions.size(), nh, d.axes.omega_rad_s.size(),
               d.axes.omega_rad_s.front(), d.axes.omega_rad_s.back(), heading_deg.size());
-  std::printf("  %-18s %9s %10s %9s %8s %8s %8s %s\n", "condition", "heel deg", "z m", "trim deg", "body", "thin", "lid", "failing sanity");
+  if (d.omega_added > 0) std::printf("  %zu of the frequencies added by the refinement at peaks (the variable omega_added says why)\n", d.omega_added);
+  const bool irf = !d.irf_added_mass_error.empty();
+  std::printf("  %-18s %9s %10s %9s %8s %8s %8s %-15s%s\n", "condition", "heel deg", "z m", "trim deg", "body", "thin", "lid", "failing sanity",
+              irf ? " K(t): A, B rebuilt; state space (errors of the peak)" : "");
   for (std::size_t c = 0; c < d.axes.conditions.size(); ++c)
     for (std::size_t h = 0; h < nh; ++h) {
       const std::size_t k = c * nh + h;
-      std::printf("  %-18s %9.3f %10.4f %9.4f %8.0f %8.0f %8.0f %.0f of %zu\n", d.axes.conditions[c].c_str(), heel_deg[h], d.z_m[k], core::RadToDeg(d.trim_rad[k]), d.body_panels[k],
-                  d.thin_panels[k], d.lid_panels[k], d.sanity_failures[k], d.axes.omega_rad_s.size());
+      char checks[96] = "";
+      if (irf) std::snprintf(checks, sizeof checks, " %.3g %%, %.3g %%; %.3g %%", 100 * d.irf_added_mass_error[k], 100 * d.irf_damping_error[k], 100 * d.state_space_error[k]);
+      std::printf("  %-18s %9.3f %10.4f %9.4f %8.0f %8.0f %8.0f %3.0f of %-8zu%s\n", d.axes.conditions[c].c_str(), heel_deg[h], d.z_m[k], core::RadToDeg(d.trim_rad[k]),
+                  d.body_panels[k], d.thin_panels[k], d.lid_panels[k], d.sanity_failures[k], d.axes.omega_rad_s.size(), checks);
     }
   return kExitOk;
 }

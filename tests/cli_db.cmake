@@ -108,6 +108,14 @@ expect_status(0 ${BREACH} db build ${WORK}/refine.toml -o ${WORK}/refined.h5 --q
 expect_text("${last_err}" "db: refinement added")
 expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_refinement.py ${BREACH} ${WORK}/refine.toml ${WORK}/refined.h5)
 expect_text("${last_out}" "check_refinement: ok")
+expect_status(0 ${BREACH} db info ${WORK}/refined.h5 --json)
+string(JSON n_added GET "${last_out}" omega_added)
+string(JSON irf_b GET "${last_out}" entries 0 irf_check damping_error)
+if(n_added LESS 1 OR irf_b LESS 0)
+  message(FATAL_ERROR "db info --json: ${n_added} frequencies added, K(t) damping check ${irf_b}")
+endif()
+expect_status(0 ${BREACH} db info ${WORK}/refined.h5)
+expect_text("${last_out}" "added by the refinement at peaks")
 
 # breach db export: BEMIO, WAMIT and CSV for every condition and heel, read back with h5py and
 # text parsers against the database (tests/support/check_exports.py) and the BEMIO structure

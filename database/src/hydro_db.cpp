@@ -271,6 +271,13 @@ DatabaseSummary ReadDatabaseSummary(const std::string& path) {
   d.lid_panels = per_heel("lid_panels");
   const H5Array ok = ReadDataset(path, "/sanity_ok");
   if (ok.shape != std::vector<std::uint64_t>{nc, nh, nw}) throw core::InputError("database " + path + ": variable 'sanity_ok' is not (condition, heel, omega)");
+  if (HasDataset(path, "/omega_added"))
+    for (double v : ReadDataset(path, "/omega_added").data) d.omega_added += v > 0.5 ? 1 : 0;
+  if (HasDataset(path, "/irf_check_added_mass_error")) {
+    d.irf_added_mass_error = per_heel("irf_check_added_mass_error");
+    d.irf_damping_error = per_heel("irf_check_damping_error");
+    d.state_space_error = per_heel("state_space_response_error");
+  }
   d.sanity_failures.assign(nc * nh, 0.0);
   for (std::size_t k = 0; k < nc * nh; ++k)
     for (std::size_t w = 0; w < nw; ++w) d.sanity_failures[k] += ok.data[k * nw + w] > 0.5 ? 0.0 : 1.0;

@@ -64,6 +64,10 @@ struct DatabaseSummary {
   double rho_kg_m3 = 0.0, g_m_s2 = 0.0, depth_m = 0.0;  // depth -1: deep water
   DatabaseAxes axes;
   std::vector<double> z_m, trim_rad, body_panels, thin_panels, lid_panels, sanity_failures;  // [condition][heel] flattened
+  std::size_t omega_added = 0;  // frequencies the refinement added
+  // K(t)'s consistency per [condition][heel] (empty when the file has no K): Ogilvie's A and B
+  // errors and the state-space response error, each of its peak.
+  std::vector<double> irf_added_mass_error, irf_damping_error, state_space_error;
 };
 DatabaseSummary ReadDatabaseSummary(const std::string& path);
 
