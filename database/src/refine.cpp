@@ -28,6 +28,14 @@ std::string Omega(double w) {
   return buf;
 }
 
+// The series' scale: its largest |value| or its floor. InputError if it does not match the axis.
+double Peak(const Series& s, std::size_t axis_size) {
+  if (s.values.size() != axis_size) throw core::InputError("frequency refinement: series '" + s.name + "' does not match the frequency axis");
+  double peak = s.floor;
+  for (double v : s.values) peak = std::max(peak, std::abs(v));
+  return peak;
+}
+
 }  // namespace
 
 RefineResult RefineAtPeaks(const std::vector<double>& omega0, const std::function<void(const std::vector<double>&)>& solve,
@@ -51,9 +59,7 @@ RefineResult RefineAtPeaks(const std::vector<double>& omega0, const std::functio
       out_list.push_back({axis[a], axis[b], why});
     };
     for (const Series& s : all) {
-      if (s.values.size() != axis.size()) throw core::InputError("frequency refinement: series '" + s.name + "' does not match the frequency axis");
-      double peak = s.floor;
-      for (double v : s.values) peak = std::max(peak, std::abs(v));
+      const double peak = Peak(s, axis.size());
       if (!(peak > 0.0) || axis.size() < 3) continue;
       std::vector<double> d2(axis.size(), 0.0);  // second divided differences at the interior nodes
       for (std::size_t i = 1; i + 1 < axis.size(); ++i) {
@@ -98,11 +104,17 @@ RefineResult RefineAtPeaks(const std::vector<double>& omega0, const std::functio
     std::vector<double> sorted;
     for (std::size_t k : order) sorted.push_back(mids[k]);
     solve(sorted);
-    for (std::size_t k : order) out.added.push_back({mids[k], split[k].why});
+    std::vector<std::size_t> record(mids.size());  // mids[k]'s entry in out.added
+    for (std::size_t k : order) {
+      record[k] = out.added.size();
+      out.added.push_back({mids[k], split[k].why});
+    }
     axis.insert(axis.end(), sorted.begin(), sorted.end());
     std::sort(axis.begin(), axis.end());
     // Each split interval: does linear interpolation across it miss its midpoint?
     const std::vector<Series> now = series(axis);
+    std::vector<double> peaks;
+    for (const Series& s : now) peaks.push_back(Peak(s, axis.size()));
     std::vector<Interval> next;
     out.worst_error = 0.0;
     for (std::size_t k = 0; k < split.size(); ++k) {
@@ -110,22 +122,18 @@ RefineResult RefineAtPeaks(const std::vector<double>& omega0, const std::functio
       const std::size_t a = index_of(iv.lo), m = index_of(mids[k]), b = index_of(iv.hi);
       double worst = 0.0;
       std::string who;
-      for (const Series& s : now) {
-        if (s.values.size() != axis.size()) throw core::InputError("frequency refinement: series '" + s.name + "' does not match the frequency axis");
-        double peak = s.floor;
-        for (double v : s.values) peak = std::max(peak, std::abs(v));
-        if (!(peak > 0.0)) continue;
-        const double err = std::abs(s.values[m] - 0.5 * (s.values[a] + s.values[b])) / peak;
+      for (std::size_t q = 0; q < now.size(); ++q) {
+        if (!(peaks[q] > 0.0)) continue;
+        const Series& s = now[q];
+        const double err = std::abs(s.values[m] - 0.5 * (s.values[a] + s.values[b])) / peaks[q];
         if (err > worst) {
           worst = err;
           who = s.name;
         }
       }
       out.worst_error = std::max(out.worst_error, worst);
-      // Which mid it was added for: the reason records the error that made it necessary.
-      for (auto& f : out.added)
-        if (f.omega_rad_s == mids[k] && f.reason.find("; linear interpolation") == std::string::npos)
-          f.reason += "; linear interpolation missed it by " + Percent(worst) + " of the peak (" + who + ")";
+      // The reason records by how much linear interpolation missed the new frequency.
+      out.added[record[k]].reason += "; linear interpolation missed it by " + Percent(worst) + " of the peak (" + who + ")";
       if (worst > o.tolerance) {
         next.push_back({iv.lo, mids[k], iv.why});
         next.push_back({mids[k], iv.hi, iv.why});
