@@ -1,0 +1,212 @@
+// The six-DOF simulation (runtime/simulation.h) against what is known exactly: a box at rest at its
+// hydrostatic equilibrium stays there; its small free roll has the period of I_O and rho g V GM;
+// undamped, unforced motion in all six DOFs keeps its energy (kinetic plus the gravity and
+// buoyancy potentials) over 100 roll periods; a damaged box barge flooding through a side opening
+// settles at the lost-buoyancy equilibrium of meshtool; the capsize criteria and bad input.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "breach/core/error.h"
+#include "breach/meshtool/generate.h"
+#include "breach/meshtool/hydrostatics.h"
+#include "breach/runtime/simulation.h"
+
+using namespace breach;
+using core::Vec3;
+using runtime::Vector6;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.80665, kPi = std::numbers::pi;
+
+// Box barge 20 x 10 x 8 m (keel at z = 0, centred on x = y = 0) at draft 4 m: KB 2, BM 2.083,
+// KG 3, GM 1.083 m. O on the waterplane above the keel's centre.
+struct Barge {
+  core::Mesh hull = meshtool::GenerateBox(Vec3(-10, -5, 0), Vec3(10, 5, 8), 10, 5, 4);
+  runtime::HullPressure loads{hull};
+  runtime::Sea calm = runtime::Sea::Regular(0.0, 10.0, 0.0, std::nullopt, kRho, kG);
+  runtime::SimulationSetup Setup() const {
+    runtime::SimulationSetup s;
+    s.mass_kg = kRho * 20.0 * 10.0 * 4.0;
+    s.cog_ship_m = Vec3(0, 0, 3.0);
+    s.radii_of_gyration_m = Vec3(4.0, 6.0, 6.0);
+    s.reference_ship_m = Vec3(0, 0, 4.0);
+    s.hull = &loads;
+    s.sea = &calm;
+    s.dt_s = 0.05;
+    s.t_end_s = 60.0;
+    return s;
+  }
+};
+
+// Kinetic energy about O plus m g z_G - rho g V_sub z_B (both heights in the earth frame), from
+// meshtool's exact hydrostatics at the pose.
+double Energy(const runtime::SimulationSetup& s, const core::Mesh& hull, const Vector6& pos, const Vector6& vel) {
+  const auto pose = runtime::PoseOf(pos, s.reference_ship_m);
+  meshtool::FloatingPosition p;
+  const auto& r = pose.rotation;
+  p.trim_rad = std::asin(-r(2, 0));
+  p.heel_rad = std::atan2(r(2, 1), r(2, 2));
+  p.z_m = -pose.translation.z();
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = kRho;
+  o.g_m_s2 = kG;
+  const auto h = meshtool::ComputeHydrostatics(hull, p, o);
+  const double zb = pose.Apply(h.centre_of_buoyancy_m).z(), zg = pose.Apply(s.cog_ship_m).z();
+  // Kinetic: (1/2) nu^T M_O nu with M_O the rigid body's mass matrix about O (ship frame).
+  const Vec3 c = s.cog_ship_m - s.reference_ship_m;
+  const Vec3 v = vel.head<3>(), w = vel.tail<3>();
+  const Vec3 vg = v + w.cross(c);
+  const Vec3& k = s.radii_of_gyration_m;
+  const double rot = 0.5 * s.mass_kg * (k.x() * k.x() * w.x() * w.x() + k.y() * k.y() * w.y() * w.y() + k.z() * k.z() * w.z() * w.z());
+  return 0.5 * s.mass_kg * vg.squaredNorm() + rot + s.mass_kg * kG * zg - kRho * kG * h.volume_m3 * zb;
+}
+
+}  // namespace
+
+TEST_CASE("Simulation: a box at its hydrostatic equilibrium stays at rest; its small free roll has the period of I_O and rho g V GM",
+          "[verification][runtime]") {
+  const Barge b;
+  auto s = b.Setup();
+  const auto rest = runtime::Simulate(s);
+  REQUIRE(rest.outcome == "survived");
+  for (const auto& p : rest.series.position) REQUIRE(p.cwiseAbs().maxCoeff() < 1e-9);
+
+  // Roll alone about O: I_O = m (k_x^2 + (z_G - z_O)^2), C44 = rho g V GM; 1 deg from rest.
+  s.active = {false, false, false, true, false, false};
+  s.position0[3] = 1.0 * kPi / 180.0;
+  s.t_end_s = 80.0;
+  s.dt_s = 0.02;
+  const auto roll = runtime::Simulate(s);
+  REQUIRE(roll.outcome == "survived");
+  const double gm = 2.0 + 100.0 / 48.0 - 3.0;
+  const double io = s.mass_kg * (16.0 + 1.0), c44 = kRho * kG * 800.0 * gm;
+  const double period = 2.0 * kPi * std::sqrt(io / c44);
+  // Upward zero crossings located by linear interpolation, the mean spacing.
+  std::vector<double> ups;
+  const auto& t = roll.series.t_s;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double a = roll.series.position[i - 1][3], c = roll.series.position[i][3];
+    if (a < 0.0 && c >= 0.0) ups.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (c - a));
+  }
+  REQUIRE(ups.size() >= 5);
+  const double measured = (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1);
+  INFO("period " << measured << " s, linear theory " << period << " s");
+  // The wall-sided box stiffens as GM + (BM/2) tan^2 phi: 2e-4 at 1 deg; 0.1 % is the check.
+  CHECK(measured == Approx(period).epsilon(1e-3));
+}
+
+TEST_CASE("Simulation: undamped, unforced motion in six DOFs keeps its energy over 100 roll periods", "[verification][runtime]") {
+  const Barge b;
+  auto s = b.Setup();
+  s.position0[2] = 0.2;              // O 0.2 m up
+  s.position0[3] = 3.0 * kPi / 180;  // heel
+  s.position0[4] = 0.5 * kPi / 180;  // trim
+  s.velocity0[1] = 0.1;              // drifting to port
+  s.dt_s = 0.02;
+  const double t_roll = 2.0 * kPi * std::sqrt(17.0 / (kG * (2.0 + 100.0 / 48.0 - 3.0)));
+  s.t_end_s = 100.0 * t_roll;
+  const auto r = runtime::Simulate(s);
+  REQUIRE(r.outcome == "survived");
+  // Energy above the equilibrium's (at rest upright at the draft).
+  const double e_eq = Energy(s, b.hull, Vector6::Zero(), Vector6::Zero());
+  const double e0 = Energy(s, b.hull, r.series.position.front(), r.series.velocity.front()) - e_eq;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.series.t_s.size(); i += 50)
+    worst = std::max(worst, std::abs(Energy(s, b.hull, r.series.position[i], r.series.velocity[i]) - e_eq - e0) / e0);
+  INFO("largest energy change " << worst << " of the initial " << e0 << " J over " << s.t_end_s << " s");
+  CHECK(worst < 1e-6);
+}
+
+TEST_CASE("Simulation: a damaged box barge flooding through a side opening settles at the lost-buoyancy equilibrium",
+          "[verification][runtime]") {
+  // Barge 40 x 12 x 6 m at 3 m draft (KG 4 m), a compartment x in [-4, 4], y in [-6, 0] (the
+  // starboard half), its side opened from 0.5 to 2.5 m above the keel over 2 m. Calm water,
+  // linear damping on heave, roll and pitch so that it settles; surge, sway and yaw frozen.
+  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
+  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
+  const runtime::HullPressure loads(hull);
+  const auto calm = runtime::Sea::Regular(0.0, 10.0, 0.0, std::nullopt, kRho, kG);
+  std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
+  runtime::FloodOpening side;
+  side.name = "damage";
+  side.polygon_ship_m = {Vec3(-1, -6, 0.5), Vec3(1, -6, 0.5), Vec3(1, -6, 2.5), Vec3(-1, -6, 2.5)};
+  const runtime::FloodingModel flooding(std::move(comps), {side});
+
+  runtime::SimulationSetup s;
+  s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
+  s.cog_ship_m = Vec3(0, 0, 4.0);
+  s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
+  s.reference_ship_m = Vec3(0, 0, 3.0);
+  s.hull = &loads;
+  s.sea = &calm;
+  s.flooding = &flooding;
+  s.water0_m3 = {0.0};
+  s.active = {false, false, true, true, true, false};
+  runtime::HydroInput h;
+  h.heel_rad = {0.0};
+  h.added_mass_infinite = {core::Matrix66::Zero()};
+  core::Matrix66 damping = core::Matrix66::Zero();
+  // About 30 % of critical in heave, roll and pitch (from the box's stiffness and mass).
+  damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * s.mass_kg);
+  damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * s.mass_kg * 21.25);
+  damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * s.mass_kg * 121.0);
+  h.constant_damping = damping;
+  s.hydro = h;
+  s.dt_s = 0.05;
+  s.t_end_s = 400.0;
+  const auto r = runtime::Simulate(s);
+  REQUIRE(r.outcome == "survived");
+  CHECK(r.worst_conservation < 1e-12);
+
+  // meshtool's lost-buoyancy equilibrium of the same barge and compartment.
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = kRho;
+  o.g_m_s2 = kG;
+  o.mass_kg = s.mass_kg;
+  o.cog_m = s.cog_ship_m;
+  o.lost_spaces = {{&room, 1.0}};
+  meshtool::FloatingPosition start;
+  start.z_m = 3.0;
+  const auto eq = meshtool::SolveEquilibrium(hull, o, start);
+  const Vector6& end = r.series.position.back();
+  const auto pose = runtime::PoseOf(end, s.reference_ship_m);
+  INFO("simulation: z_m " << -pose.translation.z() << " m, heel " << end[3] * 180 / kPi << " deg, trim " << end[4] * 180 / kPi
+                          << " deg; lost buoyancy: " << eq.position.z_m << " m, " << eq.position.heel_rad * 180 / kPi << " deg, "
+                          << eq.position.trim_rad * 180 / kPi << " deg");
+  CHECK(-pose.translation.z() == Approx(eq.position.z_m).margin(1e-3));
+  CHECK(end[3] == Approx(eq.position.heel_rad).margin(1e-4));
+  CHECK(end[4] == Approx(eq.position.trim_rad).margin(1e-4));
+  // The water inside stands at the sea level.
+  const auto state = flooding.compartments()[0].State(pose, r.series.water_m3.back()[0]);
+  CHECK(std::abs(state.level_z_earth_m) < 1e-3);
+  REQUIRE(r.opening_immersed_s.size() == 1);
+  CHECK(r.opening_immersed_s[0] == 0.0);
+}
+
+TEST_CASE("Simulation: capsize criteria, the time-step check and bad input", "[unit][runtime]") {
+  const Barge b;
+  auto s = b.Setup();
+  // KG 6 m: GM = 2 + 2.08 - 6 < 0, the barge capsizes from a small heel: TTC when roll passes 30 deg.
+  s.cog_ship_m = Vec3(0, 0, 6.0);
+  s.position0[3] = 0.01;
+  s.active = {false, true, true, true, false, false};
+  s.t_end_s = 200.0;
+  s.roll_b1_nms = 1e6;
+  const auto r = runtime::Simulate(s);
+  CHECK(r.outcome == "capsized");
+  CHECK(r.ttc_s > 0.0);
+  CHECK(std::abs(r.series.position.back()[3]) >= s.capsize_roll_rad * 0.999);
+  CHECK_THAT(r.reason, Catch::Contains("roll beyond 30 deg"));
+  // A step too large for the heave frequency, named with the largest admissible step.
+  auto big = b.Setup();
+  big.dt_s = 2.0;
+  CHECK_THROWS_WITH(runtime::Simulate(big), Catch::Contains("too large for the heave") && Catch::Contains("take dt <="));
+  auto none = b.Setup();
+  none.active = {false, false, false, false, false, false};
+  CHECK_THROWS_WITH(runtime::Simulate(none), Catch::Contains("every DOF is frozen"));
+  auto massless = b.Setup();
+  massless.mass_kg = 0.0;
+  CHECK_THROWS_WITH(runtime::Simulate(massless), Catch::Contains("ship mass"));
+}
