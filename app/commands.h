@@ -37,6 +37,7 @@ void AddGzCommand(CLI::App& app, Runner* run);
 void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
 void AddDecayCommands(CLI::App& app, Runner* run);  // decay fit, decay simulate
+void AddSimulateCommands(CLI::App& app, Runner* run);  // simulate, ttc
 
 // What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
 // .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.

@@ -33,6 +33,8 @@ void AddExamples(CLI::App& app) {
       {{"decay"}, "breach decay fit decay.csv --inertia 1.2e9"},
       {{"decay", "fit"}, "breach decay fit decay.csv --inertia 1.2e9 --json"},
       {{"decay", "simulate"}, "breach decay simulate --inertia 1.2e9 --stiffness 4e8 --b1 2e7 --phi0-deg 20 -o decay.csv"},
+      {{"simulate"}, std::string("breach simulate ") + c + " --amplitude 2 --period 12 -o run.h5 --plot run.png"},
+      {{"ttc"}, std::string("breach ttc ") + c + " --sweep amplitude=1:3:3 --sweep period=10:14:3 --plot ttc.png"},
       {{"db"}, std::string("breach db build ") + c + " -o ship.h5"},
       {{"db", "build"}, std::string("breach db build ") + c + " -o ship.h5"},
       {{"db", "info"}, "breach db info ship.h5"},
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
   app::AddHrmCommand(app, &run);
   app::AddBemCommand(app, &run);
   app::AddDecayCommands(app, &run);
+  app::AddSimulateCommands(app, &run);
   app::AddDatabaseCommands(app, &run);
   AddExamples(app);
   try {

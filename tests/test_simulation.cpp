@@ -152,7 +152,7 @@ TEST_CASE("Simulation: a damaged box barge flooding through a side opening settl
   damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * s.mass_kg);
   damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * s.mass_kg * 21.25);
   damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * s.mass_kg * 121.0);
-  h.constant_damping = damping;
+  h.constant_damping = {damping};
   s.hydro = h;
   s.dt_s = 0.05;
   s.t_end_s = 400.0;

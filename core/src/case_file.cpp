@@ -374,11 +374,54 @@ Case ParseCase(const std::string& text, const std::string& path) {
   if (const toml::table* sim = top.OptTable("simulation")) {
     TableReader r(*sim, "simulation", path);
     SimulationSpec s;
+    s.line = r.line();
     s.duration_s = r.Positive("duration_s", 600.0);
-    s.time_step_s = r.Positive("time_step_s", 0.05);
+    s.time_step_s = r.NumberOr("time_step_s", 0.0);
+    if (!(s.time_step_s >= 0.0) || s.time_step_s > s.duration_s)
+      r.Fail(*sim->get("time_step_s"), "time_step_s", "expected a step in s, positive and at most duration_s (or 0: the database's, else 0.05 s)");
+    s.integrator = r.OneOf("integrator", "rk4", {"rk4", "dopri5"});
+    s.tolerance = r.Positive("tolerance", 1e-8);
+    s.dofs = r.Strings("dofs");
+    for (const auto& d : s.dofs)
+      if (d != "surge" && d != "sway" && d != "heave" && d != "roll" && d != "pitch" && d != "yaw")
+        r.Fail(*sim->get("dofs"), "dofs", "expected DOF names among \"surge\", \"sway\", \"heave\", \"roll\", \"pitch\", \"yaw\", found \"" + d + "\"");
+    if (sim->get("dofs") && s.dofs.empty()) r.Fail(*sim->get("dofs"), "dofs", "expected at least one DOF");
+    s.condition = r.OneOf("condition", "", {"", "intact", "damaged"});
+    s.start = r.OneOf("start", "intact", {"intact", "flooded"});
+    s.initial_heel_deg = r.NumberOr("initial_heel_deg", 0.0);
+    s.initial_heave_m = r.NumberOr("initial_heave_m", 0.0);
+    s.wave = r.OneOf("wave", "", {"", "regular", "irregular", "calm"});
     s.wave_period_s = r.Positive("wave_period_s", 10.0);
     s.wave_amplitude_m = r.NumberOr("wave_amplitude_m", 0.0);
+    if (s.wave_amplitude_m < 0.0) r.Fail(*sim->get("wave_amplitude_m"), "wave_amplitude_m", "expected an amplitude >= 0 m");
     s.wave_heading_deg = r.NumberOr("wave_heading_deg", 90.0);
+    s.spectrum = r.OneOf("spectrum", "jonswap", {"jonswap", "pierson-moskowitz"});
+    s.hs_m = r.NumberOr("hs_m", 0.0);
+    s.tp_s = r.NumberOr("tp_s", 0.0);
+    s.gamma = r.NumberOr("gamma", 3.3);
+    if (!(s.gamma >= 1.0)) r.Fail(*sim->get("gamma"), "gamma", "expected a peak enhancement >= 1");
+    const double seed = r.NumberOr("seed", 1.0);
+    if (!(seed >= 0.0 && seed <= 9.0e15 && seed == std::floor(seed))) r.Fail(*sim->get("seed"), "seed", "expected a whole number >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+    const double comps = r.NumberOr("wave_components", 0.0);
+    if (!(comps >= 0.0 && comps <= 100000.0 && comps == std::floor(comps)))
+      r.Fail(*sim->get("wave_components"), "wave_components", "expected a whole number of components from 0 (from the duration) to 100000");
+    s.wave_components = static_cast<std::size_t>(comps);
+    if (s.wave == "irregular" && (!(s.hs_m > 0.0) || !(s.tp_s > 0.0)))
+      r.Fail(*sim, "wave", "an irregular sea needs hs_m > 0 and tp_s > 0");
+    if (auto db = r.OptString("database")) s.database = ResolvePath(*db, c.directory);
+    s.database_condition = r.StringOr("database_condition", "intact");
+    s.radiation = r.OneOf("radiation", "memory", {"memory", "constant"});
+    s.roll_b1_nms = r.NumberOr("roll_damping_b1_nms", 0.0);
+    s.roll_b2_nms2 = r.NumberOr("roll_damping_b2_nms2", 0.0);
+    if (s.roll_b1_nms < 0.0 || s.roll_b2_nms2 < 0.0) r.Fail(*sim, "roll_damping_b1_nms", "expected roll damping >= 0");
+    s.capsize_roll_deg = r.Positive("capsize_roll_deg", 30.0);
+    s.capsize_mean_heel_deg = r.Positive("capsize_mean_heel_deg", 20.0);
+    s.capsize_mean_heel_window_s = r.Positive("capsize_mean_heel_window_s", 180.0);
+    if (auto m = r.OptString("pressure_mesh")) s.pressure_mesh = ResolvePath(*m, c.directory);
+    const double sub = r.NumberOr("pressure_subdivision", 0.0);
+    if (!(sub >= 0.0 && sub <= 6.0 && sub == std::floor(sub))) r.Fail(*sim->get("pressure_subdivision"), "pressure_subdivision", "expected a whole number from 0 to 6");
+    s.pressure_subdivision = static_cast<int>(sub);
     r.RejectUnknown();
     c.simulation = s;
   }

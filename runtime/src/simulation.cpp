@@ -77,6 +77,7 @@ void SimulationSetup::Validate() const {
       if (std::abs(h.irf_dt_s - dt_s) > 1e-9 * dt_s)
         bad("K(t) is sampled every " + Num(h.irf_dt_s) + " s; the time step must be the same, found " + Num(dt_s) + " s");
     }
+    if (!h.constant_damping.empty() && h.constant_damping.size() != n) bad("the hydrodynamic input needs B at each heel node or none");
     if (!h.diffraction.empty()) {
       if (h.diffraction.size() != n) bad("the hydrodynamic input needs the diffraction at each heel node or none");
       for (const auto& d : h.diffraction)
@@ -100,7 +101,7 @@ struct NodeMemory {
 class Memory {
  public:
   Memory(const HydroInput& h, double dt) : dt_(dt) {
-    if (h.irf.empty() || h.constant_damping) return;
+    if (h.irf.empty() || !h.constant_damping.empty()) return;
     for (const auto& k : h.irf) {
       NodeMemory m;
       m.irf = &k;
@@ -282,8 +283,9 @@ struct Model {
       m += j.transpose() * ainf * j;
       const Vector6 ve = j * vel;
       Vector6 fe = Vector6::Zero();
-      if (h.constant_damping) {
-        fe -= *h.constant_damping * ve;
+      if (!h.constant_damping.empty()) {
+        for (std::size_t i = 0; i < wt.size(); ++i)
+          if (wt[i] != 0.0) fe -= wt[i] * (h.constant_damping[i] * ve);
       } else if (memory.on()) {
         const double sfrac = dt > 0.0 ? std::clamp((t - t_step) / dt, 0.0, 1.0) : 0.0;
         for (std::size_t i = 0; i < wt.size(); ++i)

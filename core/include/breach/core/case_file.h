@@ -5,6 +5,7 @@
 // resolved against the case file's folder.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,12 +95,32 @@ struct DatabaseSpec {
   int line = 0;
 };
 
+// [simulation] (docs/case-file.md): one time-domain simulation of the case (breach simulate,
+// breach ttc).
 struct SimulationSpec {
-  double duration_s = 0.0;
-  double time_step_s = 0.0;
-  double wave_period_s = 0.0;
-  double wave_amplitude_m = 0.0;
-  double wave_heading_deg = 90.0;
+  double duration_s = 600.0;
+  double time_step_s = 0.0;              // 0: the database's K(t) step, else 0.05 s
+  std::string integrator = "rk4";        // "rk4" or "dopri5"
+  double tolerance = 1e-8;               // dopri5's
+  std::vector<std::string> dofs;         // empty: all six
+  std::string condition;                 // "intact" or "damaged"; empty: damaged when the case has a damage
+  std::string start = "intact";          // "intact": the damage opens at t = 0; "flooded": at the damaged equilibrium
+  double initial_heel_deg = 0.0, initial_heave_m = 0.0;  // offsets from the starting equilibrium
+  // Waves: "regular", "irregular" or "calm"; empty: regular when wave_amplitude_m > 0, else calm.
+  std::string wave;
+  double wave_period_s = 10.0, wave_amplitude_m = 0.0, wave_heading_deg = 90.0;
+  std::string spectrum = "jonswap";      // "jonswap" or "pierson-moskowitz"
+  double hs_m = 0.0, tp_s = 0.0, gamma = 3.3;
+  std::uint64_t seed = 1;
+  std::size_t wave_components = 0;       // 0: from the duration
+  // Hydrodynamics: a database file (relative to the case) and its condition; radiation "memory"
+  // (Cummins) or "constant" (A and B at the regular wave's frequency); none without a database.
+  std::string database, database_condition = "intact", radiation = "memory";
+  double roll_b1_nms = 0.0, roll_b2_nms2 = 0.0;
+  double capsize_roll_deg = 30.0, capsize_mean_heel_deg = 20.0, capsize_mean_heel_window_s = 180.0;
+  std::string pressure_mesh;             // a coarser hull for the nonlinear loads (empty: the ship's mesh)
+  int pressure_subdivision = 0;
+  int line = 0;
 };
 
 struct Case {

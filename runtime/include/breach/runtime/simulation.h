@@ -45,9 +45,9 @@ struct HydroInput {
   // component's frequency and heading (e^{+i omega t}, phase relative to the crest at O). Empty:
   // no diffraction.
   std::vector<std::vector<Vector6cd>> diffraction;
-  // Instead of Cummins' equation, for a regular wave: constant A(omega) and B(omega) (as
-  // added_mass_infinite[0] and this), the memory off.
-  std::optional<core::Matrix66> constant_damping;
+  // Instead of Cummins' equation, for a regular wave: constant A(omega) and B(omega) per node (A
+  // in added_mass_infinite, B here), the memory off. Empty: Cummins.
+  std::vector<core::Matrix66> constant_damping;
 };
 
 struct SimulationSetup {

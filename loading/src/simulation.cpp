@@ -1,0 +1,471 @@
+#include "breach/loading/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "breach/core/atomic_file.h"
+#include "breach/core/error.h"
+#include "breach/core/units.h"
+#include "breach/database/hdf5.h"
+#include "breach/database/hydro_db.h"
+#include "breach/hrm/damage.h"
+#include "breach/loading/damage.h"
+#include "breach/meshtool/io.h"
+#include "breach/runtime/radiation.h"
+
+namespace breach::loading {
+
+using core::InputError;
+using core::Vec3;
+
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// O at the earth's x = y = 0, the ship at a floating position (pivot as the case's).
+runtime::Vector6 PositionOf(const meshtool::FloatingPosition& p, const LoadingCondition& c) {
+  const core::Mat3 r = core::RotationFromAttitude(p.heel_rad, p.trim_rad, 0.0);
+  const Vec3 pivot(c.options.pivot_m.x(), c.options.pivot_m.y(), 0.0);
+  Vec3 t = Vec3(0.0, 0.0, -p.z_m) - r * pivot;
+  const Vec3 o = r * c.options.reference_point_m + t;
+  runtime::Vector6 x = runtime::Vector6::Zero();
+  x[2] = o.z();
+  x[3] = p.heel_rad;
+  x[4] = p.trim_rad;
+  return x;
+}
+
+// Union-find over the compartments' connections.
+std::size_t Root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// The SOLAS damage's hole in the side shell: the damage box's outer face, from the keel (or the
+// box's bottom) to the bulkhead deck.
+std::vector<Vec3> SolasHole(const hrm::Opening& o, const core::OpeningSpec& spec, double depth_m) {
+  const double y = spec.side == "port" ? o.box_hi.y() : o.box_lo.y();
+  const double z0 = std::max(o.box_lo.z(), 0.0), z1 = std::min(o.box_hi.z(), depth_m);
+  return {Vec3(o.box_lo.x(), y, z0), Vec3(o.box_hi.x(), y, z0), Vec3(o.box_hi.x(), y, z1), Vec3(o.box_lo.x(), y, z1)};
+}
+
+// Linear interpolation of a complex 6-vector over ascending omega; zero outside the table.
+runtime::Vector6cd AtOmega(const std::vector<double>& omega, const std::vector<core::Matrix6Xcd>& x, std::size_t heading, double w, bool* outside) {
+  if (w < omega.front() || w > omega.back()) {
+    *outside = true;
+    return runtime::Vector6cd::Zero();
+  }
+  std::size_t i = 1;
+  while (i + 1 < omega.size() && omega[i] < w) ++i;
+  const double s = (w - omega[i - 1]) / (omega[i] - omega[i - 1]);
+  return (1.0 - s) * x[i - 1].col(static_cast<Eigen::Index>(heading)) + s * x[i].col(static_cast<Eigen::Index>(heading));
+}
+
+core::Matrix66 MatrixAtOmega(const std::vector<double>& omega, const std::vector<core::Matrix66>& m, double w) {
+  if (w <= omega.front()) return m.front();
+  if (w >= omega.back()) return m.back();
+  std::size_t i = 1;
+  while (omega[i] < w) ++i;
+  const double s = (w - omega[i - 1]) / (omega[i] - omega[i - 1]);
+  return (1.0 - s) * m[i - 1] + s * m[i];
+}
+
+}  // namespace
+
+SimulationCase PrepareSimulation(const LoadingCondition& intact, const SimulationOverrides& ov) {
+  if (!intact.case_file) throw InputError("simulation: a case file is needed (the ship's mass, centre of gravity and radii of gyration)");
+  const core::Case& cs = *intact.case_file;
+  const std::string& file = cs.path;
+  SimulationCase sim;
+  sim.case_file = cs;
+  sim.name = cs.ship.name;
+  core::SimulationSpec spec = cs.simulation.value_or(core::SimulationSpec{});
+  if (ov.duration_s) spec.duration_s = *ov.duration_s;
+  if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m;
+  if (ov.period_s) spec.wave_period_s = *ov.period_s;
+  if (ov.hs_m) spec.hs_m = *ov.hs_m, spec.wave = "irregular";
+  if (ov.tp_s) spec.tp_s = *ov.tp_s, spec.wave = "irregular";
+  if (ov.seed) spec.seed = *ov.seed;
+  if (ov.heading_deg) spec.wave_heading_deg = *ov.heading_deg;
+  if (spec.wave.empty()) spec.wave = spec.wave_amplitude_m > 0.0 ? "regular" : "calm";
+  if (spec.wave == "irregular" && (!(spec.hs_m > 0.0) || !(spec.tp_s > 0.0)))
+    throw InputError("[simulation]: an irregular sea needs hs_m > 0 and tp_s > 0", {file, spec.line, 0, -1});
+  const bool has_damage = !cs.compartments.empty() && !cs.openings.empty();
+  if (spec.condition.empty()) spec.condition = has_damage ? "damaged" : "intact";
+  if (spec.condition == "damaged" && !has_damage)
+    throw InputError("[simulation]: condition \"damaged\" needs the case's [[compartment]] and [[opening]] entries; this case has none",
+                     {file, spec.line, 0, -1});
+  sim.condition = spec.condition;
+
+  // The hull for the pressure loads.
+  core::Mesh pressure_hull = intact.hull;
+  if (!spec.pressure_mesh.empty()) {
+    pressure_hull = meshtool::ReadMesh(spec.pressure_mesh);
+    if (cs.ship.mesh_scale != 1.0) pressure_hull.Scale(cs.ship.mesh_scale);
+    meshtool::ValidateHullForHydrostatics(pressure_hull, spec.pressure_mesh, cs.ship.open_deck);
+    sim.notes.push_back("nonlinear loads on " + spec.pressure_mesh + " (" + std::to_string(pressure_hull.num_panels()) + " panels)");
+  }
+  sim.hull = std::make_unique<runtime::HullPressure>(pressure_hull, spec.pressure_subdivision);
+
+  // The starting equilibrium.
+  meshtool::FloatingPosition start;
+  start.z_m = intact.draft_guess_m;
+  start.heel_rad = core::DegToRad(cs.ship.heel_deg);
+  start.trim_rad = core::DegToRad(cs.ship.trim_deg);
+  std::optional<hrm::DamageModel> damage;
+  if (spec.condition == "damaged") damage = hrm::BuildDamageModel(DamageSpecOf(cs), intact.hull);
+  meshtool::Equilibrium eq;
+  if (spec.condition == "damaged" && spec.start == "flooded") {
+    meshtool::HydrostaticsOptions o = intact.options;
+    o.lost_spaces = hrm::LostSpaces(*damage);
+    eq = meshtool::SolveStableEquilibrium(intact.hull, o, start);
+  } else {
+    eq = meshtool::SolveStableEquilibrium(intact.hull, intact.options, start);
+  }
+  auto& s = sim.setup;
+  s.mass_kg = *intact.options.mass_kg;
+  sim.displacement_kg = s.mass_kg;
+  s.cog_ship_m = intact.options.cog_m;
+  s.radii_of_gyration_m = cs.ship.radii_of_gyration_m;
+  s.reference_ship_m = intact.options.reference_point_m;
+  s.position0 = PositionOf(eq.position, intact);
+  s.position0[3] += core::DegToRad(spec.initial_heel_deg);
+  s.position0[2] += spec.initial_heave_m;
+
+  sim.spec = spec;
+  sim.sea = MakeSea(sim, {}, &sim.wave_text);
+  // Flooding: the flooded compartments and those the openings reach, connected ones merged.
+  if (damage) {
+    const auto& comps = damage->compartments;
+    std::vector<std::size_t> parent(comps.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t i = 0; i < comps.size(); ++i)
+      for (std::size_t j : comps[i].connected) parent[Root(parent, i)] = Root(parent, j);
+    std::vector<bool> used(comps.size(), false);
+    for (std::size_t i = 0; i < comps.size(); ++i)
+      if (comps[i].flooded) used[i] = true;
+    for (const auto& o : damage->openings)
+      for (std::size_t r : o.reaches) used[r] = true;
+    std::map<std::size_t, int> group;  // root -> lump index
+    std::vector<core::Mesh> meshes;
+    std::vector<double> volume, weighted_mu;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      if (!used[Root(parent, i)] && !used[i]) continue;
+      const std::size_t root = Root(parent, i);
+      auto [it, fresh] = group.emplace(root, static_cast<int>(meshes.size()));
+      if (fresh) {
+        meshes.emplace_back();
+        volume.push_back(0.0);
+        weighted_mu.push_back(0.0);
+        names.emplace_back();
+      }
+      const auto k = static_cast<std::size_t>(it->second);
+      meshes[k].Append(comps[i].mesh);
+      volume[k] += comps[i].volume_m3;
+      weighted_mu[k] += comps[i].permeability * comps[i].volume_m3;
+      names[k] += (names[k].empty() ? "" : "+") + comps[i].name;
+    }
+    std::vector<runtime::LumpCompartment> lumps;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const double mu = weighted_mu[k] / volume[k];
+      lumps.emplace_back(names[k], meshes[k], mu);
+      if (names[k].find('+') != std::string::npos)
+        sim.notes.push_back("compartments " + names[k] + " are connected: one floodwater lump (permeability " + Num(mu) + ")");
+    }
+    std::vector<runtime::FloodOpening> openings;
+    std::vector<bool> open_to_sea(meshes.size(), false);
+    for (const auto& o : damage->openings) {
+      const core::OpeningSpec* spec_o = nullptr;
+      for (const auto& os : cs.openings)
+        if (os.name == o.name) spec_o = &os;
+      if (o.reaches.empty()) continue;
+      runtime::FloodOpening f;
+      f.name = o.name;
+      f.discharge_coefficient = o.discharge_coefficient;
+      const double deck = cs.ship.depth_m > 0.0 ? cs.ship.depth_m : o.box_hi.z();
+      f.polygon_ship_m = o.polygon_m.empty() && spec_o ? SolasHole(o, *spec_o, deck) : o.polygon_m;
+      const int first = group.at(Root(parent, o.reaches.front()));
+      if (o.kind == "internal") {
+        if (o.reaches.size() < 2) continue;
+        const int second = group.at(Root(parent, o.reaches[1]));
+        if (first == second) continue;  // inside one lump
+        f.side_a = first;
+        f.side_b = second;
+      } else {
+        f.side_a = -1;
+        f.side_b = first;
+      }
+      if (o.kind == "shell") open_to_sea[static_cast<std::size_t>(first)] = true;
+      openings.push_back(f);
+      sim.opening_names.push_back(o.name);
+    }
+    sim.compartment_names = names;
+    sim.flooding = std::make_unique<runtime::FloodingModel>(std::move(lumps), std::move(openings));
+    s.flooding = sim.flooding.get();
+    s.water0_m3.assign(sim.flooding->compartments().size(), 0.0);
+    if (spec.start == "flooded") {
+      // Water at the sea level inside the flooded lumps at the damaged equilibrium.
+      const auto pose = runtime::PoseOf(s.position0, s.reference_ship_m);
+      for (std::size_t k = 0; k < sim.flooding->compartments().size(); ++k)
+        if (open_to_sea[k]) s.water0_m3[k] = sim.flooding->compartments()[k].WaterBelow(pose, 0.0);
+    }
+  }
+
+  // Hydrodynamics from a database file.
+  double dt = spec.time_step_s;
+  if (!spec.database.empty()) {
+    const auto summary = database::ReadDatabaseSummary(spec.database);
+    const std::string hash = core::GeometryHash({&intact.hull});
+    if (summary.mesh_hash != hash)
+      throw InputError("database " + spec.database + " was built for another hull (mesh hash " + summary.mesh_hash + ", this case's " + hash +
+                           "): rebuild it with `breach db build " + file + "`",
+                       {file, spec.line, 0, -1});
+    const auto& conds = summary.axes.conditions;
+    if (std::find(conds.begin(), conds.end(), spec.database_condition) == conds.end()) {
+      std::string list;
+      for (const auto& c : conds) list += (list.empty() ? "" : ", ") + c;
+      throw InputError("database " + spec.database + " has no condition \"" + spec.database_condition + "\" (it has " + list + ")", {file, spec.line, 0, -1});
+    }
+    runtime::HydroInput h;
+    std::vector<database::DatabaseSlice> slices;
+    for (std::size_t i = 0; i < summary.axes.heel_rad.size(); ++i) slices.push_back(database::ReadDatabaseSlice(spec.database, spec.database_condition, i));
+    h.heel_rad = summary.axes.heel_rad;
+    if (dt == 0.0) dt = !slices.front().irf_t_s.empty() && slices.front().irf_t_s.size() > 1 ? slices.front().irf_t_s[1] - slices.front().irf_t_s[0] : 0.05;
+    const double irf_end = slices.front().irf_t_s.empty() ? 60.0 : slices.front().irf_t_s.back();
+    SimulationCase::Tables tables;
+    tables.omega_rad_s = slices.front().omega_rad_s;
+    tables.headings_rad = summary.axes.headings_rad;
+    for (const auto& sl : slices) {
+      if (spec.radiation == "memory") {
+        h.added_mass_infinite.push_back(sl.added_mass_infinite);
+        std::vector<double> t;
+        for (double tt = 0.0; tt <= irf_end + 1e-9; tt += dt) t.push_back(tt);
+        h.irf.push_back(runtime::ImpulseResponse(sl.omega_rad_s, sl.damping, t));
+      }
+      tables.diffraction.push_back(sl.diffraction);
+      tables.added_mass.push_back(sl.added_mass);
+      tables.damping.push_back(sl.damping);
+    }
+    sim.tables = std::move(tables);
+    h.irf_dt_s = dt;
+    sim.notes.push_back("radiation and diffraction from " + spec.database + " (condition " + spec.database_condition + ", " +
+                        std::to_string(h.heel_rad.size()) + " heel(s)); " +
+                        (spec.radiation == "constant" ? "A and B constant at the wave frequency" : "Cummins' equation with K(t) to " + Num(irf_end) + " s"));
+    s.hydro = std::move(h);
+  } else {
+    sim.notes.push_back("no database: no radiation (added mass, wave damping) and no diffraction; hydrostatics, Froude-Krylov and the "
+                        "viscous roll damping only");
+  }
+  if (dt == 0.0) dt = 0.05;
+  spec.time_step_s = dt;
+  s.dt_s = dt;
+  s.t_end_s = spec.duration_s;
+  s.integrator = spec.integrator == "dopri5" ? runtime::Integrator::kDopri5 : runtime::Integrator::kRk4;
+  s.tolerance = spec.tolerance;
+  s.roll_b1_nms = spec.roll_b1_nms;
+  s.roll_b2_nms2 = spec.roll_b2_nms2;
+  s.capsize_roll_rad = core::DegToRad(spec.capsize_roll_deg);
+  s.mean_heel_rad = core::DegToRad(spec.capsize_mean_heel_deg);
+  s.mean_heel_window_s = spec.capsize_mean_heel_window_s;
+  if (!spec.dofs.empty()) {
+    s.active = {false, false, false, false, false, false};
+    const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    for (const auto& d : spec.dofs)
+      for (int k = 0; k < 6; ++k)
+        if (d == names[k]) s.active[static_cast<std::size_t>(k)] = true;
+  }
+  s.hull = sim.hull.get();
+  sim.spec = spec;
+  sim.setup = SetupWithSea(sim, *sim.sea);
+  if (sim.tables) {
+    const auto& w = sim.tables->omega_rad_s;
+    for (const auto& c : sim.sea->components())
+      if (c.omega_rad_s < w.front() || c.omega_rad_s > w.back()) {
+        sim.notes.push_back("wave components outside the database's frequencies (" + Num(w.front()) + " to " + Num(w.back()) +
+                            " rad/s) have no diffraction force");
+        break;
+      }
+  }
+  return sim;
+}
+
+std::unique_ptr<runtime::Sea> MakeSea(const SimulationCase& sim, const SimulationOverrides& ov, std::string* text) {
+  core::SimulationSpec spec = sim.spec;
+  if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m, spec.wave = "regular";
+  if (ov.period_s) spec.wave_period_s = *ov.period_s, spec.wave = "regular";
+  if (ov.hs_m) spec.hs_m = *ov.hs_m, spec.wave = "irregular";
+  if (ov.tp_s) spec.tp_s = *ov.tp_s, spec.wave = "irregular";
+  if (ov.seed) spec.seed = *ov.seed;
+  if (ov.heading_deg) spec.wave_heading_deg = *ov.heading_deg;
+  if (ov.duration_s) spec.duration_s = *ov.duration_s;
+  const core::Case& cs = sim.case_file;
+  const double rho = cs.environment.rho_kg_m3, g = cs.environment.g_m_s2;
+  const std::optional<double> depth = cs.environment.water_depth_m;
+  const double heading = core::DegToRad(spec.wave_heading_deg);
+  std::string words;
+  std::unique_ptr<runtime::Sea> sea;
+  if (spec.wave == "regular") {
+    sea = std::make_unique<runtime::Sea>(runtime::Sea::Regular(spec.wave_amplitude_m, spec.wave_period_s, heading, depth, rho, g));
+    words = "regular waves, amplitude " + Num(spec.wave_amplitude_m) + " m, period " + Num(spec.wave_period_s) + " s, heading " +
+            Num(spec.wave_heading_deg) + " deg";
+  } else if (spec.wave == "irregular") {
+    if (!(spec.hs_m > 0.0) || !(spec.tp_s > 0.0))
+      throw InputError("[simulation]: an irregular sea needs hs_m > 0 and tp_s > 0", {cs.path, spec.line, 0, -1});
+    runtime::Spectrum sp;
+    sp.kind = spec.spectrum == "jonswap" ? runtime::SpectrumKind::kJonswap : runtime::SpectrumKind::kPiersonMoskowitz;
+    sp.hs_m = spec.hs_m;
+    sp.tp_s = spec.tp_s;
+    sp.gamma = spec.gamma;
+    sea = std::make_unique<runtime::Sea>(runtime::Sea::Irregular(sp, heading, spec.duration_s, spec.seed, depth, rho, g, spec.wave_components));
+    words = std::string(spec.spectrum == "jonswap" ? "JONSWAP (gamma " + Num(spec.gamma) + ")" : "Pierson-Moskowitz") + " sea, Hs " + Num(spec.hs_m) +
+            " m, Tp " + Num(spec.tp_s) + " s, heading " + Num(spec.wave_heading_deg) + " deg, seed " + std::to_string(spec.seed) + ", " +
+            std::to_string(sea->components().size()) + " components";
+  } else {
+    sea = std::make_unique<runtime::Sea>(runtime::Sea({}, depth, rho, g));
+    words = "calm water";
+  }
+  if (text) *text = words;
+  return sea;
+}
+
+runtime::SimulationSetup SetupWithSea(const SimulationCase& sim, const runtime::Sea& sea) {
+  runtime::SimulationSetup s = sim.setup;
+  s.sea = &sea;
+  if (!s.hydro || !sim.tables) return s;
+  const auto& tb = *sim.tables;
+  auto& h = *s.hydro;
+  const auto& comps = sea.components();
+  std::vector<std::size_t> heading_index(comps.size(), 0);
+  for (std::size_t c = 0; c < comps.size(); ++c) {
+    bool found = false;
+    for (std::size_t k = 0; k < tb.headings_rad.size(); ++k)
+      if (std::abs(std::remainder(comps[c].heading_rad - tb.headings_rad[k], 2.0 * core::kPi)) < 1e-6) heading_index[c] = k, found = true;
+    if (!found) {
+      std::string list;
+      for (double b : tb.headings_rad) list += (list.empty() ? "" : ", ") + Num(core::RadToDeg(b));
+      throw InputError("database " + sim.spec.database + " has no heading " + Num(core::RadToDeg(comps[c].heading_rad)) + " deg (it has " + list +
+                           " deg); heading interpolation is not implemented",
+                       {sim.case_file.path, sim.spec.line, 0, -1});
+    }
+  }
+  h.diffraction.clear();
+  bool outside = false;
+  for (std::size_t node = 0; node < tb.diffraction.size(); ++node) {
+    std::vector<runtime::Vector6cd> xd;
+    for (std::size_t c = 0; c < comps.size(); ++c)
+      xd.push_back(AtOmega(tb.omega_rad_s, tb.diffraction[node], heading_index[c], comps[c].omega_rad_s, &outside));
+    h.diffraction.push_back(std::move(xd));
+  }
+  if (sim.spec.radiation == "constant") {
+    if (comps.size() != 1)
+      throw InputError("[simulation]: radiation = \"constant\" needs a regular wave (one frequency)", {sim.case_file.path, sim.spec.line, 0, -1});
+    h.added_mass_infinite.clear();
+    h.constant_damping.clear();
+    for (std::size_t node = 0; node < tb.added_mass.size(); ++node) {
+      h.added_mass_infinite.push_back(MatrixAtOmega(tb.omega_rad_s, tb.added_mass[node], comps[0].omega_rad_s));
+      h.constant_damping.push_back(MatrixAtOmega(tb.omega_rad_s, tb.damping[node], comps[0].omega_rad_s));
+    }
+  }
+  return s;
+}
+
+void WriteSimulationH5(const std::string& path, const SimulationCase& sim, const runtime::SimulationResult& r) {
+  const auto& ser = r.series;
+  database::H5Writer f(path);
+  f.Attribute("/", "schema", "breach time series 1");
+  f.Attribute("/", "Conventions", "CF-1.8");
+  f.Attribute("/", "title", "breach simulate: " + sim.name + " (" + sim.condition + "), " + sim.wave_text);
+  f.Attribute("/", "outcome", r.outcome);
+  f.Attribute("/", "reason", r.reason);
+  f.Attribute("/", "ttc_s", r.ttc_s);
+  f.Attribute("/", "conventions",
+              "SI, angles in rad; earth frame z up with z = 0 the calm surface; heel, trim, yaw as R = Rz(yaw) Ry(trim) Rx(heel) (heel positive "
+              "starboard down); surge, sway, heave: the earth position of the reference point; velocities in the ship frame; docs/conventions.md");
+  std::string notes;
+  for (const auto& n : sim.notes) notes += (notes.empty() ? "" : "\n") + n;
+  f.Attribute("/", "notes", notes);
+  f.Dimension("time", ser.t_s, "s");
+  const std::size_t nt = ser.t_s.size();
+  const char* pos_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const char* vel_names[6] = {"u", "v", "w", "p", "q", "r"};
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> a(nt), b(nt);
+    for (std::size_t i = 0; i < nt; ++i) a[i] = ser.position[i][k], b[i] = ser.velocity[i][k];
+    f.Variable(pos_names[k], {"time"}, a, k < 3 ? "m" : "rad");
+    f.Variable(std::string("velocity_") + vel_names[k], {"time"}, b, k < 3 ? "m/s" : "rad/s");
+  }
+  f.Variable("wave_elevation", {"time"}, ser.wave_at_o_m, "m");
+  if (!ser.water_m3.empty()) {
+    const std::size_t nc = ser.water_m3.front().size(), no = ser.opening_outside_m.front().size();
+    std::vector<double> ci(nc), oi(no);
+    std::iota(ci.begin(), ci.end(), 0.0);
+    std::iota(oi.begin(), oi.end(), 0.0);
+    f.Dimension("compartment", ci, "1");
+    std::string cn, on;
+    for (const auto& n : sim.compartment_names) cn += (cn.empty() ? "" : ", ") + n;
+    for (const auto& n : sim.opening_names) on += (on.empty() ? "" : ", ") + n;
+    f.Attribute("/compartment", "names", cn);
+    std::vector<double> water;
+    for (const auto& w : ser.water_m3) water.insert(water.end(), w.begin(), w.end());
+    f.Variable("floodwater_volume", {"time", "compartment"}, water, "m3");
+    f.Variable("inflow_volume", {"time"}, ser.from_sea_m3, "m3");
+    if (no > 0) {
+      f.Dimension("opening", oi, "1");
+      f.Attribute("/opening", "names", on);
+      std::vector<double> outside, bottom, flow;
+      for (std::size_t i = 0; i < nt; ++i) {
+        for (double v : ser.opening_outside_m[i]) outside.push_back(std::isfinite(v) ? v : -9999.0);
+        bottom.insert(bottom.end(), ser.opening_bottom_m[i].begin(), ser.opening_bottom_m[i].end());
+        flow.insert(flow.end(), ser.opening_flow_m3_s[i].begin(), ser.opening_flow_m3_s[i].end());
+      }
+      f.Variable("opening_outside_level", {"time", "opening"}, outside, "m");
+      f.Attribute("/opening_outside_level", "comment", "-9999 for an internal opening (no sea outside)");
+      f.Variable("opening_bottom_height", {"time", "opening"}, bottom, "m");
+      f.Variable("opening_flow", {"time", "opening"}, flow, "m3/s");
+    }
+  }
+  f.Commit();
+}
+
+void WriteSimulationCsv(const std::string& path, const SimulationCase& sim, const runtime::SimulationResult& r) {
+  core::WriteFileAtomically(path, [&](std::ostream& out) {
+    const auto& ser = r.series;
+    out << "# breach simulate: " << sim.name << " (" << sim.condition << "), " << sim.wave_text << "; outcome " << r.outcome;
+    if (r.ttc_s >= 0.0) out << ", TTC " << r.ttc_s << " s";
+    out << "\n# angles in degrees here; earth position of the reference point; docs/conventions.md\n";
+    out << "t_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg,wave_m";
+    for (const auto& n : sim.compartment_names) out << ",water_" << n << "_m3";
+    if (!ser.water_m3.empty()) out << ",inflow_m3";
+    for (const auto& n : sim.opening_names) out << ",outside_" << n << "_m,bottom_" << n << "_m";
+    out << "\n";
+    out.precision(9);
+    for (std::size_t i = 0; i < ser.t_s.size(); ++i) {
+      out << ser.t_s[i];
+      for (int k = 0; k < 6; ++k) out << "," << (k < 3 ? ser.position[i][k] : core::RadToDeg(ser.position[i][k]));
+      out << "," << ser.wave_at_o_m[i];
+      if (!ser.water_m3.empty()) {
+        for (double w : ser.water_m3[i]) out << "," << w;
+        out << "," << ser.from_sea_m3[i];
+        for (std::size_t k = 0; k < ser.opening_outside_m[i].size(); ++k) {
+          const double o = ser.opening_outside_m[i][k];
+          out << ",";
+          if (std::isfinite(o)) out << o;
+          out << "," << ser.opening_bottom_m[i][k];
+        }
+      }
+      out << "\n";
+    }
+  });
+}
+
+}  // namespace breach::loading
