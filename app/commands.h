@@ -13,6 +13,7 @@
 #include "breach/core/mesh.h"
 #include "breach/loading/condition.h"
 #include "breach/loading/damage.h"
+#include "breach/loading/simulation.h"
 
 namespace breach::app {
 
@@ -38,6 +39,11 @@ void AddHrmCommand(CLI::App& app, Runner* run);
 void AddBemCommand(CLI::App& app, Runner* run);
 void AddDecayCommands(CLI::App& app, Runner* run);  // decay fit, decay simulate
 void AddSimulateCommands(CLI::App& app, Runner* run);  // simulate, ttc
+// A simulation's setup and result as text on stdout, and its result as JSON (breach simulate,
+// breach ttc, breach run).
+void PrintSimulationSetup(const loading::SimulationCase& sim);
+void PrintSimulationResult(const loading::SimulationCase& sim, const runtime::SimulationResult& result);
+nlohmann::json SimulationJson(const loading::SimulationCase& sim, const runtime::SimulationResult& result);
 
 // What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
 // .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.

@@ -16,6 +16,8 @@
 #include "breach/meshtool/io.h"
 #include "breach/report/run.h"
 #include "breach/report/stability.h"
+#include "breach/core/progress.h"
+#include "breach/report/time_series.h"
 #include "commands.h"
 
 namespace breach::app {
@@ -116,6 +118,8 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
   }
 
   stage = "intact panel-method sweep";
+  std::optional<bem::SweepResult> intact_sweep;
+  std::vector<double> intact_headings;
   // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
   if (cs.bem && !cs.bem->omega_rad_s.empty()) {
     BemRequest sweep;
@@ -126,7 +130,11 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
     sweep.output = summary.bem = file("bem.h5");
     sweep.plot = file("bem.png");
     sweep.table = false;
-    sweep.on_result = [&summary](const bem::Sweep& s, const bem::SweepResult& r) { summary.roll_intact = report::RollNaturalPeriod(s.spec(), r); };
+    sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
+      summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
+      intact_sweep = r;
+      intact_headings = s.spec().options.headings_rad;
+    };
     const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
     RunBemSweep(sweep, &body);
     summary.pictures.push_back(sweep.plot);
@@ -146,11 +154,40 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
     }
   }
 
+  // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam
+  // waves), rigid-lump flooding, radiation and diffraction from the intact sweep above unless the
+  // case names a database; until capsize or the end time.
+  std::optional<loading::SimulationCase> sim;
+  std::optional<runtime::SimulationResult> sim_result;
+  if (cs.simulation) {
+    stage = "time-domain simulation";
+    sim.emplace(loading::PrepareSimulation(st));
+    if (intact_sweep && sim->spec.database.empty()) loading::UseBemSweep(*sim, intact_headings, *intact_sweep, "the intact sweep (bem.h5)");
+    sim->setup.stop_at_capsize = true;
+    core::Progress progress("time-domain simulation", 1000);
+    sim->setup.on_step = [&](double, double f) { progress.Update(static_cast<std::size_t>(f * 1000.0)); };
+    sim_result = runtime::Simulate(sim->setup);
+    progress.Finish();
+    loading::WriteSimulationH5(file("simulation.h5"), *sim, *sim_result);
+    loading::WriteSimulationCsv(file("simulation.csv"), *sim, *sim_result);
+    const std::string png = file("simulation.png");
+    report::PlotSimulation(png, *sim, *sim_result);
+    summary.pictures.push_back(png);
+    summary.simulation = SimulationJson(*sim, *sim_result);
+    summary.simulation_file = (fs::path(out_dir) / "simulation.h5").string();
+  }
+
   stage = "report";
   if (a.json)
     PrintJson(report::RunJson(summary));
   else
     report::PrintRun(summary);
+  if (!a.json && sim) {
+    std::printf("\n");
+    PrintSimulationSetup(*sim);
+    PrintSimulationResult(*sim, *sim_result);
+    std::printf("  time series: %s (HDF5), simulation.csv, simulation.png\n", summary.simulation_file.c_str());
+  }
   return check.passed() ? kExitOk : kExitCheckFailed;
 }
 

@@ -59,7 +59,9 @@ std::string DofList(const std::array<bool, 6>& active) {
   return s;
 }
 
-void PrintSetup(const loading::SimulationCase& sim) {
+}  // namespace
+
+void PrintSimulationSetup(const loading::SimulationCase& sim) {
   const auto& s = sim.setup;
   std::printf("simulate: %s, %s condition, %s\n", sim.name.c_str(), sim.condition.c_str(), sim.wave_text.c_str());
   std::printf("  start: %s; reference point at z = %.4g m, heel %.3g deg, trim %.3g deg; DOFs free: %s\n",
@@ -75,7 +77,8 @@ void PrintSetup(const loading::SimulationCase& sim) {
   for (const auto& n : sim.notes) std::printf("  note: %s\n", n.c_str());
 }
 
-nlohmann::json ResultJson(const loading::SimulationCase& sim, const runtime::SimulationResult& r) {
+
+nlohmann::json SimulationJson(const loading::SimulationCase& sim, const runtime::SimulationResult& r) {
   const auto& ser = r.series;
   double max_roll = 0.0;
   for (const auto& p : ser.position) max_roll = std::max(max_roll, std::abs(p[3]));
@@ -108,7 +111,7 @@ nlohmann::json ResultJson(const loading::SimulationCase& sim, const runtime::Sim
   return j;
 }
 
-void PrintResult(const loading::SimulationCase& sim, const runtime::SimulationResult& r) {
+void PrintSimulationResult(const loading::SimulationCase& sim, const runtime::SimulationResult& r) {
   const auto& ser = r.series;
   double max_roll = 0.0;
   for (const auto& p : ser.position) max_roll = std::max(max_roll, std::abs(p[3]));
@@ -130,6 +133,8 @@ void PrintResult(const loading::SimulationCase& sim, const runtime::SimulationRe
               r.steps, r.time_total_s, r.time_total_s > 0 ? simulated / r.time_total_s : 0.0, r.time_pressure_s, r.time_radiation_s, r.time_flooding_s);
 }
 
+namespace {
+
 void WriteOutputs(const SimulateArgs& a, const loading::SimulationCase& sim, const runtime::SimulationResult& r) {
   if (!a.output.empty()) {
     loading::WriteSimulationH5(a.output, sim, r);
@@ -149,15 +154,18 @@ int Simulate(const SimulateArgs& a, bool ttc_mode) {
   const loading::LoadingCondition cond = loading::LoadCondition(a.input);
   loading::SimulationCase sim = loading::PrepareSimulation(cond, OverridesOf(a));
   sim.setup.stop_at_capsize = ttc_mode;
-  if (!a.json) PrintSetup(sim);
+  if (!a.json) {
+    PrintSimulationSetup(sim);
+    std::fflush(stdout);
+  }
   core::Progress progress(ttc_mode ? "ttc" : "simulate", 1000, a.quiet || a.json);
   sim.setup.on_step = [&](double, double f) { progress.Update(static_cast<std::size_t>(f * 1000.0)); };
   const runtime::SimulationResult r = runtime::Simulate(sim.setup);
   progress.Finish();
   if (a.json) {
-    PrintJson(ResultJson(sim, r));
+    PrintJson(SimulationJson(sim, r));
   } else {
-    PrintResult(sim, r);
+    PrintSimulationResult(sim, r);
   }
   WriteOutputs(a, sim, r);
   if (r.outcome == "unstable") return kExitNumericalError;
@@ -212,7 +220,7 @@ int Ttc(const SimulateArgs& a) {
     for (std::size_t j = 0; j < ax1.size(); ++j)
       for (std::size_t k = 0; k < a.seeds; ++k) runs.push_back({i, j, k, "", "", -1.0});
   if (!a.json) {
-    PrintSetup(base);
+    PrintSimulationSetup(base);
     std::printf("  sweep: %zu runs", runs.size());
     for (const auto& [name, v] : axes) std::printf(", %s over %zu values", name.c_str(), v.size());
     if (a.seeds > 1) std::printf(", %zu seeds each", a.seeds);

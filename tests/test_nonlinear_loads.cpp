@@ -51,6 +51,7 @@ TEST_CASE("Waves: the dispersion relation, Wheeler stretching and the spectrum's
     const double eta = sea.Elevation(3.0, -2.0, t);
     CHECK(std::abs(sea.Pressure(3.0, -2.0, eta - 1e-12, t, eta)) < 1e-6);
     CHECK(sea.Pressure(3.0, -2.0, eta + 0.1, t, eta) == 0.0);
+    CHECK(sea.PressureAt(3.0, -2.0, eta - 1.5, t) == Approx(sea.Pressure(3.0, -2.0, eta - 1.5, t, eta)).epsilon(1e-14));
   }
   const Sea tiny = Sea::Regular(1e-4, 9.0, 0.5, 40.0, kRho, kG);
   const double z = -3.0, t = 2.0;

@@ -299,6 +299,45 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
   return sim;
 }
 
+void UseBemSweep(SimulationCase& sim, const std::vector<double>& headings_rad, const bem::SweepResult& result, const std::string& source) {
+  if (result.frequencies.size() < 2) throw InputError("simulation: the panel-method sweep " + source + " has fewer than two frequencies");
+  runtime::HydroInput h;
+  h.heel_rad = {sim.setup.position0[3]};
+  SimulationCase::Tables tables;
+  tables.headings_rad = headings_rad;
+  tables.diffraction.emplace_back();
+  tables.added_mass.emplace_back();
+  tables.damping.emplace_back();
+  for (const auto& f : result.frequencies) {
+    tables.omega_rad_s.push_back(f.result.omega_rad_s);
+    tables.diffraction[0].push_back(f.result.diffraction);
+    tables.added_mass[0].push_back(f.result.added_mass);
+    tables.damping[0].push_back(f.result.damping);
+  }
+  const double dt = sim.spec.time_step_s > 0.0 ? sim.spec.time_step_s : 0.05;
+  if (sim.spec.radiation == "memory") {
+    if (result.limits.computed) {
+      h.added_mass_infinite.push_back(result.limits.infinite);
+    } else {
+      h.added_mass_infinite.push_back(tables.added_mass[0].back());
+      sim.notes.push_back("A(inf) taken as A at the highest frequency (the sweep has no limits)");
+    }
+    std::vector<double> t;
+    for (double tt = 0.0; tt <= 60.0 + 1e-9; tt += dt) t.push_back(tt);
+    h.irf.push_back(runtime::ImpulseResponse(tables.omega_rad_s, tables.damping[0], t));
+  }
+  h.irf_dt_s = dt;
+  sim.tables = std::move(tables);
+  sim.setup.hydro = std::move(h);
+  sim.setup.dt_s = dt;
+  sim.spec.time_step_s = dt;
+  sim.notes.erase(std::remove_if(sim.notes.begin(), sim.notes.end(), [](const std::string& n) { return n.rfind("no database", 0) == 0; }), sim.notes.end());
+  sim.notes.push_back("radiation and diffraction from " + source + " (one heel: " + Num(core::RadToDeg(sim.setup.position0[3])) + " deg); " +
+                      (sim.spec.radiation == "constant" ? "A and B constant at the wave frequency" : "Cummins' equation with K(t) to 60 s"));
+  const runtime::Sea* sea = sim.sea.get();
+  sim.setup = SetupWithSea(sim, *sea);
+}
+
 std::unique_ptr<runtime::Sea> MakeSea(const SimulationCase& sim, const SimulationOverrides& ov, std::string* text) {
   core::SimulationSpec spec = sim.spec;
   if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m, spec.wave = "regular";

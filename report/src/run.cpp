@@ -117,6 +117,10 @@ nlohmann::json RunJson(const RunSummary& r) {
             {"c44_n_m_per_rad", p->c44}, {"within_frequencies_solved", p->inside}};
   };
   j["roll_natural_period"] = {{"intact", roll_json(r.roll_intact)}, {"damaged", roll_json(r.roll_damaged)}};
+  if (!r.simulation.is_null()) {
+    j["simulation"] = r.simulation;
+    j["simulation"]["file"] = r.simulation_file;
+  }
   if (!r.bem.empty()) j["outputs"]["bem"] = r.bem;
   if (!r.bem_damaged.empty()) j["outputs"]["bem_damaged"] = r.bem_damaged;
   j["compartments"] = cs.compartments.size();

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -20,8 +21,14 @@ HullPressure::HullPressure(const core::Mesh& hull, int subdivision) {
       tri_.push_back({p.v[0], p.v[1], p.v[2]});
       continue;
     }
-    // A quad as four triangles about its vertex mean (exact for a warped quad as the hydrostatics
-    // take it; equal to the flat quad when planar).
+    // A flat quad as two triangles; a warped one as four about its vertex mean (as the
+    // hydrostatics take it).
+    const auto g = hull.Geometry(static_cast<std::size_t>(&p - hull.panels.data()));
+    if (g.warp <= 1e-9 * g.diameter) {
+      tri_.push_back({p.v[0], p.v[1], p.v[2]});
+      tri_.push_back({p.v[0], p.v[2], p.v[3]});
+      continue;
+    }
     Vec3 mean = Vec3::Zero();
     for (int k = 0; k < 4; ++k) mean += hull.vertex(p, k);
     vertices_.push_back(mean / 4.0);
@@ -49,6 +56,20 @@ HullPressure::HullPressure(const core::Mesh& hull, int subdivision) {
       finer.push_back({ab, bc, ca});
     }
     tri_ = std::move(finer);
+  }
+  // Edges shared between triangles: a wholly wet triangle's edge-midpoint pressures are computed
+  // once per edge.
+  std::map<std::pair<int, int>, int> index;
+  tri_edges_.reserve(tri_.size());
+  for (const auto& t : tri_) {
+    std::array<int, 3> e{};
+    for (int k = 0; k < 3; ++k) {
+      const auto key = std::minmax(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
+      auto [it, fresh] = index.emplace(key, static_cast<int>(edges_.size()));
+      if (fresh) edges_.push_back({key.first, key.second});
+      e[static_cast<std::size_t>(k)] = it->second;
+    }
+    tri_edges_.push_back(e);
   }
 }
 
@@ -94,33 +115,41 @@ PressureLoads HullPressure::Evaluate(const Sea& sea, double t_s, const core::Rig
     xe[i] = earth_from_ship.Apply(vertices_[i]);
     f[i] = xe[i].z() - sea.Elevation(xe[i].x(), xe[i].y(), t_s);
   }
-  auto pressure = [&](const Vec3& x) { return sea.Pressure(x.x(), x.y(), x.z(), t_s, sea.Elevation(x.x(), x.y(), t_s)); };
-  // One flat wet triangle: -n times the edge-midpoint rule of p and of p (x - o).
-  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+  auto pressure = [&](const Vec3& x) { return sea.PressureAt(x.x(), x.y(), x.z(), t_s); };
+  // One flat wet triangle: -n times the edge-midpoint rule of p and of p (x - o), the pressures at
+  // the midpoints of ab, bc and ca given.
+  auto add_with = [&](const Vec3& a, const Vec3& b, const Vec3& c, const std::array<double, 3>& p) {
     const Vec3 cross = (b - a).cross(c - a);
     const double area = 0.5 * cross.norm();
     if (area <= 0.0) return;
     const Vec3 n = cross / (2.0 * area);
-    const std::array<Vec3, 3> m{0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)};
-    double p_sum = 0.0;
-    Vec3 moment_arm = Vec3::Zero();
-    for (const auto& x : m) {
-      const double p = pressure(x);
-      p_sum += p;
-      moment_arm += p * (x - o);
-    }
+    const Vec3 moment_arm = p[0] * (0.5 * (a + b) - o) + p[1] * (0.5 * (b + c) - o) + p[2] * (0.5 * (c + a) - o);
     const double w = area / 3.0;
-    out.force_n -= w * p_sum * n;
+    out.force_n -= w * (p[0] + p[1] + p[2]) * n;
     out.moment_nm -= w * moment_arm.cross(n);
     out.wetted_area_m2 += area;
   };
-  for (const auto& t : tri_) {
+  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    add_with(a, b, c, {pressure(0.5 * (a + b)), pressure(0.5 * (b + c)), pressure(0.5 * (c + a))});
+  };
+  std::vector<double> edge_p(edges_.size(), std::numeric_limits<double>::quiet_NaN());
+  auto edge_pressure = [&](int e) {
+    double& p = edge_p[static_cast<std::size_t>(e)];
+    if (std::isnan(p)) {
+      const auto& ed = edges_[static_cast<std::size_t>(e)];
+      p = pressure(0.5 * (xe[static_cast<std::size_t>(ed[0])] + xe[static_cast<std::size_t>(ed[1])]));
+    }
+    return p;
+  };
+  for (std::size_t ti = 0; ti < tri_.size(); ++ti) {
+    const auto& t = tri_[ti];
     const std::array<std::size_t, 3> v{static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])};
     const bool w0 = f[v[0]] < 0.0, w1 = f[v[1]] < 0.0, w2 = f[v[2]] < 0.0;
     if (!w0 && !w1 && !w2) continue;
     ++out.wet_panels;
     if (w0 && w1 && w2) {
-      add(xe[v[0]], xe[v[1]], xe[v[2]]);
+      const auto& e = tri_edges_[ti];
+      add_with(xe[v[0]], xe[v[1]], xe[v[2]], {edge_pressure(e[0]), edge_pressure(e[1]), edge_pressure(e[2])});
       continue;
     }
     // Sutherland-Hodgman against f < 0, the crossings on the wave surface.

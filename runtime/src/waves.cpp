@@ -1,5 +1,6 @@
 #include "breach/runtime/waves.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -168,6 +169,29 @@ double Sea::Pressure(double x, double y, double z, double t, double eta) const {
       f = std::exp(k * zs) * (1.0 + std::exp(-2.0 * k * (zs + h))) / (1.0 + std::exp(-2.0 * k * h));
     }
     dyn += c.amplitude_m * f * std::cos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
+  }
+  return rho_ * g_ * (dyn - z);
+}
+
+double Sea::PressureAt(double x, double y, double z, double t) const {
+  constexpr std::size_t kCache = 64;
+  const std::size_t n = components_.size();
+  if (n > kCache) return Pressure(x, y, z, t, Elevation(x, y, t));
+  std::array<double, kCache> c{};
+  double eta = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& w = components_[j];
+    c[j] = w.amplitude_m * std::cos(w.omega_rad_s * t - kx_[j] * x - ky_[j] * y + w.phase_rad);
+    eta += c[j];
+  }
+  if (z >= eta) return 0.0;
+  const double zs = depth_ ? (z - eta) * *depth_ / (*depth_ + eta) : z - eta;
+  double dyn = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double k = components_[j].wavenumber_per_m;
+    double f = std::exp(k * zs);
+    if (depth_) f = f * (1.0 + std::exp(-2.0 * k * (zs + *depth_))) / (1.0 + std::exp(-2.0 * k * *depth_));
+    dyn += c[j] * f;
   }
   return rho_ * g_ * (dyn - z);
 }

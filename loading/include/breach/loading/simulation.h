@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "breach/bem/sweep.h"
 #include "breach/core/case_file.h"
 #include "breach/loading/condition.h"
 #include "breach/runtime/simulation.h"
@@ -50,6 +51,12 @@ struct SimulationCase {
 // heading the database lacks, a regular wave needed by `radiation = "constant"` and missing, a
 // damaged condition of a case without a damage.
 SimulationCase PrepareSimulation(const LoadingCondition& intact, const SimulationOverrides& overrides = {});
+
+// Radiation and diffraction from a panel-method sweep of the ship at its starting equilibrium
+// (one condition and heel, e.g. breach run's intact sweep) instead of a database: A(inf) (or A at
+// the highest frequency when the limits were not computed, said in the notes), K(t) from B(w),
+// the diffraction at the sea's components.
+void UseBemSweep(SimulationCase& sim, const std::vector<double>& headings_rad, const bem::SweepResult& result, const std::string& source);
 
 // The case's sea with a sweep's overrides (amplitude, period; hs, tp, seed; heading), and its
 // description in `text`.

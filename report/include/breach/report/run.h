@@ -46,6 +46,9 @@ struct RunSummary {
   std::vector<std::string> pictures;
   std::string paraview, damaged_paraview, gz_table, bem, bem_damaged;  // file paths (empty: not written)
   std::optional<RollPeriod> roll_intact, roll_damaged;  // from the sweeps, when they ran
+  // The time-domain simulation's result (breach simulate's JSON), when the case has [simulation].
+  nlohmann::json simulation;
+  std::string simulation_file;
 };
 nlohmann::json RunJson(const RunSummary& run);
 void PrintRun(const RunSummary& run);

@@ -4,6 +4,7 @@
 // surface at the ship's current position.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -21,8 +22,8 @@ struct PressureLoads {
 };
 
 // The hull (ship frame, closed and outward, as the hydrostatics take it) prepared once: panels as
-// triangles (a quad as the four triangles joining its edges to its vertex mean, as the
-// hydrostatics integrate a warped quad), their vertices shared, each then split `subdivision`
+// triangles (a flat quad as two, a warped one as the four joining its edges to its vertex mean, as
+// the hydrostatics integrate a warped quad), their vertices shared, each then split `subdivision`
 // times into four (0: none) for the dynamic pressure's exponential decay in short waves.
 // InputError for a hull without panels or with a negative subdivision.
 class HullPressure {
@@ -43,6 +44,8 @@ class HullPressure {
  private:
   std::vector<core::Vec3> vertices_;
   std::vector<std::array<int, 3>> tri_;
+  std::vector<std::array<int, 2>> edges_;      // vertex pairs
+  std::vector<std::array<int, 3>> tri_edges_;  // per triangle: edges ab, bc, ca
 };
 
 }  // namespace breach::runtime

@@ -82,6 +82,9 @@ class Sea {
   // water: z - eta), so p = 0 on the surface itself and the linear pressure is recovered as
   // a -> 0. Above the surface (z > eta) the water is absent: 0.
   double Pressure(double x, double y, double z, double t, double eta) const;
+  // Pressure(x, y, z, t, Elevation(x, y, t)) in one pass over the components (each phase's
+  // cosine computed once).
+  double PressureAt(double x, double y, double z, double t) const;
   // The linear (small-amplitude) dynamic pressure at z <= 0 without stretching: rho g sum a_j
   // f_j(z) cos(theta_j), f = e^{kz} or cosh k(z + h) / cosh kh. For the linear checks.
   double LinearDynamicPressure(double x, double y, double z, double t) const;
