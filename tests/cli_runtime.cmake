@@ -32,3 +32,82 @@ expect_status(2 ${BREACH} decay fit ${WORK}/decay.csv --inertia -1)
 expect_text("${last_err}" "inertia")
 expect_status(2 ${BREACH} decay simulate --inertia 2.4e9 --stiffness 4.86e8 --dt 10 -o ${WORK}/x.csv)
 expect_text("${last_err}" "too coarse for the natural period")
+
+# breach simulate and breach ttc on a box barge with a side compartment opened below the
+# waterline (40 x 12 x 6 m at 3 m draft, KG 4 m): in calm water with roll damping it floods and
+# settles at the heel `breach hrm` gives for the same damage by lost buoyancy (an independent
+# method: the equilibrium of the reshaped hydrostatics, no time integration).
+find_program(PY NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+expect_status(0 ${BREACH} mesh generate box --length 40 --beam 12 --height 6 --panel-size 1 -o ${WORK}/barge.gdf)
+set(barge_ship "[ship]\nname = \"barge\"\nmesh = \"barge.gdf\"\ndraft_m = 3.0\nmass_kg = 1476000.0\ncog_m = [0.0, 0.0, 4.0]\nradii_of_gyration_m = [4.5, 11.0, 11.0]\nreference_point_m = [0.0, 0.0, 3.0]\n")
+set(barge_damage "[[compartment]]\nname = \"room\"\nbox = { x_m = [-4.0, 4.0], y_m = [-6.0, 0.0], z_m = [0.0, 6.0] }\npermeability = 1.0\n[[opening]]\nname = \"hole\"\nkind = \"shell\"\npolygon_m = [[-1.0, -6.0, 0.5], [1.0, -6.0, 0.5], [1.0, -6.0, 2.5], [-1.0, -6.0, 2.5]]\nconnects = [\"room\"]\n")
+file(WRITE ${WORK}/barge.toml "${barge_ship}${barge_damage}[simulation]\nduration_s = 300.0\ndofs = [\"heave\", \"roll\", \"pitch\"]\nroll_damping_b1_nms = 1.5e7\n")
+expect_status(0 ${BREACH} hrm ${WORK}/barge.toml -o ${WORK}/barge-damaged.vtp --json)
+string(JSON hrm_heel GET "${last_out}" lost_buoyancy heel_deg)
+expect_status(0 ${BREACH} simulate ${WORK}/barge.toml --json -q -o ${WORK}/barge-run.h5 --csv ${WORK}/barge-run.csv --plot ${WORK}/barge-run.png)
+string(JSON outcome GET "${last_out}" outcome)
+string(JSON heel GET "${last_out}" final_heel_deg)
+string(JSON conservation GET "${last_out}" conservation_error)
+string(JSON immersed GET "${last_out}" opening_first_immersed_s hole)
+if(NOT outcome STREQUAL "survived")
+  message(FATAL_ERROR "simulate barge: outcome ${outcome}, expected survived")
+endif()
+execute_process(COMMAND ${PY} -c "import sys; h, s, c = map(float, sys.argv[1:4]); sys.exit(0 if abs(h - s) < 0.05 and c < 1e-9 else 1)"
+                ${hrm_heel} ${heel} ${conservation} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate barge: settled at heel ${heel} deg, the lost-buoyancy equilibrium is ${hrm_heel} deg (0.05 deg); water conserved to ${conservation}")
+endif()
+if(NOT immersed EQUAL 0)
+  message(FATAL_ERROR "simulate barge: the hole is under water from the start, reported first immersed at ${immersed} s")
+endif()
+# The HDF5 time series read as a user would (xarray with h5netcdf): labelled by time, units on
+# every variable, the floodwater per compartment, the outcome.
+execute_process(COMMAND ${PY} -c "
+import sys, xarray as xr
+d = xr.open_dataset(sys.argv[1], engine='h5netcdf')
+assert d['roll'].dims == ('time',) and d['roll'].attrs['units'] == 'rad', d['roll']
+assert d['floodwater_volume'].dims == ('time', 'compartment')
+assert all('units' in d[v].attrs for v in d.data_vars), [v for v in d.data_vars if 'units' not in d[v].attrs]
+assert d.attrs['outcome'] == 'survived'
+assert float(d['time'][-1]) == 300.0
+" ${WORK}/barge-run.h5 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate barge: the HDF5 time series does not read as expected with xarray: ${err}")
+endif()
+file(STRINGS ${WORK}/barge-run.csv header LIMIT_COUNT 3)
+expect_text("${header}" "t_s,surge_m,sway_m,heave_m,roll_deg")
+# The barge capsizes with its centre of gravity raised to 6.5 m (GM < 0 by far): ttc reports the
+# time roll passes 30 deg, and a sweep over two wave amplitudes prints its table.
+file(WRITE ${WORK}/tender.toml "${barge_ship}[simulation]\nduration_s = 120.0\ninitial_heel_deg = 1.0\nroll_damping_b1_nms = 1e6\n")
+file(READ ${WORK}/tender.toml tender)
+string(REPLACE "cog_m = [0.0, 0.0, 4.0]" "cog_m = [0.0, 0.0, 6.5]" tender "${tender}")
+file(WRITE ${WORK}/tender.toml "${tender}")
+expect_status(0 ${BREACH} ttc ${WORK}/tender.toml --json -q)
+string(JSON outcome GET "${last_out}" outcome)
+string(JSON ttc GET "${last_out}" ttc_s)
+if(NOT outcome STREQUAL "capsized" OR ttc LESS 1 OR ttc GREATER 120)
+  message(FATAL_ERROR "ttc tender barge: ${outcome} at ${ttc} s, expected a capsize within 120 s")
+endif()
+expect_status(0 ${BREACH} ttc ${WORK}/tender.toml --sweep amplitude=0.5,1.0 --duration 60 --threads 2 -q --csv ${WORK}/ttc.csv --plot ${WORK}/ttc.png)
+expect_text("${last_out}" "P (95 % interval)")
+expect_text("${last_out}" "capsized")
+# Bad input: one message naming the file, line or key, exit 2.
+file(WRITE ${WORK}/bad-key.toml "${barge_ship}[simulation]\nduration_s = 60.0\nwave_hieght_m = 2.0\n")
+expect_status(2 ${BREACH} simulate ${WORK}/bad-key.toml)
+expect_text("${last_err}" "wave_hieght_m")
+file(WRITE ${WORK}/bad-dof.toml "${barge_ship}[simulation]\ndofs = [\"heave\", \"rol\"]\n")
+expect_status(2 ${BREACH} simulate ${WORK}/bad-dof.toml)
+expect_text("${last_err}" "\"rol\"")
+file(WRITE ${WORK}/bad-sea.toml "${barge_ship}[simulation]\nwave = \"irregular\"\nhs_m = 2.0\n")
+expect_status(2 ${BREACH} simulate ${WORK}/bad-sea.toml)
+expect_text("${last_err}" "tp_s")
+expect_status(2 ${BREACH} ttc ${WORK}/tender.toml --seeds 3)
+expect_text("${last_err}" "irregular sea")
+file(WRITE ${WORK}/not-db.toml "${barge_ship}[simulation]\ndatabase = \"barge.gdf\"\n")
+expect_status(2 ${BREACH} simulate ${WORK}/not-db.toml)
+expect_text("${last_err}" "barge.gdf")
+file(WRITE ${WORK}/no-damage.toml "${barge_ship}[simulation]\ncondition = \"damaged\"\n")
+expect_status(2 ${BREACH} simulate ${WORK}/no-damage.toml)
+expect_text("${last_err}" "[[compartment]]")
+expect_status(2 ${BREACH} simulate ${WORK}/barge.toml --duration 10 --heading 90 --amplitude 1 --period 0)
+expect_text("${last_err}" "period")

@@ -123,13 +123,19 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
   start.trim_rad = core::DegToRad(cs.ship.trim_deg);
   std::optional<hrm::DamageModel> damage;
   if (spec.condition == "damaged") damage = hrm::BuildDamageModel(DamageSpecOf(cs), intact.hull);
+  meshtool::HydrostaticsOptions eq_options = intact.options;
+  if (spec.condition == "damaged" && spec.start == "flooded") eq_options.lost_spaces = hrm::LostSpaces(*damage);
   meshtool::Equilibrium eq;
-  if (spec.condition == "damaged" && spec.start == "flooded") {
-    meshtool::HydrostaticsOptions o = intact.options;
-    o.lost_spaces = hrm::LostSpaces(*damage);
-    eq = meshtool::SolveStableEquilibrium(intact.hull, o, start);
-  } else {
-    eq = meshtool::SolveStableEquilibrium(intact.hull, intact.options, start);
+  try {
+    eq = meshtool::SolveStableEquilibrium(intact.hull, eq_options, start);
+  } catch (const core::NumericalError& e) {
+    // No stable position (the loading capsizes): the run starts at the unstable equilibrium at the
+    // start heel and shows the capsize.
+    meshtool::EquilibriumOptions fixed;
+    fixed.fix_heel = true;
+    eq = meshtool::SolveEquilibrium(intact.hull, eq_options, start, fixed);
+    sim.notes.push_back(std::string("no stable floating position (") + e.what() + "): the run starts at the equilibrium at " +
+                        Num(core::RadToDeg(start.heel_rad)) + " deg heel");
   }
   auto& s = sim.setup;
   s.mass_kg = *intact.options.mass_kg;
