@@ -8,8 +8,10 @@
 #include <numbers>
 
 #include "breach/core/error.h"
+#include "breach/database/bemio.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
+#include "breach/runtime/radiation.h"
 #include "breach/runtime/simulation.h"
 
 using namespace breach;
@@ -209,4 +211,93 @@ TEST_CASE("Simulation: capsize criteria, the time-step check and bad input", "[u
   auto massless = b.Setup();
   massless.mass_kg = 0.0;
   CHECK_THROWS_WITH(runtime::Simulate(massless), Catch::Contains("ship mass"));
+}
+
+TEST_CASE("Simulation: the BEMIO sphere's heave decay through the 6-DOF equations is Cummins' linear solution and meets HydroChrono's",
+          "[verification][runtime]") {
+  // The R = 5 m sphere of ../shared/reference/formats/bemio-sphere.h5 (rho 1000, g 9.81), heave
+  // only, released 0.1 m above its equilibrium: the nonlinear loads on a fine sphere mesh, A(inf)
+  // and K(t) from the file's B(w), the memory by the direct convolution and by the state-space
+  // fit. Against runtime::SimulateCummins (Newmark, linear C33 of the same mesh): the same
+  // equation to the nonlinearity (a 0.1 m release on R = 5 m: (0.1/5)^2) and the integrators'
+  // error. Against HydroChrono's extremes scaled to the release (2 % of it, times 1 %).
+  const database::BemioBody body = database::ReadBemio(std::string(BREACH_TEST_DATA_DIR) + "/runtime/bemio-sphere.h5");
+  const core::Mesh sphere = meshtool::GenerateSphere(5.0, Vec3::Zero(), 48, 96);
+  const runtime::HullPressure loads(sphere);
+  const runtime::Sea calm({}, std::nullopt, 1000.0, 9.81);
+  const double volume = core::Integrate(sphere).volume.x();
+  runtime::SimulationSetup s;
+  s.mass_kg = 1000.0 * volume / 2.0;  // floats with its centre in the waterplane
+  s.cog_ship_m = Vec3(0, 0, -2.0);
+  s.radii_of_gyration_m = Vec3(2.0, 2.0, 2.0);
+  s.hull = &loads;
+  s.sea = &calm;
+  s.active = {false, false, true, false, false, false};
+  s.dt_s = 0.015;
+  s.t_end_s = 20.0;
+  s.position0[2] = 0.1;
+  runtime::HydroInput h;
+  h.heel_rad = {0.0};
+  h.added_mass_infinite = {body.added_mass_infinite};
+  std::vector<double> t;
+  for (int n = 0; n * s.dt_s <= 20.0 + 1e-9; ++n) t.push_back(n * s.dt_s);
+  auto k = runtime::ImpulseResponse(body.omega_rad_s, body.damping, t);
+  for (auto& kk : k) {  // heave alone moves: its pair is the only one the memory needs
+    const double k33 = kk(2, 2);
+    kk.setZero();
+    kk(2, 2) = k33;
+  }
+  h.irf = {k};
+  h.irf_dt_s = s.dt_s;
+  h.state_space = false;
+  s.hydro = h;
+  const auto conv = runtime::Simulate(s);
+  s.hydro->state_space = true;
+  const auto ss = runtime::Simulate(s);
+  REQUIRE(conv.outcome == "survived");
+  REQUIRE(ss.outcome == "survived");
+  // The linear reference with the mesh's own waterplane: C33 = rho g A_wp of the mesh.
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = 1000.0;
+  o.g_m_s2 = 9.81;
+  const auto hs = meshtool::ComputeHydrostatics(sphere, meshtool::FloatingPosition{}, o);
+  runtime::CumminsModel m;
+  m.dt_s = s.dt_s;
+  m.active = s.active;
+  m.mass = body.added_mass_infinite;
+  m.mass(2, 2) += s.mass_kg;
+  m.stiffness(2, 2) = 1000.0 * 9.81 * hs.waterplane_area_m2;
+  m.irf = h.irf[0];
+  Vector6 x0 = Vector6::Zero();
+  x0[2] = 0.1;
+  const auto lin = runtime::SimulateCummins(m, x0, Vector6::Zero(), 20.0);
+  REQUIRE(lin.t_s.size() == conv.series.t_s.size());
+  double worst = 0.0, worst_ss = 0.0;
+  for (std::size_t i = 0; i < lin.t_s.size(); ++i) {
+    worst = std::max(worst, std::abs(conv.series.position[i][2] - lin.x[i][2]));
+    worst_ss = std::max(worst_ss, std::abs(ss.series.position[i][2] - conv.series.position[i][2]));
+  }
+  INFO("6-DOF (convolution) against Newmark's linear Cummins: " << worst / 0.1 << " of the release; state-space against convolution: "
+                                                                 << worst_ss / 0.1);
+  CHECK(worst < 0.005 * 0.1);
+  CHECK(worst_ss < 0.01 * 0.1);
+  // HydroChrono's extremes (a 1 m release), scaled.
+  const double ref_t[] = {2.205, 4.410, 6.600, 8.790, 10.980, 13.170, 15.345, 17.535};
+  const double ref_z[] = {-0.8698, 0.6425, -0.4773, 0.3520, -0.2627, 0.1931, -0.1449, 0.1058};
+  const auto& ts = conv.series.t_s;
+  std::vector<std::pair<double, double>> ex;
+  for (std::size_t i = 1; i + 1 < ts.size(); ++i) {
+    const double a = conv.series.position[i - 1][2], b = conv.series.position[i][2], c = conv.series.position[i + 1][2];
+    if ((b >= a && b > c) || (b <= a && b < c)) {
+      const double cc = a - 2.0 * b + c, d = cc != 0.0 ? 0.5 * (a - c) / cc : 0.0;
+      ex.emplace_back(ts[i] + d * s.dt_s, b - 0.25 * (a - c) * d);
+    }
+  }
+  REQUIRE(ex.size() >= 8);
+  for (int k = 0; k < 8; ++k) {
+    INFO("extreme " << k + 1 << ": ours " << ex[static_cast<std::size_t>(k)].second / 0.1 << " at " << ex[static_cast<std::size_t>(k)].first
+                    << " s, HydroChrono's " << ref_z[k] << " at " << ref_t[k] << " s");
+    CHECK(std::abs(ex[static_cast<std::size_t>(k)].second / 0.1 - ref_z[k]) < 0.02);
+    CHECK(std::abs(ex[static_cast<std::size_t>(k)].first - ref_t[k]) < 0.01 * ref_t[k]);
+  }
 }
