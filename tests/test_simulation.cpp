@@ -7,8 +7,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "breach/bem/sweep.h"
 #include "breach/core/error.h"
 #include "breach/database/bemio.h"
+#include "breach/dynamics/rigid_body.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/runtime/radiation.h"
@@ -299,5 +301,107 @@ TEST_CASE("Simulation: the BEMIO sphere's heave decay through the 6-DOF equation
                     << " s, HydroChrono's " << ref_z[k] << " at " << ref_t[k] << " s");
     CHECK(std::abs(ex[static_cast<std::size_t>(k)].second / 0.1 - ref_z[k]) < 0.02);
     CHECK(std::abs(ex[static_cast<std::size_t>(k)].first - ref_t[k]) < 0.01 * ref_t[k]);
+  }
+}
+
+TEST_CASE("Simulation: small beam waves on a box reproduce the frequency domain's motion RAOs, roll resonance included",
+          "[verification][runtime]") {
+  // Box 20 x 10 x 8 m at 4 m draft (GM 1.083 m), sway, heave and roll free, 0.05 m beam waves
+  // (a k < 0.01), radiation as constant A(w), B(w) from our panel method, its diffraction force,
+  // viscous roll damping 5 % of critical. The steady amplitude (least squares over the last 60 s
+  // of 260 s, with an offset and a drift) against |xi| = |[-w^2 (M + A) + i w (B + B_v) + C]^-1 X|
+  // with C the meshtool stiffness: the nonlinear Froude-Krylov and restoring in the linear limit.
+  const Barge b;
+  auto s = b.Setup();
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = kRho;
+  o.g_m_s2 = kG;
+  o.mass_kg = s.mass_kg;
+  o.cog_m = s.cog_ship_m;
+  o.reference_point_m = s.reference_ship_m;
+  meshtool::FloatingPosition p;
+  p.z_m = 4.0;
+  const auto hs = meshtool::ComputeHydrostatics(b.hull, p, o);
+  const auto wet = meshtool::ExtractWettedSurface(b.hull, p, o);
+  bem::SweepSpec spec;
+  spec.options.headings_rad = {kPi / 2.0};
+  spec.options.rho_kg_m3 = kRho;
+  spec.options.gravity_m_s2 = kG;
+  spec.frequency_limits = false;
+  const core::Matrix66 mass = dynamics::RigidBodyMass(s.mass_kg, s.cog_ship_m - s.reference_ship_m, s.radii_of_gyration_m);
+  // Roll resonance: where |xi_roll| of the frequency-domain equation peaks on a fine grid.
+  for (double w = 0.5; w <= 1.2001; w += 0.025) spec.omega_rad_s.push_back(w);
+  const bem::Sweep sweep(wet.mesh, core::Mesh{}, spec);
+  const bem::SweepResult res = sweep.Run({});
+  const double c44 = hs.stiffness(3, 3), i44 = mass(3, 3);
+  const double b_visc = 0.05 * 2.0 * std::sqrt(c44 * (i44 + res.frequencies[8].result.added_mass(3, 3)));
+  // The excitation: the Froude-Krylov part in closed form (the panel method's converges to it at
+  // second order but on these 2 m panels misses the roll moment, a small difference of the sides'
+  // and the bottom's, by 5x; the simulation integrates the same pressure exactly), plus the panel
+  // method's diffraction, which both sides share.
+  auto excitation = [&](const bem::FrequencyRecord& f) {
+    const double w = f.result.omega_rad_s, k = w * w / kG, l = 20.0, bb = 10.0, t = 4.0;
+    const double sn = std::sin(k * bb / 2.0), cs = std::cos(k * bb / 2.0), e = std::exp(-k * t);
+    const double iz = -1.0 / (k * k) + e * (t / k + 1.0 / (k * k));
+    const double fy = 2.0 * kRho * kG * l * (1.0 - e) / k * sn;                                 // F_y = -fy sin(wt)
+    const double fz = kRho * kG * l * e * (2.0 / k) * sn;                                        // F_z = fz cos(wt)
+    const double mx = kRho * kG * l * (iz * 2.0 * sn + e * 2.0 * (sn / (k * k) - (bb / 2.0) * cs / k));  // M_x = mx sin(wt)
+    core::Matrix6Xcd x = f.result.diffraction;
+    const std::complex<double> i(0.0, 1.0);
+    x(1, 0) += i * fy;  // -fy sin = Re{i fy e^{iwt}}
+    x(2, 0) += fz;
+    x(3, 0) += -i * mx;  // mx sin = Re{-i mx e^{iwt}}
+    return x;
+  };
+  auto rao = [&](const bem::FrequencyRecord& f) {
+    core::Matrix66 bv = f.result.damping;
+    bv(3, 3) += b_visc;
+    return dynamics::MotionRao(f.result.omega_rad_s, mass, f.result.added_mass, bv, hs.stiffness, excitation(f));
+  };
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < res.frequencies.size(); ++i)
+    if (std::abs(rao(res.frequencies[i])(3, 0)) > std::abs(rao(res.frequencies[peak])(3, 0))) peak = i;
+  REQUIRE(peak > 0);
+  REQUIRE(peak + 1 < res.frequencies.size());
+  const double a = 0.05;
+  for (std::size_t i : {std::size_t{0}, peak, res.frequencies.size() - 1}) {
+    const auto& f = res.frequencies[i];
+    const double w = f.result.omega_rad_s;
+    const auto sea = runtime::Sea::Regular(a, 2.0 * kPi / w, kPi / 2.0, std::nullopt, kRho, kG);
+    auto run = s;
+    run.sea = &sea;
+    run.active = {false, true, true, true, false, false};
+    run.roll_b1_nms = b_visc;
+    run.dt_s = 0.05;
+    run.t_end_s = 260.0;
+    runtime::HydroInput h;
+    h.heel_rad = {0.0};
+    h.added_mass_infinite = {f.result.added_mass};
+    h.constant_damping = {f.result.damping};
+    runtime::Vector6cd xd = f.result.diffraction.col(0);
+    h.diffraction = {{xd}};
+    run.hydro = h;
+    const auto r = runtime::Simulate(run);
+    REQUIRE(r.outcome == "survived");
+    const auto xi = rao(f);
+    for (int dof : {1, 2, 3}) {
+      // Least squares of c0 + c1 t + c cos(w t) + d sin(w t) over the last 60 s.
+      Eigen::MatrixXd m;
+      Eigen::VectorXd y;
+      std::vector<std::size_t> rows;
+      for (std::size_t k = 0; k < r.series.t_s.size(); ++k)
+        if (r.series.t_s[k] >= 200.0) rows.push_back(k);
+      m.resize(static_cast<Eigen::Index>(rows.size()), 4);
+      y.resize(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t q = 0; q < rows.size(); ++q) {
+        const double t = r.series.t_s[rows[q]];
+        m.row(static_cast<Eigen::Index>(q)) << 1.0, t, std::cos(w * t), std::sin(w * t);
+        y[static_cast<Eigen::Index>(q)] = r.series.position[rows[q]][dof];
+      }
+      const Eigen::Vector4d c = m.colPivHouseholderQr().solve(y);
+      const double ours = std::hypot(c[2], c[3]) / a, theirs = std::abs(xi(dof, 0));
+      INFO("omega " << w << " rad/s, DOF " << dof + 1 << ": simulated " << ours << ", frequency domain " << theirs);
+      CHECK(ours == Approx(theirs).epsilon(0.02));
+    }
   }
 }
