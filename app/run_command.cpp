@@ -17,6 +17,7 @@
 #include "breach/report/run.h"
 #include "breach/report/stability.h"
 #include "breach/core/progress.h"
+#include "breach/report/run_document.h"
 #include "breach/report/time_series.h"
 #include "commands.h"
 
@@ -178,6 +179,21 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
   }
 
   stage = "report";
+  // 7. The documents: the key figures (summary.json) and the report (report.html, the pictures
+  // embedded).
+  {
+    std::vector<std::string> warnings;
+    for (const auto& f : check.findings)
+      if (f.severity != meshtool::Severity::kInfo) warnings.push_back("hull mesh: " + f.message);
+    if (!intact.gz.criteria.imo_pass) warnings.push_back("the intact GZ curve does not meet the IMO IS Code 2008 criteria");
+    if (damage && damage->survival.s < 1.0) warnings.push_back("SOLAS s-factor below 1: " + std::to_string(damage->survival.s));
+    const std::string summary_path = file("summary.json");
+    const nlohmann::json sj = report::SummaryJson(summary);
+    core::WriteFileAtomically(summary_path, [&](std::ostream& o) { o << sj.dump(2) << "\n"; });
+    const std::string html = file("report.html");
+    report::WriteRunHtml(html, summary, warnings, written);
+    std::fprintf(stderr, "breach run: report %s, key figures %s\n", html.c_str(), summary_path.c_str());
+  }
   if (a.json)
     PrintJson(report::RunJson(summary));
   else

@@ -1,11 +1,13 @@
 // `breach simulate CASE` (one time-domain simulation of the case's [simulation] section: time
 // series in HDF5 and CSV, a picture) and `breach ttc CASE` (until capsize or the end time, and
 // sweeps over wave parameters and seeds: TTC table, probability of capsize, a picture).
+#include <mpi.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -182,6 +184,29 @@ std::pair<std::string, std::vector<double>> ParseSweep(const std::string& text) 
   return {name, ParseList(text.substr(eq + 1), "--sweep " + name)};
 }
 
+// MPI when the process was started by mpirun (OpenMPI's or a PMI launcher's variables): the runs
+// of a sweep are dealt to the ranks round-robin and gathered on rank 0, which alone prints and
+// writes; started otherwise, one process runs them all. The same runs give the same results
+// either way (each run is deterministic).
+struct MpiSession {
+  bool active = false;
+  int rank = 0, size = 1;
+  MpiSession() {
+    if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE")) return;
+    int init = 0;
+    MPI_Initialized(&init);
+    if (!init) MPI_Init(nullptr, nullptr);
+    active = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~MpiSession() {
+    if (active) MPI_Finalize();
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
 // Wilson's score interval for k successes in n trials at 95 %.
 std::pair<double, double> Wilson(std::size_t k, std::size_t n) {
   if (n == 0) return {0.0, 1.0};
@@ -193,6 +218,8 @@ std::pair<double, double> Wilson(std::size_t k, std::size_t n) {
 
 int Ttc(const SimulateArgs& a) {
   if (a.sweeps.empty() && a.seeds <= 1) return Simulate(a, true);
+  const MpiSession mpi;
+  const bool root = mpi.rank == 0;
   const loading::LoadingCondition cond = loading::LoadCondition(a.input);
   loading::SimulationCase base = loading::PrepareSimulation(cond, OverridesOf(a));
   base.setup.stop_at_capsize = true;
@@ -219,7 +246,7 @@ int Ttc(const SimulateArgs& a) {
   for (std::size_t i = 0; i < ax0.size(); ++i)
     for (std::size_t j = 0; j < ax1.size(); ++j)
       for (std::size_t k = 0; k < a.seeds; ++k) runs.push_back({i, j, k, "", "", -1.0});
-  if (!a.json) {
+  if (!a.json && root) {
     PrintSimulationSetup(base);
     std::printf("  sweep: %zu runs", runs.size());
     for (const auto& [name, v] : axes) std::printf(", %s over %zu values", name.c_str(), v.size());
@@ -227,12 +254,15 @@ int Ttc(const SimulateArgs& a) {
     std::printf("\n");
   }
   const int threads = a.threads > 0 ? a.threads : omp_get_max_threads();
-  core::Progress progress("ttc sweep", runs.size(), a.quiet || a.json);
+  std::vector<std::size_t> mine;  // this rank's runs
+  for (std::size_t r = static_cast<std::size_t>(mpi.rank); r < runs.size(); r += static_cast<std::size_t>(mpi.size)) mine.push_back(r);
+  if (root && !a.json && mpi.active) std::printf("  MPI: %d ranks, %d thread(s) each\n", mpi.size, threads);
+  core::Progress progress("ttc sweep", mine.size(), a.quiet || a.json || !root);
   std::size_t done = 0;
   std::string first_error;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    auto& run = runs[r];
+  for (std::size_t q = 0; q < mine.size(); ++q) {
+    auto& run = runs[mine[q]];
     try {
       loading::SimulationOverrides o = OverridesOf(a);
       auto apply = [&](const std::string& name, double v) {
@@ -261,6 +291,28 @@ int Ttc(const SimulateArgs& a) {
     progress.Update(++done);
   }
   progress.Finish();
+  if (mpi.active) {
+    // Gather: each run was computed by one rank; the others hold zeros.
+    const char* codes[] = {"", "survived", "capsized", "unstable", "error"};
+    std::vector<double> local(2 * runs.size(), 0.0), all(2 * runs.size(), 0.0);
+    for (std::size_t r : mine) {
+      int code = 4;
+      for (int c = 1; c < 4; ++c)
+        if (runs[r].outcome == codes[c]) code = c;
+      local[2 * r] = code;
+      local[2 * r + 1] = runs[r].ttc;
+    }
+    int failed = first_error.empty() ? 0 : 1, any_failed = 0;
+    MPI_Allreduce(local.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      runs[r].outcome = codes[std::clamp(static_cast<int>(all[2 * r]), 0, 4)];
+      runs[r].ttc = all[2 * r + 1];
+    }
+    if (any_failed && first_error.empty()) first_error = "a run failed on another rank (its message is on that rank's stderr)";
+    if (!first_error.empty()) std::fprintf(stderr, "breach ttc (rank %d): %s\n", mpi.rank, first_error.c_str());
+    if (!root) return first_error.empty() ? kExitOk : kExitInputError;
+  }
   if (!first_error.empty()) throw core::InputError("ttc sweep: " + first_error);
   // Per grid cell: probability of capsize within the duration, its interval, TTC statistics.
   nlohmann::json cells = nlohmann::json::array();
