@@ -98,6 +98,7 @@ nlohmann::json SimulationJson(const loading::SimulationCase& sim, const runtime:
                    {"time_pressure_s", r.time_pressure_s},
                    {"time_radiation_s", r.time_radiation_s},
                    {"time_flooding_s", r.time_flooding_s},
+                   {"time_setup_s", r.time_setup_s},
                    {"notes", sim.notes}};
   j["ttc_s"] = r.ttc_s >= 0.0 ? nlohmann::json(r.ttc_s) : nlohmann::json(nullptr);
   if (!ser.water_m3.empty()) {
@@ -131,8 +132,10 @@ void PrintSimulationResult(const loading::SimulationCase& sim, const runtime::Si
       std::printf("  floodwater in %s: %.5g m^3 at the end\n", sim.compartment_names[k].c_str(), ser.water_m3.back()[k]);
     std::printf("  water conserved to %.2g of the compartments' capacity\n", r.worst_conservation);
   }
-  std::printf("  %zu steps in %.3g s wall clock (%.4g x real time): nonlinear loads %.3g s, radiation and diffraction %.3g s, flooding %.3g s\n",
-              r.steps, r.time_total_s, r.time_total_s > 0 ? simulated / r.time_total_s : 0.0, r.time_pressure_s, r.time_radiation_s, r.time_flooding_s);
+  std::printf("  %zu steps in %.3g s wall clock (%.4g x real time): setup (K(t)'s state-space fits) %.3g s, nonlinear loads %.3g s, radiation and "
+              "diffraction %.3g s, flooding %.3g s\n",
+              r.steps, r.time_total_s, r.time_total_s > 0 ? simulated / r.time_total_s : 0.0, r.time_setup_s, r.time_pressure_s, r.time_radiation_s,
+              r.time_flooding_s);
 }
 
 namespace {

@@ -182,3 +182,50 @@ expect_status(2 ${BREACH} db build ${WORK}/bad-heel.toml -o ${WORK}/bad.h5)
 expect_text("${last_err}" "increasing heel angles")
 expect_status(2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ship.nc)
 expect_text("${last_err}" "-o must name an .h5 file")
+
+# The runtime reads the database (issue 21): radiation (Cummins, K(t) from the stored B at the
+# database's step) and diffraction interpolated at the current heel; a database of another hull
+# is refused by its mesh hash, an unknown condition names those the file has, a heel outside the
+# database's is clamped to its end and said so.
+file(WRITE ${WORK}/sim.toml "${case_text}
+[simulation]
+duration_s = 60.0
+database = \"ship.h5\"
+wave_amplitude_m = 0.3
+wave_period_s = 7.0
+roll_damping_b1_nms = 2.0e5
+")
+expect_status(0 ${BREACH} simulate ${WORK}/sim.toml --json -q)
+string(JSON sim_outcome GET "${last_out}" outcome)
+string(JSON sim_notes GET "${last_out}" notes)
+string(JSON sim_dt GET "${last_out}" dt_s)
+if(NOT sim_outcome STREQUAL "survived")
+  message(FATAL_ERROR "simulate with the database: ${sim_outcome}")
+endif()
+expect_text("${sim_notes}" "radiation and diffraction from")
+expect_text("${sim_notes}" "2 heel(s)")
+file(WRITE ${WORK}/sim-outside.toml "${case_text}
+[simulation]
+duration_s = 20.0
+database = \"ship.h5\"
+initial_heel_deg = -3.0
+condition = \"intact\"
+")
+expect_status(0 ${BREACH} simulate ${WORK}/sim-outside.toml --json -q)
+string(JSON sim_reason GET "${last_out}" reason)
+expect_text("${sim_reason}" "outside the database's heels")
+file(WRITE ${WORK}/sim-cond.toml "${case_text}
+[simulation]
+database = \"ship.h5\"
+database_condition = \"flooded\"
+")
+expect_status(2 ${BREACH} simulate ${WORK}/sim-cond.toml)
+expect_text("${last_err}" "has no condition \"flooded\" (it has intact, damaged)")
+expect_status(0 ${BREACH} mesh generate box --length 20 --beam 10 --height 4 --panel-size 0.5 -o ${WORK}/barge-fine.gdf)
+string(REPLACE "mesh = \"barge.gdf\"" "mesh = \"barge-fine.gdf\"" fine_case "${case_text}")
+file(WRITE ${WORK}/sim-other.toml "${fine_case}
+[simulation]
+database = \"ship.h5\"
+")
+expect_status(2 ${BREACH} simulate ${WORK}/sim-other.toml)
+expect_text("${last_err}" "was built for another hull")

@@ -440,6 +440,7 @@ SimulationResult Simulate(const SimulationSetup& s) {
       ser.opening_flow_m3_s.push_back(rates.opening_m3_s);
     }
   };
+  out.time_setup_s = Seconds(start, Clock::now());
   record(0.0);
   memory.Advance(Vector6(Eigen::Map<const Vector6>(y.data() + 6)).eval(), 0);
 

@@ -101,6 +101,7 @@ struct SimulationResult {
   std::vector<double> opening_immersed_s;
   // Wall-clock per load over the run, s.
   double time_pressure_s = 0.0, time_radiation_s = 0.0, time_flooding_s = 0.0, time_total_s = 0.0;
+  double time_setup_s = 0.0;  // of time_total_s: the state-space fits of K(t) and the step check
   std::size_t steps = 0, rhs_evaluations = 0;
   double worst_conservation = 0.0;  // |sum of the compartments' water - inflow from the sea| / the capacity
   // The highest natural frequency estimated at the start (heave, roll, pitch from the loads'
