@@ -405,3 +405,67 @@ TEST_CASE("Simulation: small beam waves on a box reproduce the frequency domain'
     }
   }
 }
+
+TEST_CASE("Simulation: a partly filled tank (shallow-water solver) damps the roll most when tuned to it", "[verification][runtime]") {
+  // The 20 x 10 x 8 m box at 4 m draft, roll alone from 4 deg, no other damping, with a 4 x 9 m
+  // tank on a floor 6 m above the keel (a channel of 36 cells across). Its first sloshing mode,
+  // w_t^2 = g k tanh(k h) with k = pi / 9 m, passes the roll frequency as the depth grows: the
+  // roll decays fastest near tuning (Frahm's tank; Kong's tuned-tank check) and hardly at all
+  // far from it; the tank's water is conserved to round-off.
+  const Barge b;
+  const double rho = kRho, lt = 4.0, bt = 9.0;
+  auto decay = [&](double depth, double* w_tank, double* conservation) {
+    auto s = b.Setup();
+    const double water = rho * lt * bt * depth;
+    s.mass_kg = kRho * 800.0 - water;  // the tank's water is carried by its pressures
+    // Keep the ship's own centre of gravity such that the whole (ship + water at rest) has KG 3 m.
+    s.cog_ship_m = Vec3(0, 0, (3.0 * kRho * 800.0 - water * (6.0 + depth / 2.0)) / s.mass_kg);
+    s.active = {false, false, false, true, false, false};
+    s.position0[3] = 4.0 * kPi / 180.0;
+    s.dt_s = 0.05;
+    s.t_end_s = 120.0;
+    runtime::SwsTank tank;
+    tank.name = "tank";
+    tank.grid.x0_m = -lt / 2.0;
+    tank.grid.y0_m = -bt / 2.0;
+    tank.grid.z0_m = 6.0;
+    tank.grid.length_x_m = lt;
+    tank.grid.length_y_m = bt;
+    tank.grid.nx = 1;
+    tank.grid.ny = 36;
+    tank.options.rho_kg_m3 = rho;
+    tank.depth_m = depth;
+    s.tanks = {tank};
+    const auto r = runtime::Simulate(s);
+    REQUIRE(r.outcome == "survived");
+    const double k = kPi / bt;
+    *w_tank = std::sqrt(kG * k * std::tanh(k * depth));
+    double worst = 0.0;
+    for (const auto& v : r.series.tank_volume_m3) worst = std::max(worst, std::abs(v[0] - lt * bt * depth) / (lt * bt * depth));
+    *conservation = worst;
+    // The largest roll over the last 30 s against the start.
+    double late = 0.0;
+    for (std::size_t i = 0; i < r.series.t_s.size(); ++i)
+      if (r.series.t_s[i] >= 90.0) late = std::max(late, std::abs(r.series.position[i][3]));
+    return late / s.position0[3];
+  };
+  std::vector<double> depths{0.1, 0.25, 0.4, 0.55, 0.8, 1.5}, left, wt;
+  double worst_conservation = 0.0;
+  for (double d : depths) {
+    double w = 0.0, c = 0.0;
+    left.push_back(decay(d, &w, &c));
+    wt.push_back(w);
+    worst_conservation = std::max(worst_conservation, c);
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    INFO("depth " << depths[i] << " m, tank frequency " << wt[i] << " rad/s: roll left after 90-120 s " << left[i]);
+    CHECK(left[i] > 0.0);
+    if (left[i] < left[best]) best = i;
+  }
+  INFO("most damped at depth " << depths[best] << " m (tank " << wt[best] << " rad/s); tank water conserved to " << worst_conservation);
+  CHECK(best > 0);
+  CHECK(best + 1 < depths.size());
+  CHECK(left[best] < 0.5 * std::min(left.front(), left.back()));
+  CHECK(worst_conservation < 1e-12);
+}

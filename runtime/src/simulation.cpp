@@ -192,6 +192,8 @@ struct Model {
   mutable bool heel_outside = false;
   mutable double heel_outside_t = 0.0, heel_outside_phi = 0.0;
   mutable std::size_t wet_panels = 0;
+  // The tanks' loads over the present step (ship frame, about O).
+  Vector6 tank_loads = Vector6::Zero();
 
   void operator()(const State& y, State& dy, double t) const {
     ++evaluations;
@@ -307,6 +309,7 @@ struct Model {
     }
     time_radiation += Seconds(t2, Clock::now());
 
+    tau += tank_loads;
     // Viscous roll damping.
     tau[3] -= s.roll_b1_nms * w.x() + s.roll_b2_nms2 * w.x() * std::abs(w.x());
 
@@ -408,6 +411,43 @@ SimulationResult Simulate(const SimulationSetup& s) {
                        Num(out.omega_max_rad_s) + " rad/s (RK4 needs omega dt <= 2): take dt <= " + Num(2.0 / out.omega_max_rad_s) + " s");
   }
 
+  std::vector<ShallowWater> tanks;
+  for (const auto& t : s.tanks) {
+    tanks.emplace_back(t.grid, t.options);
+    const double d = t.depth_m;
+    if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("simulation: tank '" + t.name + "' needs a depth >= 0 m, found " + Num(d));
+    tanks.back().SetState([d](double, double) { return d; });
+  }
+  Vector6 previous_velocity = Vector6::Zero();
+  for (int i = 0; i < 6; ++i) previous_velocity[i] = y[static_cast<std::size_t>(6 + i)];
+  // The tanks over one step from the ship's state at its start: their loads for the step, then
+  // their water advanced.
+  auto step_tanks = [&](double dt) {
+    model.tank_loads.setZero();
+    if (tanks.empty()) return;
+    Vector6 pos, vel;
+    for (int i = 0; i < 6; ++i) pos[i] = y[static_cast<std::size_t>(i)], vel[i] = y[static_cast<std::size_t>(6 + i)];
+    const Mat3 r = core::RotationFromAttitude(pos[3], pos[4], pos[5]);
+    const Vec3 v = vel.head<3>(), w = vel.tail<3>();
+    const Vector6 dv = (vel - previous_velocity) / dt;
+    const Vec3 alpha = dv.tail<3>();
+    // Inertial acceleration of O in ship components, then of the ship-frame origin.
+    const Vec3 a_o = dv.head<3>() + w.cross(v);
+    const Vec3 to_origin = -s.reference_ship_m;
+    FrameMotion m;
+    m.gravity_m_s2 = r.transpose() * Vec3(0.0, 0.0, -s.sea->g());
+    m.acceleration_m_s2 = a_o + alpha.cross(to_origin) + w.cross(w.cross(to_origin));
+    m.angular_velocity_rad_s = w;
+    m.angular_acceleration_rad_s2 = alpha;
+    for (auto& tank : tanks) {
+      const SwsLoads l = tank.Loads(m);
+      model.tank_loads.head<3>() += l.force_n;
+      model.tank_loads.tail<3>() += l.moment_nm + to_origin.cross(l.force_n);
+      tank.Advance(dt, m);
+    }
+    previous_velocity = vel;
+  };
+
   const std::size_t no = s.flooding ? s.flooding->openings().size() : 0;
   out.opening_immersed_s.assign(no, -1.0);
   auto& ser = out.series;
@@ -418,6 +458,11 @@ SimulationResult Simulate(const SimulationSetup& s) {
     ser.position.push_back(pos);
     ser.velocity.push_back(vel);
     ser.wave_at_o_m.push_back(s.sea->Elevation(pos[0], pos[1], t));
+    if (!tanks.empty()) {
+      std::vector<double> vols;
+      for (const auto& tank : tanks) vols.push_back(tank.Volume());
+      ser.tank_volume_m3.push_back(vols);
+    }
     if (s.flooding) {
       std::vector<double> water(y.begin() + 12, y.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
       double total = 0.0;
@@ -458,6 +503,7 @@ SimulationResult Simulate(const SimulationSetup& s) {
     model.dt = s.dt_s;
     const State before = y;
     try {
+      step_tanks(s.dt_s);
       if (s.integrator == Integrator::kRk4) {
         rk4.do_step(std::ref(model), y, t, s.dt_s);
       } else {

@@ -23,6 +23,7 @@
 #include "breach/runtime/hull_loads.h"
 #include "breach/runtime/linear_motion.h"
 #include "breach/runtime/roll.h"
+#include "breach/runtime/shallow_water.h"
 #include "breach/runtime/waves.h"
 
 namespace breach::runtime {
@@ -50,6 +51,20 @@ struct HydroInput {
   std::vector<core::Matrix66> constant_damping;
 };
 
+// Water that moves on a compartment's floor (a partly filled tank, water on a deck) by the
+// shallow-water solver (shallow_water.h), coupled to the ship (docs/theory/runtime.md "Floodwater
+// by the shallow-water solver"): at each step the solver is advanced over the step in the ship's
+// motion at its start (gravity in ship components, the acceleration of the ship-frame origin, the
+// angular velocity and acceleration from the last step's change), and its floor and wall
+// pressures load the ship over the next step. Its water is not part of `mass_kg`: the pressures
+// carry its weight and inertia.
+struct SwsTank {
+  std::string name;
+  SwsGrid grid;
+  SwsOptions options;
+  double depth_m = 0.0;  // initial depth, at rest on the floor
+};
+
 struct SimulationSetup {
   // The ship: mass, centre of gravity and radii of gyration about it (ship frame), O.
   double mass_kg = 0.0;
@@ -62,6 +77,7 @@ struct SimulationSetup {
   // Flooding (null: none) and the water in each compartment at t = 0, m^3.
   const FloodingModel* flooding = nullptr;
   std::vector<double> water0_m3;
+  std::vector<SwsTank> tanks;
   // Initial position: O's earth coordinates and the Euler angles (rad), ship-frame velocities.
   Vector6 position0 = Vector6::Zero(), velocity0 = Vector6::Zero();
   std::array<bool, 6> active{true, true, true, true, true, true};
@@ -90,6 +106,7 @@ struct SimulationSeries {
   // Per step, per opening: the outside level at its centroid and its lowest point's height, earth z.
   std::vector<std::vector<double>> opening_outside_m, opening_bottom_m;
   std::vector<std::vector<double>> opening_flow_m3_s;
+  std::vector<std::vector<double>> tank_volume_m3;  // per step, per tank (conserved)
 };
 
 struct SimulationResult {
