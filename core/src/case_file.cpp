@@ -296,6 +296,54 @@ Case ParseCase(const std::string& text, const std::string& path) {
       c.compartments.push_back(std::move(s));
     }
   }
+  top.Find("tank");
+  if (const toml::array* list = ArrayOfTables(root, "tank", path)) {
+    int k = 0;
+    for (const toml::node& n : *list) {
+      const std::string where = "tank[" + std::to_string(k++) + "]";
+      TableReader r(*n.as_table(), where, path);
+      TankSpec t;
+      t.line = r.line();
+      t.name = r.StringOr("name", "tank" + std::to_string(k));
+      const toml::table* floor = r.OptTable("floor");
+      if (!floor) r.Missing("floor");
+      TableReader f(*floor, where + ".floor", path);
+      auto pair = [&](std::string_view key, double* lo, double* hi) {
+        const toml::node* kn = floor->get(key);
+        auto v = f.Numbers(key);
+        if (!kn) f.Missing(key);
+        if (v.size() != 2 || !(v[0] < v[1])) f.Fail(*kn, key, "expected [min, max] with min < max");
+        *lo = v[0];
+        *hi = v[1];
+      };
+      pair("x_m", &t.x_min, &t.x_max);
+      pair("y_m", &t.y_min, &t.y_max);
+      const auto z = f.OptNumber("z_m");
+      if (!z) f.Missing("z_m");
+      t.floor_z = *z;
+      f.RejectUnknown();
+      const auto d = r.OptNumber("depth_m");
+      if (!d || !(*d >= 0.0)) r.Fail(n, "depth_m", "expected the water's depth at rest, a number >= 0 m");
+      t.depth_m = *d;
+      const toml::node* cn = n.as_table()->get("cells");
+      auto cells = r.Numbers("cells");
+      if (cn) {
+        if (cells.size() != 2) r.Fail(*cn, "cells", "expected [nx, ny]");
+        for (double c : cells)
+          if (!(c == 1.0 || (c >= 4.0 && c <= 4000.0)) || c != std::floor(c))
+            r.Fail(*cn, "cells", "expected whole numbers of cells: 1 (a channel) or 4 to 4000 along each side");
+        t.cells_x = static_cast<int>(cells[0]);
+        t.cells_y = static_cast<int>(cells[1]);
+      } else {
+        // About 0.25 m cells, a channel along a side shorter than a metre.
+        auto count = [](double len) { return len < 1.0 ? 1 : std::max(4, static_cast<int>(std::lround(len / 0.25))); };
+        t.cells_x = count(t.x_max - t.x_min);
+        t.cells_y = count(t.y_max - t.y_min);
+      }
+      r.RejectUnknown();
+      c.tanks.push_back(t);
+    }
+  }
   top.Find("opening");
   if (const toml::array* list = ArrayOfTables(root, "opening", path)) {
     int k = 0;

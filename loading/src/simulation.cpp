@@ -227,6 +227,32 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
     }
   }
 
+  // Tanks: water on a floor by the shallow-water solver. The case's mass includes their water;
+  // the pressures carry it, so it leaves the rigid body (its centre of gravity moved accordingly).
+  for (const auto& t : cs.tanks) {
+    runtime::SwsTank tank;
+    tank.name = t.name;
+    tank.grid.x0_m = t.x_min;
+    tank.grid.y0_m = t.y_min;
+    tank.grid.z0_m = t.floor_z;
+    tank.grid.length_x_m = t.x_max - t.x_min;
+    tank.grid.length_y_m = t.y_max - t.y_min;
+    tank.grid.nx = t.cells_x;
+    tank.grid.ny = t.cells_y;
+    tank.options.rho_kg_m3 = cs.environment.rho_kg_m3;
+    tank.depth_m = t.depth_m;
+    const double water = cs.environment.rho_kg_m3 * tank.grid.length_x_m * tank.grid.length_y_m * t.depth_m;
+    if (!(water < s.mass_kg))
+      throw InputError("tank '" + t.name + "' holds " + Num(water) + " kg of water, more than the ship's mass " + Num(s.mass_kg) + " kg that includes it",
+                       {file, t.line, 0, -1});
+    const Vec3 centre(0.5 * (t.x_min + t.x_max), 0.5 * (t.y_min + t.y_max), t.floor_z + 0.5 * t.depth_m);
+    s.cog_ship_m = (s.mass_kg * s.cog_ship_m - water * centre) / (s.mass_kg - water);
+    s.mass_kg -= water;
+    s.tanks.push_back(tank);
+    sim.notes.push_back("tank " + t.name + ": " + Num(water / 1000.0) + " t of water on " + std::to_string(t.cells_x) + " x " +
+                        std::to_string(t.cells_y) + " cells (shallow-water solver), part of the case's mass");
+  }
+
   // Hydrodynamics from a database file.
   double dt = spec.time_step_s;
   if (!spec.database.empty()) {

@@ -54,6 +54,16 @@ struct CompartmentSpec {
   int line = 0;  // where the entry starts in the case file
 };
 
+// [[tank]] (docs/case-file.md): water moving on a rectangular floor, by the shallow-water solver
+// in the time domain (an anti-roll tank, water on a deck).
+struct TankSpec {
+  std::string name;
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0, floor_z = 0.0;  // ship frame, m
+  double depth_m = 0.0;  // water at rest
+  int cells_x = 1, cells_y = 1;
+  int line = 0;
+};
+
 struct OpeningSpec {
   std::string name;
   std::string kind = "shell";             // "shell", "internal" or "deck"
@@ -130,6 +140,7 @@ struct Case {
   EnvironmentSpec environment;
   std::vector<CompartmentSpec> compartments;
   std::vector<OpeningSpec> openings;
+  std::vector<TankSpec> tanks;
   std::optional<BemSpec> bem;
   std::optional<DatabaseSpec> database;
   std::optional<SimulationSpec> simulation;
