@@ -96,6 +96,15 @@ class TableReader {
     for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + std::string(a) + "\"";
     Fail(*n, key, "expected one of " + list + ", found \"" + v + "\"");
   }
+  // key = [min, max] with min < max (required).
+  void Range(std::string_view key, double* lo, double* hi) {
+    const toml::node* kn = table_.get(key);
+    auto v = Numbers(key);
+    if (!kn) Missing(key);
+    if (v.size() != 2 || !(v[0] < v[1])) Fail(*kn, key, "expected [min, max] with min < max");
+    *lo = v[0];
+    *hi = v[1];
+  }
   std::vector<double> Numbers(std::string_view key) {
     std::vector<double> out;
     const toml::node* n = Find(key);
@@ -271,17 +280,9 @@ Case ParseCase(const std::string& text, const std::string& path) {
       if (const toml::table* box = r.OptTable("box")) {
         TableReader b(*box, "compartment[" + std::to_string(k - 1) + "].box", path);
         BoxSpec bs;
-        auto pair = [&](std::string_view key, double* lo, double* hi) {
-          const toml::node* kn = box->get(key);
-          auto v = b.Numbers(key);
-          if (!kn) b.Missing(key);
-          if (v.size() != 2 || !(v[0] < v[1])) b.Fail(*kn, key, "expected [min, max] with min < max");
-          *lo = v[0];
-          *hi = v[1];
-        };
-        pair("x_m", &bs.x_min, &bs.x_max);
-        pair("y_m", &bs.y_min, &bs.y_max);
-        pair("z_m", &bs.z_min, &bs.z_max);
+        b.Range("x_m", &bs.x_min, &bs.x_max);
+        b.Range("y_m", &bs.y_min, &bs.y_max);
+        b.Range("z_m", &bs.z_min, &bs.z_max);
         b.RejectUnknown();
         s.box = bs;
       }
@@ -308,16 +309,8 @@ Case ParseCase(const std::string& text, const std::string& path) {
       const toml::table* floor = r.OptTable("floor");
       if (!floor) r.Missing("floor");
       TableReader f(*floor, where + ".floor", path);
-      auto pair = [&](std::string_view key, double* lo, double* hi) {
-        const toml::node* kn = floor->get(key);
-        auto v = f.Numbers(key);
-        if (!kn) f.Missing(key);
-        if (v.size() != 2 || !(v[0] < v[1])) f.Fail(*kn, key, "expected [min, max] with min < max");
-        *lo = v[0];
-        *hi = v[1];
-      };
-      pair("x_m", &t.x_min, &t.x_max);
-      pair("y_m", &t.y_min, &t.y_max);
+      f.Range("x_m", &t.x_min, &t.x_max);
+      f.Range("y_m", &t.y_min, &t.y_max);
       const auto z = f.OptNumber("z_m");
       if (!z) f.Missing("z_m");
       t.floor_z = *z;

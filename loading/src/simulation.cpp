@@ -79,6 +79,18 @@ core::Matrix66 MatrixAtOmega(const std::vector<double>& omega, const std::vector
   return (1.0 - s) * m[i - 1] + s * m[i];
 }
 
+// A sweep's or the command line's values over the case's: a wave amplitude or period makes the sea
+// regular, hs or tp irregular.
+void ApplyOverrides(core::SimulationSpec& spec, const SimulationOverrides& ov) {
+  if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m, spec.wave = "regular";
+  if (ov.period_s) spec.wave_period_s = *ov.period_s, spec.wave = "regular";
+  if (ov.hs_m) spec.hs_m = *ov.hs_m, spec.wave = "irregular";
+  if (ov.tp_s) spec.tp_s = *ov.tp_s, spec.wave = "irregular";
+  if (ov.seed) spec.seed = *ov.seed;
+  if (ov.heading_deg) spec.wave_heading_deg = *ov.heading_deg;
+  if (ov.duration_s) spec.duration_s = *ov.duration_s;
+}
+
 }  // namespace
 
 SimulationCase PrepareSimulation(const LoadingCondition& intact, const SimulationOverrides& ov) {
@@ -89,13 +101,7 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
   sim.case_file = cs;
   sim.name = cs.ship.name;
   core::SimulationSpec spec = cs.simulation.value_or(core::SimulationSpec{});
-  if (ov.duration_s) spec.duration_s = *ov.duration_s;
-  if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m;
-  if (ov.period_s) spec.wave_period_s = *ov.period_s;
-  if (ov.hs_m) spec.hs_m = *ov.hs_m, spec.wave = "irregular";
-  if (ov.tp_s) spec.tp_s = *ov.tp_s, spec.wave = "irregular";
-  if (ov.seed) spec.seed = *ov.seed;
-  if (ov.heading_deg) spec.wave_heading_deg = *ov.heading_deg;
+  ApplyOverrides(spec, ov);
   if (spec.wave.empty()) spec.wave = spec.wave_amplitude_m > 0.0 ? "regular" : "calm";
   if (spec.wave == "irregular" && (!(spec.hs_m > 0.0) || !(spec.tp_s > 0.0)))
     throw InputError("[simulation]: an irregular sea needs hs_m > 0 and tp_s > 0", {file, spec.line, 0, -1});
@@ -372,13 +378,7 @@ void UseBemSweep(SimulationCase& sim, const std::vector<double>& headings_rad, c
 
 std::unique_ptr<runtime::Sea> MakeSea(const SimulationCase& sim, const SimulationOverrides& ov, std::string* text) {
   core::SimulationSpec spec = sim.spec;
-  if (ov.amplitude_m) spec.wave_amplitude_m = *ov.amplitude_m, spec.wave = "regular";
-  if (ov.period_s) spec.wave_period_s = *ov.period_s, spec.wave = "regular";
-  if (ov.hs_m) spec.hs_m = *ov.hs_m, spec.wave = "irregular";
-  if (ov.tp_s) spec.tp_s = *ov.tp_s, spec.wave = "irregular";
-  if (ov.seed) spec.seed = *ov.seed;
-  if (ov.heading_deg) spec.wave_heading_deg = *ov.heading_deg;
-  if (ov.duration_s) spec.duration_s = *ov.duration_s;
+  ApplyOverrides(spec, ov);
   const core::Case& cs = sim.case_file;
   const double rho = cs.environment.rho_kg_m3, g = cs.environment.g_m_s2;
   const std::optional<double> depth = cs.environment.water_depth_m;

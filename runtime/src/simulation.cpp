@@ -9,6 +9,7 @@
 #include <deque>
 
 #include "breach/core/error.h"
+#include "breach/dynamics/rigid_body.h"
 #include "breach/runtime/radiation.h"
 #include "text.h"
 
@@ -341,7 +342,6 @@ Vector6 StiffnessDiagonal(const SimulationSetup& s, const Model& model, const St
   SimulationSetup still = s;
   still.sea = &calm;
   still.hydro.reset();
-  still.flooding = s.flooding;
   const Memory none(HydroInput{}, s.dt_s);
   Model m{still, none, model.nc, model.ship_mass};
   for (int k : {2, 3, 4}) {
@@ -368,19 +368,8 @@ SimulationResult Simulate(const SimulationSetup& s) {
   const HydroInput none_hydro;
   Memory memory(s.hydro ? *s.hydro : none_hydro, s.dt_s);
   Model model{s, memory, nc};
-  {
-    // The ship's mass matrix about O in the ship frame (the parallel-axis theorem).
-    const Vec3 c = s.cog_ship_m - s.reference_ship_m;
-    const Mat3 sk = Skew(c);
-    auto& mm = model.ship_mass;
-    mm.topLeftCorner<3, 3>() = s.mass_kg * Mat3::Identity();
-    mm.block<3, 3>(0, 3) = -s.mass_kg * sk;
-    mm.block<3, 3>(3, 0) = s.mass_kg * sk;
-    Mat3 ig = Mat3::Zero();
-    const Vec3& k = s.radii_of_gyration_m;
-    ig.diagonal() << s.mass_kg * k.x() * k.x(), s.mass_kg * k.y() * k.y(), s.mass_kg * k.z() * k.z();
-    mm.block<3, 3>(3, 3) = ig - s.mass_kg * sk * sk;
-  }
+  // The ship's mass matrix about O in the ship frame (the parallel-axis theorem).
+  model.ship_mass = dynamics::RigidBodyMass(s.mass_kg, s.cog_ship_m - s.reference_ship_m, s.radii_of_gyration_m);
   State y(12 + nc + (s.flooding ? 1 : 0), 0.0);
   for (int i = 0; i < 6; ++i) {
     y[static_cast<std::size_t>(i)] = s.position0[i];
