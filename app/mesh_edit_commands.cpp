@@ -27,6 +27,7 @@ struct TransformArgs {
 struct ConvertArgs {
   std::string input, output;
   int refine = 0;
+  bool triangulate = false;
   bool json = false;
 };
 
@@ -75,11 +76,15 @@ void AddMeshEditCommands(CLI::App& mesh, Runner* run) {
                  "Split every panel in four this many times (same surface, tags kept): for meshes too coarse for the "
                  "panel method")
       ->check(CLI::Range(0, 6));
+  cv->add_flag("--triangulate", conv->triangulate,
+               "Split every quad into two triangles along its shorter diagonal (after --refine): e.g. a hull for the "
+               "time domain's nonlinear loads (pressure_mesh)");
   cv->add_flag("--json", conv->json, "Print one JSON object on stdout");
   cv->callback([run, conv] {
     *run = [conv] {
       meshtool::MeshFileInfo info;
-      const core::Mesh m = meshtool::Refine(meshtool::ReadMesh(conv->input, &info), conv->refine);
+      core::Mesh m = meshtool::Refine(meshtool::ReadMesh(conv->input, &info), conv->refine);
+      if (conv->triangulate) m = meshtool::Triangulate(m);
       meshtool::WriteOptions w;
       w.ulen = info.ulen;
       w.gravity = info.gravity;
@@ -93,7 +98,7 @@ void AddMeshEditCommands(CLI::App& mesh, Runner* run) {
         PrintJson(j);
       else
         std::printf("mesh convert: %s (%zu panels in file, %zu after symmetry%s) -> %s\n", conv->input.c_str(),
-                    info.panels_in_file, m.num_panels(), conv->refine > 0 ? " and refinement" : "",
+                    info.panels_in_file, m.num_panels(), (std::string(conv->refine > 0 ? " and refinement" : "") + (conv->triangulate ? ", triangulated" : "")).c_str(),
                     conv->output.c_str());
       return kExitOk;
     };

@@ -53,8 +53,10 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < water.size(); ++k) water[k] = 0.5 * s.flooding->compartments()[k].capacity_m3();
     const double t0 = bench::Seconds();
     for (int i = 0; i < n; ++i) (void)s.flooding->Evaluate(*sim.sea, 0.05 * i, pose, water);
-    std::printf("  flooding model (%zu lumps, %zu openings): %.1f us per evaluation\n", water.size(), s.flooding->openings().size(),
-                (bench::Seconds() - t0) / n * 1e6);
+    std::size_t tri = 0;
+    for (const auto& c : s.flooding->compartments()) tri += c.triangles();
+    std::printf("  flooding model (%zu lumps of %zu triangles, %zu openings): %.1f us per evaluation (level searched from the linear estimate)\n", water.size(), tri,
+                s.flooding->openings().size(), (bench::Seconds() - t0) / n * 1e6);
   }
   const auto r = runtime::Simulate(sim.setup);
   const double simulated = r.series.t_s.back();
@@ -63,6 +65,32 @@ int main(int argc, char** argv) {
   std::printf("  per step: nonlinear loads %.0f us, flooding %.0f us, radiation and diffraction %.0f us, the rest %.0f us\n",
               r.time_pressure_s / r.steps * 1e6, r.time_flooding_s / r.steps * 1e6, r.time_radiation_s / r.steps * 1e6,
               (r.time_total_s - r.time_pressure_s - r.time_flooding_s - r.time_radiation_s) / r.steps * 1e6);
-  std::printf("  one simulated hour: %.0f s wall clock (target: 3.6 s, 1000 x real time)\n", 3600.0 * r.time_total_s / simulated);
+  std::printf("  one simulated hour: %.1f s wall clock (target: 3.6 s, 1000 x real time)\n", 3600.0 * r.time_total_s / simulated);
+  // What the case's step and pressure mesh cost in accuracy: the same run at a fifth of the step
+  // on the ship's own mesh (the reference), and at a fifth of the step on the case's mesh.
+  if (cond.case_file && cond.case_file->simulation) {
+    auto compare = [&](bool ship_mesh, const char* what) {
+      auto c = cond;
+      c.case_file->simulation->time_step_s = s.dt_s / 5.0;
+      if (ship_mesh) c.case_file->simulation->pressure_mesh.clear();
+      auto ref = loading::PrepareSimulation(c, ov);
+      const auto rr = runtime::Simulate(ref.setup);
+      // Roll and heave at the case's output times (every fifth reference step).
+      double worst_roll = 0.0, peak_roll = 0.0, worst_heave = 0.0, peak_heave = 0.0;
+      for (std::size_t k = 0; k < r.series.t_s.size() && 5 * k < rr.series.t_s.size(); ++k) {
+        const auto& a = r.series.position[k];
+        const auto& b = rr.series.position[5 * k];
+        worst_roll = std::max(worst_roll, std::abs(a[3] - b[3]));
+        peak_roll = std::max(peak_roll, std::abs(b[3]));
+        worst_heave = std::max(worst_heave, std::abs(a[2] - b[2]));
+        peak_heave = std::max(peak_heave, std::abs(b[2] - rr.series.position[0][2]));
+      }
+      std::printf("  against %s at %.3g s (%.1f s wall clock): roll differs by at most %.3f deg (%.2f %% of its largest, %.2f deg), heave by %.3f m (%.2f %% of its largest excursion)\n",
+                  what, s.dt_s / 5.0, rr.time_total_s, worst_roll * 180.0 / 3.14159265358979, 100.0 * worst_roll / peak_roll, peak_roll * 180.0 / 3.14159265358979,
+                  worst_heave, 100.0 * worst_heave / peak_heave);
+    };
+    compare(false, "the same loads mesh");
+    if (!cond.case_file->simulation->pressure_mesh.empty()) compare(true, "the ship's own mesh");
+  }
   return 0;
 }

@@ -3,6 +3,8 @@
 // Froude-Krylov force on a box, the dispersion relation and the spectrum's moments.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "breach/core/error.h"
@@ -34,6 +36,30 @@ core::RigidTransform Placed(double draft, double heel, double trim = 0.0) {
 }
 
 }  // namespace
+
+TEST_CASE("Waves: the phase cosine the loads use is std::cos to 2 ulp of 1", "[unit][runtime]") {
+  // 2e5 arguments spread over |x| < 1.6e6 (log-uniform from 1e-3) and the quadrant edges near
+  // multiples of pi/4, against the correctly rounded std::cos; beyond 1.6e6 it is std::cos.
+  double worst = 0.0;
+  std::uint64_t state = 12345;
+  auto next = [&]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const double x = (i % 2 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 9.2 * next());
+    if (std::abs(x) >= 1.6e6) continue;
+    worst = std::max(worst, std::abs(runtime::detail::PhaseCos(x) - std::cos(x)));
+  }
+  for (int k = -4000; k <= 4000; ++k)
+    for (double d : {-1e-9, 0.0, 1e-9}) {
+      const double x = k * std::numbers::pi / 4.0 + d;
+      worst = std::max(worst, std::abs(runtime::detail::PhaseCos(x) - std::cos(x)));
+    }
+  INFO("largest difference " << worst);
+  CHECK(worst <= 2.0 * std::numeric_limits<double>::epsilon());
+  CHECK(runtime::detail::PhaseCos(3e7) == std::cos(3e7));
+}
 
 TEST_CASE("Waves: the dispersion relation, Wheeler stretching and the spectrum's moments", "[verification][runtime]") {
   // Finite depth: omega^2 = g k tanh(k h) to round-off; deep water k = omega^2 / g.
@@ -132,11 +158,13 @@ TEST_CASE("Nonlinear loads: in calm water the pressure integral is meshtool's ex
 
 TEST_CASE("Nonlinear loads: a small regular wave on a box gives the closed-form linear Froude-Krylov force", "[verification][runtime]") {
   // Box L x B x T = 20 x 10 x 5 m upright at its draft (the keel 5 m down, deck 3 m above), beam
-  // sea (waves towards +y) at omega = 1.25 rad/s (k = 0.159 1/m) of 0.01 and 0.005 m. The
-  // dynamic part (total minus calm) against the exact integral of rho g a e^{kz} cos(wt - ky)
-  // over the wetted faces: what differs is the nonlinear part, O(a k) = 1.6e-3 at 0.01 m, so the
-  // error halves with the amplitude (the linear limit is reached; the quadrature's own error is
-  // below that).
+  // sea (waves towards +y) at omega = 1.25 rad/s (k = 0.159 1/m, 39.5 m long). The dynamic part
+  // (total minus calm) against the exact integral of rho g a e^{kz} cos(wt - ky) over the wetted
+  // faces. Two errors add: the quadrature's (the pressure linear between vertices: second order
+  // in the panel size, (k h)^2 / 8 = 3e-3 on 1 m panels) and the nonlinear part, O(a k) = 1.6e-3
+  // at 0.01 m. At a = 1e-4 m only the first is left: it falls 4x per halving of the panels
+  // (asserted order 2); on 0.25 m panels the rest is the nonlinear part, which halves with the
+  // amplitude.
   const double l = 20.0, b = 10.0, tdraft = 5.0, w = 1.25;
   const double k = w * w / kG;
   const double iz = -1.0 / (k * k) + std::exp(-k * tdraft) * (tdraft / k + 1.0 / (k * k));  // int_{-T}^0 z e^{kz} dz
@@ -149,14 +177,11 @@ TEST_CASE("Nonlinear loads: a small regular wave on a box gives the closed-form 
     return Vec3(fy, fz, mx);
   };
   const core::Mesh hull = Box(l, b, 8.0, 20, 10, 16);
-  const runtime::HullPressure loads(hull);
   const auto pose = Placed(tdraft, 0.0);
   const Vec3 ref(0.0, 0.0, tdraft);  // the calm waterplane's point above the keel centre: the earth origin
   const Sea calm = Sea::Regular(0.0, 10.0, 0.0, std::nullopt, kRho, kG);
-  const auto still = loads.Evaluate(calm, 0.0, pose, ref);
-  double errors[2] = {0.0, 0.0};
-  int level = 0;
-  for (double a : {0.01, 0.005}) {
+  auto worst_error = [&](const runtime::HullPressure& loads, double a) {
+    const auto still = loads.Evaluate(calm, 0.0, pose, ref);
     const Sea sea = Sea::Regular(a, 2.0 * std::numbers::pi / w, std::numbers::pi / 2.0, std::nullopt, kRho, kG);
     const Vec3 scale = exact(a, std::numbers::pi / (2.0 * w)).cwiseAbs().cwiseMax(exact(a, 0.0).cwiseAbs());
     double worst = 0.0;
@@ -167,11 +192,19 @@ TEST_CASE("Nonlinear loads: a small regular wave on a box gives the closed-form 
       for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(ours[i] - ref_value[i]) / scale[i]);
       CHECK(std::abs(f.force_n.x() - still.force_n.x()) <= 1e-6 * scale[1]);
     }
-    errors[level++] = worst;
-  }
-  INFO("error of the largest amplitude: a = 0.01 m " << errors[0] << ", a = 0.005 m " << errors[1]);
-  CHECK(errors[0] < 0.005);
-  CHECK(errors[0] / errors[1] == Approx(2.0).epsilon(0.1));
+    return worst;
+  };
+  const runtime::HullPressure coarse(hull), medium(hull, 1), fine(hull, 2);
+  const double e0 = worst_error(coarse, 1e-4), e1 = worst_error(medium, 1e-4), e2 = worst_error(fine, 1e-4);
+  INFO("quadrature error at a = 1e-4 m on 1, 0.5, 0.25 m panels: " << e0 << ", " << e1 << ", " << e2);
+  CHECK(e0 < 0.005);
+  CHECK(std::log2(e0 / e1) == Approx(2.0).margin(0.2));
+  CHECK(std::log2(e1 / e2) == Approx(2.0).margin(0.2));
+  const double n1 = worst_error(fine, 0.01), n2 = worst_error(fine, 0.005);
+  INFO("on 0.25 m panels: a = 0.01 m " << n1 << ", a = 0.005 m " << n2);
+  CHECK(worst_error(coarse, 0.01) < 0.006);
+  CHECK(n1 < 0.003);
+  CHECK(n1 / n2 == Approx(2.0).epsilon(0.15));
 }
 
 TEST_CASE("Nonlinear loads: a long wave's crest over the deck is the hydrostatics of the raised level", "[verification][runtime]") {

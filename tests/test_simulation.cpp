@@ -337,7 +337,7 @@ TEST_CASE("Simulation: small beam waves on a box reproduce the frequency domain'
   const double b_visc = 0.05 * 2.0 * std::sqrt(c44 * (i44 + res.frequencies[8].result.added_mass(3, 3)));
   // The excitation: the Froude-Krylov part in closed form (the panel method's converges to it at
   // second order but on these 2 m panels misses the roll moment, a small difference of the sides'
-  // and the bottom's, by 5x; the simulation integrates the same pressure exactly), plus the panel
+  // and the bottom's, by 5x), plus the panel
   // method's diffraction, which both sides share.
   auto excitation = [&](const bem::FrequencyRecord& f) {
     const double w = f.result.omega_rad_s, k = w * w / kG, l = 20.0, bb = 10.0, t = 4.0;
@@ -364,12 +364,16 @@ TEST_CASE("Simulation: small beam waves on a box reproduce the frequency domain'
   REQUIRE(peak > 0);
   REQUIRE(peak + 1 < res.frequencies.size());
   const double a = 0.05;
+  // The simulation's loads on the panels split once (1 m): their quadrature of the wave pressure
+  // is second order, and the roll moment, a small difference, errs 3.6 % at 1.2 rad/s on 2 m.
+  const runtime::HullPressure finer(b.hull, 1);
   for (std::size_t i : {std::size_t{0}, peak, res.frequencies.size() - 1}) {
     const auto& f = res.frequencies[i];
     const double w = f.result.omega_rad_s;
     const auto sea = runtime::Sea::Regular(a, 2.0 * kPi / w, kPi / 2.0, std::nullopt, kRho, kG);
     auto run = s;
     run.sea = &sea;
+    run.hull = &finer;
     run.active = {false, true, true, true, false, false};
     run.roll_b1_nms = b_visc;
     run.dt_s = 0.05;

@@ -122,7 +122,8 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
   }
   sim.hull = std::make_unique<runtime::HullPressure>(pressure_hull, spec.pressure_subdivision);
 
-  // The starting equilibrium.
+  // The starting equilibrium, of the hull the loads integrate (a coarser pressure mesh floats a
+  // little differently from the ship's mesh).
   meshtool::FloatingPosition start;
   start.z_m = intact.draft_guess_m;
   start.heel_rad = core::DegToRad(cs.ship.heel_deg);
@@ -133,13 +134,13 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
   if (spec.condition == "damaged" && spec.start == "flooded") eq_options.lost_spaces = hrm::LostSpaces(*damage);
   meshtool::Equilibrium eq;
   try {
-    eq = meshtool::SolveStableEquilibrium(intact.hull, eq_options, start);
+    eq = meshtool::SolveStableEquilibrium(pressure_hull, eq_options, start);
   } catch (const core::NumericalError& e) {
     // No stable position (the loading capsizes): the run starts at the unstable equilibrium at the
     // start heel and shows the capsize.
     meshtool::EquilibriumOptions fixed;
     fixed.fix_heel = true;
-    eq = meshtool::SolveEquilibrium(intact.hull, eq_options, start, fixed);
+    eq = meshtool::SolveEquilibrium(pressure_hull, eq_options, start, fixed);
     sim.notes.push_back(std::string("no stable floating position (") + e.what() + "): the run starts at the equilibrium at " +
                         Num(core::RadToDeg(start.heel_rad)) + " deg heel");
   }

@@ -311,6 +311,33 @@ Mesh GenerateRoro(const RoroParticulars& p, double h) {
   return sharp;
 }
 
+core::Mesh Triangulate(const core::Mesh& mesh) {
+  core::Mesh out;
+  out.vertices = mesh.vertices;
+  const bool tagged = mesh.tags.size() == mesh.panels.size();
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    const core::Panel& p = mesh.panels[i];
+    const auto& v = p.v;
+    std::size_t pieces = 1;
+    if (p.is_triangle()) {
+      out.panels.push_back(p);
+    } else {
+      auto x = [&](int k) { return mesh.vertices[static_cast<std::size_t>(v[static_cast<std::size_t>(k)])]; };
+      if ((x(2) - x(0)).norm() <= (x(3) - x(1)).norm()) {
+        out.panels.push_back(core::Panel::Triangle(v[0], v[1], v[2]));
+        out.panels.push_back(core::Panel::Triangle(v[0], v[2], v[3]));
+      } else {
+        out.panels.push_back(core::Panel::Triangle(v[0], v[1], v[3]));
+        out.panels.push_back(core::Panel::Triangle(v[1], v[2], v[3]));
+      }
+      pieces = 2;
+    }
+    if (tagged)
+      for (std::size_t k = 0; k < pieces; ++k) out.tags.push_back(mesh.tags[i]);
+  }
+  return out;
+}
+
 core::Mesh Refine(const core::Mesh& mesh, int levels) {
   core::Mesh out = mesh;
   for (int level = 0; level < levels; ++level) {

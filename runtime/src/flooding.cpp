@@ -118,22 +118,83 @@ LumpCompartment::LumpCompartment(std::string name, core::Mesh mesh, double perme
   if (!(integrals.volume.x() > 0.0)) throw InputError("compartment '" + name_ + "': its mesh encloses no volume (closed and outward expected)");
   capacity_ = mu_ * integrals.volume.x();
   centroid_ = integrals.volume_centroid;
+  // Its surface as triangles, as core::Integrate takes it (a flat quad as two, a warped one as
+  // four about its vertex mean).
+  for (std::size_t i = 0; i < mesh_.panels.size(); ++i) {
+    const auto& pn = mesh_.panels[i];
+    if (pn.is_triangle()) {
+      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 1), mesh_.vertex(pn, 2)});
+      continue;
+    }
+    const auto g = mesh_.Geometry(i);
+    if (g.warp <= 1e-9 * g.diameter) {
+      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 1), mesh_.vertex(pn, 2)});
+      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 2), mesh_.vertex(pn, 3)});
+      continue;
+    }
+    Vec3 mean = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) mean += mesh_.vertex(pn, k);
+    mean /= 4.0;
+    for (int k = 0; k < 4; ++k) triangles_.push_back({mesh_.vertex(pn, k), mesh_.vertex(pn, (k + 1) % 4), mean});
+  }
 }
 
 namespace {
 
-// Heel and trim of R = Rz(yaw) Ry(trim) Rx(heel): the vertical, all a level needs.
-meshtool::FloatingPosition PositionAt(const core::RigidTransform& earth_from_ship, double level) {
-  const auto& r = earth_from_ship.rotation;
-  meshtool::FloatingPosition p;
-  p.trim_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  p.heel_rad = std::atan2(r(2, 1), r(2, 2));
-  // The ship origin's height is the translation's z; the level above it along the vertical.
-  p.z_m = level - earth_from_ship.translation.z();
-  return p;
+// The compartment's triangles in the earth frame, per thread, reused between calls.
+std::vector<std::array<Vec3, 3>>& EarthTriangles(const std::vector<std::array<Vec3, 3>>& ship, const core::RigidTransform& earth_from_ship) {
+  thread_local std::vector<std::array<Vec3, 3>> earth;
+  earth.resize(ship.size());
+  for (std::size_t i = 0; i < ship.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) earth[i][k] = earth_from_ship.Apply(ship[i][k]);
+  return earth;
 }
 
 }  // namespace
+
+LumpCompartment::Cut LumpCompartment::Below(const std::vector<std::array<Vec3, 3>>& earth, double level) {
+  // The part of the surface under z = level, its triangles' fans integrated with fields that
+  // vanish on the plane (so the plane's own face, the free surface, needs no polygon): by the
+  // divergence theorem V = int (z - L) n_z dA, int x dV = int x (z - L) n_z dA, int z dV =
+  // int (z^2 - L^2) / 2 n_z dA; and the free surface's moments from int_S f n_z dA = 0 for any f
+  // independent of z: int_fs f dA = -int_wet f n_z dA. Every integrand is at most quadratic: the
+  // edge-midpoint rule is exact.
+  Cut c;
+  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& d) {
+    const double sz = 0.5 * ((b - a).cross(d - a)).z() / 3.0;  // A n_z / 3
+    for (const Vec3& m : {Vec3(0.5 * (a + b)), Vec3(0.5 * (b + d)), Vec3(0.5 * (d + a))}) {
+      const double h = m.z() - level;
+      c.volume += h * sz;
+      c.first += Vec3(m.x() * h, m.y() * h, 0.5 * (m.z() * m.z() - level * level)) * sz;
+      c.area -= sz;
+      c.fx -= m.x() * sz;
+      c.fy -= m.y() * sz;
+      c.fxx -= m.x() * m.x() * sz;
+      c.fyy -= m.y() * m.y() * sz;
+    }
+  };
+  for (const auto& x : earth) {
+    const std::array<double, 3> f{x[0].z() - level, x[1].z() - level, x[2].z() - level};
+    if (f[0] >= 0.0 && f[1] >= 0.0 && f[2] >= 0.0) continue;
+    if (f[0] < 0.0 && f[1] < 0.0 && f[2] < 0.0) {
+      add(x[0], x[1], x[2]);
+      continue;
+    }
+    std::array<Vec3, 4> poly;
+    int np = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::size_t j = (k + 1) % 3;
+      if (f[k] < 0.0) poly[static_cast<std::size_t>(np++)] = x[k];
+      if ((f[k] < 0.0) != (f[j] < 0.0)) {
+        Vec3 q = x[k] + (f[k] / (f[k] - f[j])) * (x[j] - x[k]);
+        q.z() = level;
+        poly[static_cast<std::size_t>(np++)] = q;
+      }
+    }
+    for (int k = 1; k + 1 < np; ++k) add(poly[0], poly[static_cast<std::size_t>(k)], poly[static_cast<std::size_t>(k + 1)]);
+  }
+  return c;
+}
 
 std::pair<double, double> LumpCompartment::HeightRange(const core::RigidTransform& earth_from_ship) const {
   double lo = 1e300, hi = -1e300;
@@ -149,15 +210,10 @@ double LumpCompartment::WaterBelow(const core::RigidTransform& earth_from_ship, 
   const auto [lo, hi] = HeightRange(earth_from_ship);
   if (level <= lo) return 0.0;
   if (level >= hi) return capacity_;
-  meshtool::HydrostaticsOptions o;
-  try {
-    return mu_ * meshtool::ComputeHydrostatics(mesh_, PositionAt(earth_from_ship, level), o).volume_m3;
-  } catch (const core::NumericalError&) {
-    return 0.0;  // nothing under the level (a sliver of height)
-  }
+  return std::clamp(mu_ * Below(EarthTriangles(triangles_, earth_from_ship), level).volume, 0.0, capacity_);
 }
 
-LumpState LumpCompartment::State(const core::RigidTransform& earth_from_ship, double water_m3) const {
+LumpState LumpCompartment::State(const core::RigidTransform& earth_from_ship, double water_m3, double level_guess) const {
   const double tol = 1e-12 * capacity_;
   if (!std::isfinite(water_m3)) throw core::NumericalError("compartment '" + name_ + "': its water volume is not finite (" + Num(water_m3) + ")");
   LumpState s;
@@ -171,35 +227,39 @@ LumpState LumpCompartment::State(const core::RigidTransform& earth_from_ship, do
       if (earth_from_ship.Apply(v).z() <= lo) s.centroid_ship_m = v;
     return s;
   }
-  meshtool::HydrostaticsOptions o;
   if (s.water_m3 >= capacity_ - tol) {
     s.full = true;
     s.level_z_earth_m = hi;
-    const auto integrals = core::Integrate(mesh_);
-    s.centroid_ship_m = integrals.volume_centroid;
+    s.centroid_ship_m = centroid_;
     return s;
   }
-  // The level: safeguarded Newton on mu V(z) - water (increasing in z, slope mu A_wp), kept
-  // inside the bracket [a, b] that holds the root, bisection when a step leaves it.
+  // The level: safeguarded Newton on mu V(z) - water (increasing in z, slope mu A_fs), kept
+  // inside the bracket [a, b] that holds the root, bisection when a step leaves it; from the
+  // guess when it lies inside (the caller's last level), else from the linear estimate.
   double a = lo, b = hi;
-  double z = lo + (hi - lo) * (s.water_m3 / capacity_);
-  meshtool::Hydrostatics h;
+  double z = std::isfinite(level_guess) && level_guess > lo && level_guess < hi ? level_guess : lo + (hi - lo) * (s.water_m3 / capacity_);
+  Cut cut;
+  const auto& earth = EarthTriangles(triangles_, earth_from_ship);
   for (int it = 0; it < 100; ++it) {
-    h = meshtool::ComputeHydrostatics(mesh_, PositionAt(earth_from_ship, z), o);
-    const double f = mu_ * h.volume_m3 - s.water_m3;
+    cut = Below(earth, z);
+    const double f = mu_ * cut.volume - s.water_m3;
     if (std::abs(f) <= tol) break;
     if (f < 0.0) a = z; else b = z;
-    const double slope = mu_ * h.waterplane_area_m2;
+    const double slope = mu_ * cut.area;
     double next = slope > 0.0 ? z - f / slope : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     if (b - a <= 1e-12 * (hi - lo)) break;
     z = next;
   }
   s.level_z_earth_m = z;
-  s.centroid_ship_m = h.centre_of_buoyancy_m;
-  s.free_surface_area_m2 = mu_ * h.waterplane_area_m2;
-  s.i_xx_m4 = mu_ * h.i_xx_m4;
-  s.i_yy_m4 = mu_ * h.i_yy_m4;
+  const Vec3 centre_earth = cut.volume > 0.0 ? Vec3(cut.first / cut.volume) : Vec3(earth_from_ship.Apply(centroid_));
+  s.centroid_ship_m = earth_from_ship.rotation.transpose() * (centre_earth - earth_from_ship.translation);
+  s.free_surface_area_m2 = mu_ * cut.area;
+  if (cut.area > 0.0) {
+    const double cx = cut.fx / cut.area, cy = cut.fy / cut.area;
+    s.i_xx_m4 = mu_ * (cut.fyy - cut.area * cy * cy);
+    s.i_yy_m4 = mu_ * (cut.fxx - cut.area * cx * cx);
+  }
   return s;
 }
 
@@ -218,12 +278,18 @@ FloodingModel::FloodingModel(std::vector<LumpCompartment> compartments, std::vec
 }
 
 FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship,
-                                             const std::vector<double>& water_m3) const {
+                                             const std::vector<double>& water_m3, std::vector<double>* levels) const {
   Rates r;
   const std::size_t n = compartments_.size();
   r.dvdt_m3_s.assign(n, 0.0);
   r.states.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) r.states.push_back(compartments_[i].State(earth_from_ship, water_m3.at(i)));
+  const bool guessed = levels && levels->size() == n;
+  for (std::size_t i = 0; i < n; ++i)
+    r.states.push_back(compartments_[i].State(earth_from_ship, water_m3.at(i), guessed ? (*levels)[i] : std::numeric_limits<double>::quiet_NaN()));
+  if (levels) {
+    levels->resize(n);
+    for (std::size_t i = 0; i < n; ++i) (*levels)[i] = r.states[i].level_z_earth_m;
+  }
   r.opening_m3_s.reserve(openings_.size());
   for (const auto& o : openings_) {
     std::vector<Vec3> poly;

@@ -193,6 +193,7 @@ struct Model {
   mutable bool heel_outside = false;
   mutable double heel_outside_t = 0.0, heel_outside_phi = 0.0;
   mutable std::size_t wet_panels = 0;
+  mutable std::vector<double> flood_levels{};  // the lumps' last levels: where the next search starts
   // The tanks' loads over the present step (ship frame, about O).
   Vector6 tank_loads = Vector6::Zero();
 
@@ -228,7 +229,7 @@ struct Model {
 
     if (s.flooding) {
       std::vector<double> water(y.begin() + 12, y.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
-      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water);
+      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels);
       for (std::size_t i = 0; i < nc; ++i) {
         const auto& st = rates.states[i];
         const double mw = rho * st.water_m3;

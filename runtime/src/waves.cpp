@@ -96,6 +96,8 @@ Sea::Sea(std::vector<WaveComponent> components, std::optional<double> depth_m, d
                        Num(c.amplitude_m) + " m, omega " + Num(c.omega_rad_s) + " rad/s, k " + Num(c.wavenumber_per_m) + " 1/m");
     kx_.push_back(c.wavenumber_per_m * std::cos(c.heading_rad));
     ky_.push_back(c.wavenumber_per_m * std::sin(c.heading_rad));
+    crest_bound_ += c.amplitude_m;
+    if (depth_) depth_factor_.push_back(1.0 / (1.0 + std::exp(-2.0 * c.wavenumber_per_m * *depth_)));
   }
 }
 
@@ -144,7 +146,7 @@ double Sea::Elevation(double x, double y, double t) const {
   double eta = 0.0;
   for (std::size_t j = 0; j < components_.size(); ++j) {
     const auto& c = components_[j];
-    eta += c.amplitude_m * std::cos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
+    eta += c.amplitude_m * detail::PhaseCos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
   }
   return eta;
 }
@@ -168,29 +170,34 @@ double Sea::Pressure(double x, double y, double z, double t, double eta) const {
       // cosh k(zs + h) / cosh kh without overflow for large kh.
       f = std::exp(k * zs) * (1.0 + std::exp(-2.0 * k * (zs + h))) / (1.0 + std::exp(-2.0 * k * h));
     }
-    dyn += c.amplitude_m * f * std::cos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
+    dyn += c.amplitude_m * f * detail::PhaseCos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
   }
   return rho_ * g_ * (dyn - z);
 }
 
-double Sea::PressureAt(double x, double y, double z, double t) const {
-  constexpr std::size_t kCache = 64;
+double Sea::PressureAt(double x, double y, double z, double t, double* eta_out) const {
+  constexpr std::size_t kCache = 256;
   const std::size_t n = components_.size();
-  if (n > kCache) return Pressure(x, y, z, t, Elevation(x, y, t));
-  std::array<double, kCache> c{};
+  if (n > kCache) {
+    const double eta = Elevation(x, y, t);
+    if (eta_out) *eta_out = eta;
+    return Pressure(x, y, z, t, eta);
+  }
+  std::array<double, kCache> c;
   double eta = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const auto& w = components_[j];
-    c[j] = w.amplitude_m * std::cos(w.omega_rad_s * t - kx_[j] * x - ky_[j] * y + w.phase_rad);
+    c[j] = w.amplitude_m * detail::PhaseCos(w.omega_rad_s * t - kx_[j] * x - ky_[j] * y + w.phase_rad);
     eta += c[j];
   }
+  if (eta_out) *eta_out = eta;
   if (z >= eta) return 0.0;
   const double zs = depth_ ? (z - eta) * *depth_ / (*depth_ + eta) : z - eta;
   double dyn = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const double k = components_[j].wavenumber_per_m;
     double f = std::exp(k * zs);
-    if (depth_) f = f * (1.0 + std::exp(-2.0 * k * (zs + *depth_))) / (1.0 + std::exp(-2.0 * k * *depth_));
+    if (depth_) f = f * (1.0 + std::exp(-2.0 * k * (zs + *depth_))) * depth_factor_[j];
     dyn += c[j] * f;
   }
   return rho_ * g_ * (dyn - z);
@@ -203,7 +210,7 @@ double Sea::LinearDynamicPressure(double x, double y, double z, double t) const 
     const double k = c.wavenumber_per_m;
     double f = std::exp(k * z);
     if (depth_) f = f * (1.0 + std::exp(-2.0 * k * (z + *depth_))) / (1.0 + std::exp(-2.0 * k * *depth_));
-    dyn += c.amplitude_m * f * std::cos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
+    dyn += c.amplitude_m * f * detail::PhaseCos(c.omega_rad_s * t - kx_[j] * x - ky_[j] * y + c.phase_rad);
   }
   return rho_ * g_ * dyn;
 }

@@ -85,6 +85,12 @@ core::Mesh GenerateShape(const ShapeSpec& spec);
 // for convergence studies on a given mesh.
 core::Mesh Refine(const core::Mesh& mesh, int levels = 1);
 
+// Every quad split into two triangles along its shorter diagonal (a warped quad's surface then
+// is those two flat triangles, not the four about its centre the hydrostatics take); triangles,
+// vertices and tags kept. For the nonlinear loads, whose cost grows with the triangles and
+// vertices they evaluate (the four-triangle split adds a vertex per warped quad).
+core::Mesh Triangulate(const core::Mesh& mesh);
+
 // Panel tags used by GenerateRoro.
 inline constexpr int kTagShell = 1;         // bottom and sides up to the bulkhead deck
 inline constexpr int kTagSuperstructure = 2;  // sides above the bulkhead deck

@@ -15,6 +15,8 @@
 // compartment's geometry there (meshtool's exact hydrostatics of the compartment mesh).
 #pragma once
 
+#include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,17 +78,30 @@ class LumpCompartment {
   // beyond the capacity is a full compartment, one below zero an empty one (an integrator's stage
   // may overshoot; the flow rules below stop the filling of a full one and the draining of an
   // empty one). NumericalError for a volume that is not finite.
-  LumpState State(const core::RigidTransform& earth_from_ship, double water_m3) const;
+  // level_guess: where to start the search for the level (the last one found; NaN: none).
+  LumpState State(const core::RigidTransform& earth_from_ship, double water_m3, double level_guess = std::numeric_limits<double>::quiet_NaN()) const;
   // The water below the earth-frame level z (inverse of State's level), m^3.
   double WaterBelow(const core::RigidTransform& earth_from_ship, double level_z_earth_m) const;
   // Centre of the compartment's volume, ship frame.
   const core::Vec3& centroid_ship() const { return centroid_; }
+  // Triangles of its surface (a warped quad counts four).
+  std::size_t triangles() const { return triangles_.size(); }
   // Lowest and highest earth heights of the compartment.
   std::pair<double, double> HeightRange(const core::RigidTransform& earth_from_ship) const;
 
  private:
+  // Integrals over the surface's part under an earth-frame level, its triangles in the earth frame
+  // (earth axes; no permeability).
+  struct Cut {
+    double volume = 0.0;
+    core::Vec3 first = core::Vec3::Zero();  // int x dV
+    double area = 0.0, fx = 0.0, fy = 0.0, fxx = 0.0, fyy = 0.0;  // free surface: int 1, x, y, x^2, y^2 dA
+  };
+  static Cut Below(const std::vector<std::array<core::Vec3, 3>>& earth_triangles, double level);
+
   std::string name_;
   core::Mesh mesh_;
+  std::vector<std::array<core::Vec3, 3>> triangles_;  // ship frame
   double mu_ = 1.0, capacity_ = 0.0;
   core::Vec3 centroid_ = core::Vec3::Zero();
 };
@@ -128,8 +143,11 @@ class FloodingModel {
     std::vector<core::Vec3> jet_direction_ship, opening_centroid_ship;
   };
   // At time t with the ship at earth_from_ship and water_m3 per compartment, in a sea; g for the
-  // flow. NumericalError for a water volume that is not finite.
-  Rates Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship, const std::vector<double>& water_m3) const;
+  // flow. levels, when given: each lump's level search starts from its entry (when it has one per
+  // lump) and the levels found are written back. NumericalError for a water volume that is not
+  // finite.
+  Rates Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship, const std::vector<double>& water_m3,
+                 std::vector<double>* levels = nullptr) const;
 
  private:
   std::vector<LumpCompartment> compartments_;

@@ -34,18 +34,38 @@ class HullPressure {
   // `reference_ship` (a ship-frame point), the hull placed by x_earth = earth_from_ship.Apply(x).
   // Each triangle is clipped against z = eta(x, y, t): the surface's crossing on each cut edge is
   // found on the edge itself (secant steps on z - eta along the edge, to 1e-9 m), so the wetted
-  // polygon's corners lie on the wave surface; the pressure is integrated over the wetted part by
-  // the edge-midpoint rule on each of its triangles (exact for the hydrostatic part, whose
-  // integrand is linear, and for its moment).
+  // polygon's corners lie on the wave surface, where the total pressure is 0. The pressure is
+  // taken linear between its values at the wetted part's corners (the vertices under the surface
+  // and the crossings) and integrated exactly: exact for the hydrostatic part and its moment
+  // (linear in x), second order in the panel size for the wave part. Clusters of triangles wholly
+  // above the highest possible crest are skipped.
   PressureLoads Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship, const core::Vec3& reference_ship) const;
 
   std::size_t triangles() const { return tri_.size(); }
 
  private:
+  // Triangles in spatial clusters (consecutive in Morton order of their centroids), each with a
+  // bounding sphere: a cluster wholly above the highest possible crest is skipped without
+  // touching its vertices.
+  struct Cluster {
+    core::Vec3 centre = core::Vec3::Zero();
+    double radius = 0.0;
+    std::size_t first = 0, count = 0;  // triangles [first, first + count) of tri_
+    std::size_t first_vertex = 0, vertex_count = 0;  // into cluster_vertices_
+  };
+  std::vector<Cluster> clusters_;
+  std::vector<int> cluster_vertices_;
+
   std::vector<core::Vec3> vertices_;
   std::vector<std::array<int, 3>> tri_;
-  std::vector<std::array<int, 2>> edges_;      // vertex pairs
-  std::vector<std::array<int, 3>> tri_edges_;  // per triangle: edges ab, bc, ca
+  struct TriangleWeights {
+    core::Vec3 area_vector_3 = core::Vec3::Zero();  // A n / 3, ship frame
+    std::array<core::Vec3, 3> moment{};             // about the ship origin, ship frame
+    double area = 0.0;
+  };
+  std::vector<TriangleWeights> weights_;
+  std::vector<std::array<int, 2>> edges_;      // vertex pairs, the lower index first
+  std::vector<std::array<int, 3>> tri_edges_;  // per triangle: its edges ab, bc, ca
 };
 
 }  // namespace breach::runtime

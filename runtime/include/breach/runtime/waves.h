@@ -9,6 +9,7 @@
 // lead of the crest at x = y = 0.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -47,6 +48,34 @@ struct Spectrum {
   mutable double scale_ = 0.0;  // alpha g^2 of the hs-normalised shape, computed on first use
 };
 
+namespace detail {
+
+// cos x for the wave phases, inlined where the loads evaluate it at every hull vertex: x reduced
+// by the nearest multiple n of pi/2 with pi/2 split in three parts (Cody and Waite; the first
+// part's 33 bits keep n pi/2 exact for |n| < 2^20), then the minimax polynomials of sin and cos
+// on [-pi/4, pi/4] (fdlibm's coefficients). Within 2 ulp of 1 of std::cos for |x| < 1.6e6
+// (tests/test_nonlinear_loads.cpp); std::cos beyond.
+inline double PhaseCos(double x) {
+  if (!(std::abs(x) < 1.6e6)) return std::cos(x);
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2a = 1.57079632673412561417e+00, kPio2b = 6.07710050630396597660e-11, kPio2c = 2.02226624871116645580e-21;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 2^52: adding it rounds to the nearest whole number
+  const double n = (x * kTwoOverPi + kRound) - kRound;
+  const double r = ((x - n * kPio2a) - n * kPio2b) - n * kPio2c;
+  const double z = r * r;
+  const double c = 1.0 - 0.5 * z +
+                   z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * (2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const double s = r + r * z * (-1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  switch (static_cast<long long>(n) & 3) {
+    case 0: return c;
+    case 1: return -s;
+    case 2: return -c;
+    default: return s;
+  }
+}
+
+}  // namespace detail
+
 class Sea {
  public:
   Sea() = default;
@@ -84,12 +113,15 @@ class Sea {
   double Pressure(double x, double y, double z, double t, double eta) const;
   // Pressure(x, y, z, t, Elevation(x, y, t)) in one pass over the components (each phase's
   // cosine computed once).
-  double PressureAt(double x, double y, double z, double t) const;
+  // eta_out, when given, receives the elevation Elevation(x, y, t).
+  double PressureAt(double x, double y, double z, double t, double* eta_out = nullptr) const;
   // The linear (small-amplitude) dynamic pressure at z <= 0 without stretching: rho g sum a_j
   // f_j(z) cos(theta_j), f = e^{kz} or cosh k(z + h) / cosh kh. For the linear checks.
   double LinearDynamicPressure(double x, double y, double z, double t) const;
   // Significant height of the components, 4 sqrt(sum a_j^2 / 2).
   double SignificantHeight() const;
+  // The sum of the amplitudes: no point of the surface is higher (0 for calm water), m.
+  double CrestBound() const { return crest_bound_; }
 
  private:
   std::vector<WaveComponent> components_;
@@ -97,6 +129,8 @@ class Sea {
   double rho_ = 1025.0, g_ = 9.80665;
   // Per component: cos and sin of heading, for the phase.
   std::vector<double> kx_, ky_;
+  double crest_bound_ = 0.0;
+  std::vector<double> depth_factor_;  // finite depth: 1 / (1 + e^{-2 k h}) per component
 };
 
 }  // namespace breach::runtime
