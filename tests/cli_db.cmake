@@ -128,6 +128,44 @@ endforeach()
 expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_exports.py ${WORK}/ship.h5 ${WORK}/export-bemio ${WORK}/export-wamit ${WORK}/export-csv
               ${CMAKE_CURRENT_LIST_DIR}/data/runtime/bemio-sphere.h5)
 expect_text("${last_out}" "check_exports: ok")
+# The exports as the runtime's database (issue 21: files from other codes): the intact barge in
+# 0.3 m, 7 s beam waves from the BEMIO file (its scattering part) and from the WAMIT .1/.3 (the
+# total excitation less the loads' own linear Froude-Krylov force) against the database itself
+# (two heels, the BEMIO and WAMIT files one): the largest roll within 1 % (BEMIO) and 3 % (WAMIT:
+# the panel method's Froude-Krylov on 1 m panels differs from the pressure integral's).
+set(route_rolls "")
+foreach(db ship.h5 export-bemio/intact_heel0.h5 export-wamit/intact_heel0.1)
+  file(WRITE ${WORK}/sim-route.toml "${case_text}
+[simulation]
+duration_s = 60.0
+database = \"${db}\"
+condition = \"intact\"
+wave_amplitude_m = 0.3
+wave_period_s = 7.0
+roll_damping_b1_nms = 2.0e5
+")
+  expect_status(0 ${BREACH} simulate ${WORK}/sim-route.toml --json -q)
+  string(JSON roll GET "${last_out}" max_roll_deg)
+  string(JSON notes GET "${last_out}" notes)
+  list(APPEND route_rolls ${roll})
+endforeach()
+expect_text("${notes}" "WAMIT output")
+expect_text("${notes}" "no heel axis")
+list(GET route_rolls 0 roll_db)
+list(GET route_rolls 1 roll_bemio)
+list(GET route_rolls 2 roll_wamit)
+execute_process(COMMAND ${PY} -c "import sys; d, b, w = map(float, sys.argv[1:4]); sys.exit(0 if abs(b - d) < 0.01 * d and abs(w - d) < 0.03 * d else 1)"
+                ${roll_db} ${roll_bemio} ${roll_wamit} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate from the exports: largest roll ${roll_db} deg (database), ${roll_bemio} (BEMIO, 1 %), ${roll_wamit} (WAMIT, 3 %)")
+endif()
+file(READ ${WORK}/export-wamit/intact_heel0.1 wamit_text)
+file(WRITE ${WORK}/bad-wamit.1 "${wamit_text}7.0 3 3 oops 1.0\n")
+string(REPLACE "export-wamit/intact_heel0.1" "bad-wamit.1" bad_route "${case_text}\n[simulation]\ndatabase = \"bad-wamit.1\"\n")
+file(WRITE ${WORK}/sim-bad-wamit.toml "${bad_route}")
+expect_status(2 ${BREACH} simulate ${WORK}/sim-bad-wamit.toml)
+expect_text("${last_err}" "bad-wamit.1:")
+expect_text("${last_err}" "found 'oops'")
 expect_status(2 ${BREACH} db export ${WORK}/ship.h5 --format wamit -o ${WORK}/export-x --heel 3)
 expect_text("${last_err}" "no heel of 3 deg (its heels: 0, 5 deg)")
 expect_status(2 ${BREACH} db export ${WORK}/ship.h5 --format wamit -o ${WORK}/export-x --condition flooded)

@@ -138,3 +138,35 @@ expect_text("${notes}" "shallow-water solver")
 file(WRITE ${WORK}/bad-tank.toml "${barge_ship}[[tank]]\nname = \"t\"\ndepth_m = 0.5\n")
 expect_status(2 ${BREACH} simulate ${WORK}/bad-tank.toml)
 expect_text("${last_err}" "floor")
+
+# A database from another code (issue 21): the BEMIO sphere of HydroChrono's decay test
+# (../shared/reference/formats/bemio-sphere.h5, WAMIT coefficients) as the case's database, heave
+# released 0.1 m above equilibrium: the heave decay meets HydroChrono's extremes (2 % of the
+# release, 1 % in time; tests/support/check_sphere_decay.py); the output says where the data came
+# from and that the file has no heel axis.
+expect_status(0 ${BREACH} mesh generate sphere --radius 5 --centre 0 0 5 --panel-size 0.35 -o ${WORK}/sphere.gdf)
+file(COPY ${CMAKE_CURRENT_LIST_DIR}/data/runtime/bemio-sphere.h5 DESTINATION ${WORK})
+file(WRITE ${WORK}/sphere.toml "[ship]
+name = \"sphere\"
+mesh = \"sphere.gdf\"
+draft_m = 5.0
+displacement_m3 = 261.79938779914943
+cog_m = [0.0, 0.0, 3.0]
+radii_of_gyration_m = [2.0, 2.0, 2.0]
+reference_point_m = [0.0, 0.0, 5.0]
+[environment]
+rho_kg_m3 = 1000.0
+g_m_s2 = 9.81
+[simulation]
+duration_s = 20.0
+time_step_s = 0.015
+dofs = [\"heave\"]
+initial_heave_m = 0.1
+database = \"bemio-sphere.h5\"
+")
+expect_status(0 ${BREACH} simulate ${WORK}/sphere.toml --json -q --csv ${WORK}/sphere-run.csv)
+string(JSON sphere_notes GET "${last_out}" notes)
+expect_text("${sphere_notes}" "BEMIO file")
+expect_text("${sphere_notes}" "no heel axis")
+expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_sphere_decay.py ${WORK}/sphere-run.csv 0.1)
+expect_text("${last_out}" "check_sphere_decay: ok")

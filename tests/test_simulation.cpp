@@ -9,8 +9,10 @@
 
 #include "breach/bem/sweep.h"
 #include "breach/core/error.h"
+#include "breach/core/units.h"
 #include "breach/database/bemio.h"
 #include "breach/dynamics/rigid_body.h"
+#include "breach/loading/simulation.h"
 #include "breach/meshtool/generate.h"
 #include "breach/meshtool/hydrostatics.h"
 #include "breach/runtime/radiation.h"
@@ -472,4 +474,47 @@ TEST_CASE("Simulation: a partly filled tank (shallow-water solver) damps the rol
   CHECK(best + 1 < depths.size());
   CHECK(left[best] < 0.5 * std::min(left.front(), left.back()));
   CHECK(worst_conservation < 1e-12);
+}
+
+TEST_CASE("Simulation: the diffraction force at a heading between the database's is interpolated in the angle", "[unit][runtime]") {
+  // Headings 90, 180 and 350 deg: a component at 135 deg gets the mean of the first two; one at
+  // 5 deg lies 15 deg along the 100 deg arc across north from 350 to 90 deg; one at 270 deg 90 deg
+  // along the 170 deg arc from 180 to 350; one at 90 deg the table's own. With 90 and 180 alone,
+  // 270 deg lies between none (each arc spans at most 180 deg): refused, naming the headings.
+  loading::SimulationCase sim;
+  sim.case_file.path = "case.toml";
+  sim.spec.database = "ship.h5";
+  loading::SimulationCase::Tables tb;
+  tb.omega_rad_s = {0.5, 1.0};
+  tb.headings_rad = {kPi / 2.0, kPi, core::DegToRad(350.0)};
+  core::Matrix6Xcd x(6, 3);
+  x.setZero();
+  x(1, 0) = {1.0, 2.0};   // 90 deg
+  x(1, 1) = {3.0, -2.0};  // 180 deg
+  x(1, 2) = {5.0, 0.0};   // 350 deg
+  tb.diffraction = {{x, x}};
+  tb.added_mass = {{core::Matrix66::Zero(), core::Matrix66::Zero()}};
+  tb.damping = tb.added_mass;
+  sim.tables = tb;
+  sim.setup.hydro = runtime::HydroInput{};
+  sim.setup.hydro->heel_rad = {0.0};
+  auto at = [&](double heading_deg) {
+    const runtime::Sea sea = runtime::Sea::Regular(1.0, 2.0 * kPi / 0.75, core::DegToRad(heading_deg), std::nullopt, kRho, kG);
+    return loading::SetupWithSea(sim, sea).hydro->diffraction.at(0).at(0)[1];
+  };
+  CHECK(std::abs(at(135.0) - std::complex<double>(2.0, 0.0)) < 1e-12);
+  CHECK(std::abs(at(90.0) - std::complex<double>(1.0, 2.0)) < 1e-12);
+  const double s = 15.0 / 100.0;
+  CHECK(std::abs(at(5.0) - ((1.0 - s) * std::complex<double>(5.0, 0.0) + s * std::complex<double>(1.0, 2.0))) < 1e-12);
+  const double u = 90.0 / 170.0;
+  CHECK(std::abs(at(270.0) - ((1.0 - u) * std::complex<double>(3.0, -2.0) + u * std::complex<double>(5.0, 0.0))) < 1e-12);
+  tb.headings_rad = {kPi / 2.0, kPi};
+  tb.diffraction = {{x.leftCols(2), x.leftCols(2)}};
+  sim.tables = tb;
+  try {
+    (void)at(270.0);
+    FAIL("expected an InputError");
+  } catch (const core::InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("the wave heading 270 deg lies between none of its headings (90, 180 deg"));
+  }
 }

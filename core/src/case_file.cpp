@@ -452,6 +452,7 @@ Case ParseCase(const std::string& text, const std::string& path) {
       r.Fail(*sim, "wave", "an irregular sea needs hs_m > 0 and tp_s > 0");
     if (auto db = r.OptString("database")) s.database = ResolvePath(*db, c.directory);
     s.database_condition = r.StringOr("database_condition", "intact");
+    s.database_origin_m = r.OptVec3("database_origin_m");
     s.radiation = r.OneOf("radiation", "memory", {"memory", "constant"});
     s.roll_b1_nms = r.NumberOr("roll_damping_b1_nms", 0.0);
     s.roll_b2_nms2 = r.NumberOr("roll_damping_b2_nms2", 0.0);

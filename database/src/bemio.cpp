@@ -1,6 +1,8 @@
 #include "breach/database/bemio.h"
 
 #include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "breach/core/error.h"
 #include "breach/database/hdf5.h"
@@ -25,6 +27,17 @@ core::Matrix66 Matrix(const H5Array& a, std::size_t offset, std::size_t stride, 
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) m(i, j) = scale * a.data[(static_cast<std::size_t>(6 * i + j)) * stride + offset];
   return m;
+}
+
+// Whether every level of the path exists (H5Lexists needs the groups above it).
+bool HasPath(const std::string& file, const std::string& path) {
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t slash = path.find('/', at);
+    if (!HasDataset(file, path.substr(0, slash))) return false;
+    if (slash == std::string::npos) return true;
+    at = slash + 1;
+  }
 }
 
 }  // namespace
@@ -71,7 +84,34 @@ BemioBody ReadBemio(const std::string& path) {
     b.irf_t_s.clear();  // optional: breach computes its own from the damping
     b.irf.clear();
   }
+  // Headings and excitation.
+  if (HasPath(path, "simulation_parameters/wave_dir")) {
+    for (double d : ReadDataset(path, "simulation_parameters/wave_dir").data) b.headings_rad.push_back(d * std::numbers::pi / 180.0);
+    b.headings_given = true;
+  } else {
+    b.headings_rad = {0.0};
+  }
+  const std::size_t nh = b.headings_rad.size();
+  const std::string per_h = "6 x " + std::to_string(nh) + " x " + std::to_string(nf) + " values (DOF x heading x frequency)";
+  auto excitation = [&](const std::string& group, std::vector<core::Matrix6Xcd>& out) {
+    const H5Array re = Read(path, h + group + "re", 6 * nh * nf, per_h);
+    const H5Array im = Read(path, h + group + "im", 6 * nh * nf, per_h);
+    const double scale = b.rho_kg_m3 * b.g_m_s2;
+    for (std::size_t f = 0; f < nf; ++f) {
+      core::Matrix6Xcd x(6, static_cast<Eigen::Index>(nh));
+      for (std::size_t i = 0; i < 6; ++i)
+        for (std::size_t k = 0; k < nh; ++k) {
+          const std::size_t at = (i * nh + k) * nf + f;
+          x(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = scale * std::complex<double>(re.data[at], im.data[at]);
+        }
+      out.push_back(x);
+    }
+  };
+  if (HasPath(path, h + "excitation/re")) excitation("excitation/", b.excitation);
+  if (HasPath(path, h + "excitation/scattering/re")) excitation("excitation/scattering/", b.scattering);
   return b;
 }
+
+bool IsBemioFile(const std::string& path) { return HasPath(path, "body1/hydro_coeffs/added_mass/all"); }
 
 }  // namespace breach::database

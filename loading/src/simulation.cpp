@@ -10,8 +10,10 @@
 #include "breach/core/atomic_file.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
+#include "breach/database/bemio.h"
 #include "breach/database/hdf5.h"
 #include "breach/database/hydro_db.h"
+#include "breach/database/wamit.h"
 #include "breach/hrm/damage.h"
 #include "breach/loading/damage.h"
 #include "breach/meshtool/io.h"
@@ -92,6 +94,122 @@ void ApplyOverrides(core::SimulationSpec& spec, const SimulationOverrides& ov) {
 }
 
 }  // namespace
+
+// Radiation and diffraction from another code's file (a BEMIO HDF5 file, or WAMIT's .1 with its
+// .3): one condition, so one heel node. The coefficients and phases refer to the file's origin,
+// `database_origin_m` in the ship frame (default O); they are moved to O. A total excitation
+// (WAMIT's .3) less the linear Froude-Krylov force of the loads' own hull leaves the diffraction
+// part the runtime adds to its nonlinear Froude-Krylov. False when the file is neither (a breach
+// database).
+bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, double dt) {
+  const std::string& path = spec.database;
+  const bool wamit = path.size() > 2 && path.substr(path.size() - 2) == ".1";
+  if (!wamit && !database::IsBemioFile(path)) return false;
+  const core::Case& cs = sim.case_file;
+  const double rho = cs.environment.rho_kg_m3, g = cs.environment.g_m_s2;
+  std::vector<double> omega, headings;
+  std::vector<core::Matrix66> added, damping;
+  std::vector<core::Matrix6Xcd> x;
+  core::Matrix66 a_inf = core::Matrix66::Zero();
+  bool has_inf = false, total = false;
+  std::string what;
+  if (wamit) {
+    auto w = database::ReadWamit(path, rho, g);
+    omega = std::move(w.omega_rad_s);
+    added = std::move(w.added_mass);
+    damping = std::move(w.damping);
+    a_inf = w.added_mass_infinite;
+    has_inf = w.has_infinite;
+    headings = std::move(w.headings_rad);
+    x = std::move(w.excitation);
+    total = true;
+    what = "WAMIT output " + path + (w.excitation_file.empty() ? " (no .3 beside it: no diffraction)" : " and " + w.excitation_file) +
+           " (rho and g of the case)";
+  } else {
+    auto b = database::ReadBemio(path);
+    omega = std::move(b.omega_rad_s);
+    added = std::move(b.added_mass);
+    damping = std::move(b.damping);
+    a_inf = b.added_mass_infinite;
+    has_inf = true;
+    headings = std::move(b.headings_rad);
+    total = b.scattering.empty();
+    x = total ? std::move(b.excitation) : std::move(b.scattering);
+    what = "BEMIO file " + path + " (from " + b.code + (b.headings_given ? "" : "; no wave_dir: its one heading taken as 0 deg") + ")";
+    if (std::abs(b.rho_kg_m3 - rho) > 1e-9 * rho || std::abs(b.g_m_s2 - g) > 1e-9 * g)
+      sim.notes.push_back("the BEMIO file's rho " + Num(b.rho_kg_m3) + " and g " + Num(b.g_m_s2) + " differ from the case's " + Num(rho) + " and " + Num(g) +
+                          ": its dimensional values are used as they are");
+  }
+  // Moved from the file's origin P to O: velocities v_P = v_O + w x r with r = P - O, so
+  // [v_P; w] = T [v_O; w], T = [[I, -[r]x], [0, I]]; loads [F; M_O] = T^T [F; M_P]; the phase
+  // from the crest at P to the crest at O, X_O = X_P e^{-i k (r_x cos b + r_y sin b)}.
+  const Vec3 r = spec.database_origin_m.value_or(sim.setup.reference_ship_m) - sim.setup.reference_ship_m;
+  core::Matrix66 t = core::Matrix66::Identity();
+  t.block<3, 3>(0, 3) << 0.0, r.z(), -r.y(), -r.z(), 0.0, r.x(), r.y(), -r.x(), 0.0;  // -[r]x
+  auto move = [&](const core::Matrix66& m) -> core::Matrix66 { return t.transpose() * m * t; };
+  for (auto& m : added) m = move(m);
+  for (auto& m : damping) m = move(m);
+  a_inf = move(a_inf);
+  const std::optional<double> depth = cs.environment.water_depth_m;
+  for (std::size_t f = 0; f < x.size(); ++f) {
+    const double k = runtime::Wavenumber(omega[f], depth, g);
+    for (Eigen::Index b = 0; b < x[f].cols(); ++b) {
+      const double beta = headings[static_cast<std::size_t>(b)];
+      const std::complex<double> shift = std::polar(1.0, -k * (r.x() * std::cos(beta) + r.y() * std::sin(beta)));
+      x[f].col(b) = (t.transpose().cast<std::complex<double>>() * x[f].col(b)) * shift;
+    }
+  }
+  if (total && !x.empty()) {
+    // The linear Froude-Krylov force of the loads' hull at the start's draft, upright, O over the
+    // earth origin: F(a) = a X + a^2 Y + ..., so X = (4 F(a) - F(2 a)) / (2 a) (dynamic part, the
+    // calm water's subtracted), real part at t = 0 and minus the imaginary at a quarter period.
+    runtime::Vector6 p0 = runtime::Vector6::Zero();
+    p0[2] = sim.setup.position0[2];
+    const auto pose = runtime::PoseOf(p0, sim.setup.reference_ship_m);
+    const runtime::Sea calm({}, depth, rho, g);
+    const auto still = sim.hull->Evaluate(calm, 0.0, pose, sim.setup.reference_ship_m);
+    auto dynamic = [&](const runtime::Sea& sea, double time) {
+      const auto l = sim.hull->Evaluate(sea, time, pose, sim.setup.reference_ship_m);
+      runtime::Vector6 v;
+      v << l.force_n - still.force_n, l.moment_nm - still.moment_nm;
+      return v;
+    };
+    const double a = 0.01;
+    for (std::size_t f = 0; f < x.size(); ++f)
+      for (Eigen::Index b = 0; b < x[f].cols(); ++b) {
+        const double period = 2.0 * core::kPi / omega[f], beta = headings[static_cast<std::size_t>(b)];
+        const runtime::Sea s1 = runtime::Sea::Regular(a, period, beta, depth, rho, g), s2 = runtime::Sea::Regular(2.0 * a, period, beta, depth, rho, g);
+        const runtime::Vector6 re = (4.0 * dynamic(s1, 0.0) - dynamic(s2, 0.0)) / (2.0 * a);
+        const runtime::Vector6 im = -(4.0 * dynamic(s1, period / 4.0) - dynamic(s2, period / 4.0)) / (2.0 * a);
+        for (int i = 0; i < 6; ++i) x[f](i, b) -= std::complex<double>(re[i], im[i]);
+      }
+    what += "; its total excitation less the linear Froude-Krylov force of the loads' hull: the diffraction part";
+  }
+  runtime::HydroInput h;
+  h.heel_rad = {sim.setup.position0[3]};
+  SimulationCase::Tables tables;
+  tables.omega_rad_s = omega;
+  tables.headings_rad = headings;
+  if (!x.empty()) tables.diffraction.push_back(x);
+  tables.added_mass.push_back(added);
+  tables.damping.push_back(damping);
+  if (spec.radiation == "memory") {
+    if (!has_inf) sim.notes.push_back("A(inf) taken as A at the highest frequency (the file has no PER = 0 block)");
+    h.added_mass_infinite.push_back(has_inf ? a_inf : added.back());
+    std::vector<double> tt;
+    for (double q = 0.0; q <= 60.0 + 1e-9; q += dt) tt.push_back(q);
+    h.irf.push_back(runtime::ImpulseResponse(omega, damping, tt));
+  }
+  h.irf_dt_s = dt;
+  if (x.empty()) tables.headings_rad.clear();
+  sim.tables = std::move(tables);
+  sim.setup.hydro = std::move(h);
+  sim.notes.push_back("radiation and diffraction from the " + what + ": one condition, no heel axis, about " +
+                      (spec.database_origin_m ? "database_origin_m" : std::string("the reference point")) +
+                      "; no mesh hash to check: it must be this hull's; " +
+                      (spec.radiation == "constant" ? "A and B constant at the wave frequency" : "Cummins' equation with K(t) to 60 s from its B"));
+  return true;
+}
 
 SimulationCase PrepareSimulation(const LoadingCondition& intact, const SimulationOverrides& ov) {
   if (!intact.case_file) throw InputError("simulation: a case file is needed (the ship's mass, centre of gravity and radii of gyration)");
@@ -262,7 +380,9 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
 
   // Hydrodynamics from a database file.
   double dt = spec.time_step_s;
-  if (!spec.database.empty()) {
+  if (!spec.database.empty() && UseForeignDatabase(sim, spec, dt > 0.0 ? dt : 0.05)) {
+    if (dt == 0.0) dt = 0.05;
+  } else if (!spec.database.empty()) {
     const auto summary = database::ReadDatabaseSummary(spec.database);
     const std::string hash = core::GeometryHash({&intact.hull});
     if (summary.mesh_hash != hash)
@@ -417,16 +537,43 @@ runtime::SimulationSetup SetupWithSea(const SimulationCase& sim, const runtime::
   const auto& tb = *sim.tables;
   auto& h = *s.hydro;
   const auto& comps = sea.components();
-  std::vector<std::size_t> heading_index(comps.size(), 0);
-  for (std::size_t c = 0; c < comps.size(); ++c) {
+  // Each component's heading between two of the database's: the pair whose arc (counter-clockwise,
+  // at most 180 deg) holds it and is the shortest, the force linear in the angle between them
+  // (exact at a database heading).
+  struct Bracket {
+    std::size_t a = 0, b = 0;
+    double s = 0.0;
+  };
+  std::vector<Bracket> bracket(comps.size());
+  for (std::size_t c = 0; c < comps.size() && !tb.diffraction.empty(); ++c) {
+    double best = 1e300;
     bool found = false;
-    for (std::size_t k = 0; k < tb.headings_rad.size(); ++k)
-      if (std::abs(std::remainder(comps[c].heading_rad - tb.headings_rad[k], 2.0 * core::kPi)) < 1e-6) heading_index[c] = k, found = true;
+    for (std::size_t i = 0; i < tb.headings_rad.size(); ++i) {
+      const double off = std::remainder(comps[c].heading_rad - tb.headings_rad[i], 2.0 * core::kPi);
+      if (std::abs(off) < 1e-9) {
+        bracket[c] = {i, i, 0.0};
+        found = true;
+        best = 0.0;
+        break;
+      }
+      for (std::size_t j = 0; j < tb.headings_rad.size(); ++j) {
+        if (j == i) continue;
+        double arc = std::fmod(tb.headings_rad[j] - tb.headings_rad[i], 2.0 * core::kPi);
+        if (arc < 0.0) arc += 2.0 * core::kPi;
+        double pos = std::fmod(off, 2.0 * core::kPi);
+        if (pos < 0.0) pos += 2.0 * core::kPi;
+        if (arc > 0.0 && arc <= core::kPi + 1e-12 && pos <= arc && arc < best) {
+          best = arc;
+          bracket[c] = {i, j, pos / arc};
+          found = true;
+        }
+      }
+    }
     if (!found) {
       std::string list;
       for (double b : tb.headings_rad) list += (list.empty() ? "" : ", ") + Num(core::RadToDeg(b));
-      throw InputError("database " + sim.spec.database + " has no heading " + Num(core::RadToDeg(comps[c].heading_rad)) + " deg (it has " + list +
-                           " deg); heading interpolation is not implemented",
+      throw InputError("database " + sim.spec.database + ": the wave heading " + Num(core::RadToDeg(comps[c].heading_rad)) +
+                           " deg lies between none of its headings (" + list + " deg; interpolation spans at most 180 deg between two)",
                        {sim.case_file.path, sim.spec.line, 0, -1});
     }
   }
@@ -434,8 +581,12 @@ runtime::SimulationSetup SetupWithSea(const SimulationCase& sim, const runtime::
   bool outside = false;
   for (std::size_t node = 0; node < tb.diffraction.size(); ++node) {
     std::vector<runtime::Vector6cd> xd;
-    for (std::size_t c = 0; c < comps.size(); ++c)
-      xd.push_back(AtOmega(tb.omega_rad_s, tb.diffraction[node], heading_index[c], comps[c].omega_rad_s, &outside));
+    for (std::size_t c = 0; c < comps.size(); ++c) {
+      const auto& br = bracket[c];
+      runtime::Vector6cd x = AtOmega(tb.omega_rad_s, tb.diffraction[node], br.a, comps[c].omega_rad_s, &outside);
+      if (br.s > 0.0) x = (1.0 - br.s) * x + br.s * AtOmega(tb.omega_rad_s, tb.diffraction[node], br.b, comps[c].omega_rad_s, &outside);
+      xd.push_back(x);
+    }
     h.diffraction.push_back(std::move(xd));
   }
   if (sim.spec.radiation == "constant") {

@@ -126,6 +126,9 @@ struct SimulationSpec {
   // Hydrodynamics: a database file (relative to the case) and its condition; radiation "memory"
   // (Cummins) or "constant" (A and B at the regular wave's frequency); none without a database.
   std::string database, database_condition = "intact", radiation = "memory";
+  // A BEMIO or WAMIT database: the ship-frame point its coefficients and phases refer to (none: the
+  // reference point).
+  std::optional<Vec3> database_origin_m;
   double roll_b1_nms = 0.0, roll_b2_nms2 = 0.0;
   double capsize_roll_deg = 30.0, capsize_mean_heel_deg = 20.0, capsize_mean_heel_window_s = 180.0;
   std::string pressure_mesh;             // a coarser hull for the nonlinear loads (empty: the ship's mesh)

@@ -21,7 +21,18 @@ struct BemioBody {
   // BEMIO's own radiation impulse response (dimensional, K(t) in kg/s^2...), empty when absent.
   std::vector<double> irf_t_s;
   std::vector<core::Matrix66> irf;
+  // The wave headings (simulation_parameters/wave_dir; absent: one heading taken as 0 deg, and
+  // headings_given false) and per frequency the excitation per metre of wave amplitude, 6 x
+  // headings (e^{+i omega t}, N/m and N m/m): the total, and its scattering (diffraction) part
+  // when the file has excitation/scattering (empty otherwise).
+  std::vector<double> headings_rad;
+  bool headings_given = false;
+  std::vector<core::Matrix6Xcd> excitation, scattering;
 };
+
+// Whether the file has BEMIO's layout (body1/hydro_coeffs/added_mass/all). InputError for a file
+// that is not HDF5.
+bool IsBemioFile(const std::string& path);
 
 // InputError naming the file and the dataset for a missing dataset, a body other than one with
 // six DOFs, a shape that does not match the frequency list, or frequencies that do not ascend.
