@@ -69,6 +69,10 @@ TEST_CASE("A mistyped value names the key, what was expected and what was found"
   CHECK_THAT(ErrorOf(std::string(kMinimal) + "[environment]\nwater_depth_m = \"deep\"\n"), Contains("\"infinite\""));
   CHECK_THAT(ErrorOf(std::string(kMinimal) + "[[compartment]]\nbox = { x_m = [1, 2], y_m = [0, 1], z_m = [0, 1] }\npermeability = 1.5\n"),
              Contains("permeability"));
+  CHECK_THAT(ErrorOf(std::string(kMinimal) + "[[compartment]]\nbox = { x_m = [1, 2], y_m = [0, 1], z_m = [0, 1] }\nair = \"compressed\"\n"),
+             Contains("isothermal"));
+  CHECK_THAT(ErrorOf(std::string(kMinimal) + "[[compartment]]\nbox = { x_m = [1, 2], y_m = [0, 1], z_m = [0, 1] }\nvent_area_m2 = -1\n"),
+             Contains("vent_area_m2"));
 }
 
 TEST_CASE("Syntax errors and missing keys", "[unit][case]") {

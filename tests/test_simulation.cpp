@@ -518,3 +518,104 @@ TEST_CASE("Simulation: the diffraction force at a heading between the database's
     CHECK_THAT(e.what(), Catch::Matchers::Contains("the wave heading 270 deg lies between none of its headings (90, 180 deg"));
   }
 }
+
+TEST_CASE("Simulation: an opening's first immersion is located inside the step", "[verification][runtime]") {
+  // The barge of the flooding test held still (surge alone free, which a beam sea does not load),
+  // its side opening 1 to 2 m above
+  // the calm level, in a 1.5 m, 8 s beam sea whose trough is at the opening at t = 0: the crest
+  // first reaches the opening's lower edge where eta(0, -6, t) = 1 m, found here by bisection on
+  // the wave itself; at a 0.1 s step the run places it within 5 ms (linear in the margin inside the
+  // step; before, at the step's end).
+  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
+  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
+  const runtime::HullPressure loads(hull);
+  const double k = std::pow(2.0 * kPi / 8.0, 2) / kG;
+  const auto sea = runtime::Sea::Regular(1.5, 8.0, kPi / 2.0, std::nullopt, kRho, kG, -(kPi + 6.0 * k));
+  std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
+  runtime::FloodOpening side;
+  side.name = "damage";
+  side.polygon_ship_m = {Vec3(-1, -6, 4.0), Vec3(1, -6, 4.0), Vec3(1, -6, 5.0), Vec3(-1, -6, 5.0)};
+  const runtime::FloodingModel flooding(std::move(comps), {side});
+  runtime::SimulationSetup s;
+  s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
+  s.cog_ship_m = Vec3(0, 0, 4.0);
+  s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
+  s.reference_ship_m = Vec3(0, 0, 3.0);
+  s.hull = &loads;
+  s.sea = &sea;
+  s.flooding = &flooding;
+  s.water0_m3 = {0.0};
+  s.active = {true, false, false, false, false, false};
+  s.dt_s = 0.1;
+  s.t_end_s = 6.0;
+  REQUIRE(sea.Elevation(0.0, -6.0, 0.0) < 0.0);
+  const auto r = runtime::Simulate(s);
+  double lo = 0.0, hi = 4.0;  // eta - 1 < 0 at 0, > 0 at 4 s (the crest at 4 s)
+  REQUIRE(sea.Elevation(0.0, -6.0, hi) > 1.0);
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (sea.Elevation(0.0, -6.0, mid) < 1.0 ? lo : hi) = mid;
+  }
+  REQUIRE(r.opening_immersed_s.size() == 1);
+  INFO("located at " << r.opening_immersed_s[0] << " s, the wave reaches the edge at " << lo << " s; surge " << r.series.position.back()[0] << " m");
+  CHECK(std::abs(r.series.position.back()[0]) < 1e-6);
+  CHECK(std::abs(r.opening_immersed_s[0] - lo) < 0.005);
+}
+
+TEST_CASE("Simulation: trapped air stops the flooding where its pressure balances the head", "[verification][runtime]") {
+  // The barge held still (surge alone free), its 8 x 6 x 6 m compartment (keel to deck: earth z
+  // from -3 to 3 m) closed but for a side opening 2.5 to 1.5 m below the calm sea. The air cannot
+  // leave: the water rises until p_atm (V0 / V_air)^n - p_atm = rho g (0 - h), h the inside level
+  // (n = 1 isothermal, 1.4 adiabatic), solved here by bisection; with a 0.01 m^2 vent it goes on
+  // filling towards the sea level.
+  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
+  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
+  const runtime::HullPressure loads(hull);
+  const runtime::Sea calm({}, std::nullopt, kRho, kG);
+  auto run = [&](runtime::AirSpec::Law law, double vent, double duration) {
+    std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
+    runtime::AirSpec air;
+    air.law = law;
+    air.vent_area_m2 = vent;
+    comps[0].SetAir(air);
+    runtime::FloodOpening side;
+    side.name = "damage";
+    side.polygon_ship_m = {Vec3(-1, -6, 0.5), Vec3(1, -6, 0.5), Vec3(1, -6, 1.5), Vec3(-1, -6, 1.5)};
+    const runtime::FloodingModel flooding(std::move(comps), {side});
+    runtime::SimulationSetup s;
+    s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
+    s.cog_ship_m = Vec3(0, 0, 4.0);
+    s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
+    s.reference_ship_m = Vec3(0, 0, 3.0);
+    s.hull = &loads;
+    s.sea = &calm;
+    s.flooding = &flooding;
+    s.water0_m3 = {0.0};
+    s.active = {true, false, false, false, false, false};
+    s.dt_s = 0.05;
+    s.t_end_s = duration;
+    const auto r = runtime::Simulate(s);
+    REQUIRE(r.outcome == "survived");
+    CHECK(r.worst_conservation < 1e-12);
+    const auto pose = runtime::PoseOf(r.series.position.back(), s.reference_ship_m);
+    return flooding.compartments()[0].State(pose, r.series.water_m3.back()[0]).level_z_earth_m;
+  };
+  auto balance = [&](double n) {
+    double lo = -3.0, hi = 0.0;
+    for (int it = 0; it < 200; ++it) {
+      const double h = 0.5 * (lo + hi);
+      const double gauge = runtime::AirSpec::kAtmosphere_pa * (std::pow(6.0 / (3.0 - h), n) - 1.0);
+      (gauge < kRho * kG * (0.0 - h) ? lo : hi) = h;
+    }
+    return lo;
+  };
+  const double iso = run(runtime::AirSpec::Law::kIsothermal, 0.0, 200.0), adi = run(runtime::AirSpec::Law::kAdiabatic, 0.0, 200.0);
+  INFO("isothermal: level " << iso << " m (balance " << balance(1.0) << "); adiabatic: " << adi << " m (" << balance(1.4) << ")");
+  CHECK(iso == Approx(balance(1.0)).margin(1e-3));
+  CHECK(adi == Approx(balance(1.4)).margin(1e-3));
+  CHECK(adi < iso);  // the stiffer air lets less in
+  const double vented = run(runtime::AirSpec::Law::kIsothermal, 0.01, 600.0), free = run(runtime::AirSpec::Law::kNone, 0.0, 200.0);
+  INFO("vented: " << vented << " m; no air model: " << free << " m");
+  CHECK(std::abs(vented) < 0.01);  // to the sea level
+  CHECK(std::abs(free) < 1e-3);
+}

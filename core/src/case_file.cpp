@@ -293,6 +293,11 @@ Case ParseCase(const std::string& text, const std::string& path) {
       if (!(s.permeability > 0.0 && s.permeability <= 1.0))
         r.Fail(*pn, "permeability", "expected a value in (0, 1], found " + std::to_string(s.permeability));
       s.connected_to = r.Strings("connected_to");
+      s.air = r.OneOf("air", "none", {"none", "isothermal", "adiabatic"});
+      if (const toml::node* vn = n.as_table()->get("vent_area_m2")) {
+        s.vent_area_m2 = r.NumberOr("vent_area_m2", 0.0);
+        if (!(s.vent_area_m2 >= 0.0)) r.Fail(*vn, "vent_area_m2", "expected an area >= 0, found " + std::to_string(s.vent_area_m2));
+      }
       r.RejectUnknown();
       c.compartments.push_back(std::move(s));
     }

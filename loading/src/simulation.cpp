@@ -306,10 +306,33 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
       weighted_mu[k] += comps[i].permeability * comps[i].volume_m3;
       names[k] += (names[k].empty() ? "" : "+") + comps[i].name;
     }
+    // The air law of each lump: the same for all its compartments (their vents add up).
+    std::vector<runtime::AirSpec> airs(meshes.size());
+    std::vector<bool> air_set(meshes.size(), false);
+    for (std::size_t i = 0; i < comps.size() && i < cs.compartments.size(); ++i) {
+      auto it = group.find(Root(parent, i));
+      if (it == group.end()) continue;
+      const auto k = static_cast<std::size_t>(it->second);
+      const auto& spec_c = cs.compartments[i];
+      const auto law = spec_c.air == "isothermal"  ? runtime::AirSpec::Law::kIsothermal
+                       : spec_c.air == "adiabatic" ? runtime::AirSpec::Law::kAdiabatic
+                                                   : runtime::AirSpec::Law::kNone;
+      if (air_set[k] && airs[k].law != law)
+        throw InputError("compartment '" + spec_c.name + "': its air = \"" + spec_c.air + "\" differs from the compartments it is connected to (" + names[k] +
+                             "): connected compartments share one air",
+                         {file, spec_c.line, 0, -1});
+      airs[k].law = law;
+      airs[k].vent_area_m2 += spec_c.vent_area_m2;
+      air_set[k] = true;
+    }
     std::vector<runtime::LumpCompartment> lumps;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
       const double mu = weighted_mu[k] / volume[k];
       lumps.emplace_back(names[k], meshes[k], mu);
+      lumps.back().SetAir(airs[k]);
+      if (airs[k].law != runtime::AirSpec::Law::kNone)
+        sim.notes.push_back("air in " + names[k] + ": " + (airs[k].law == runtime::AirSpec::Law::kIsothermal ? "isothermal" : "adiabatic") +
+                            " compression while trapped, vent " + Num(airs[k].vent_area_m2) + " m^2");
       if (names[k].find('+') != std::string::npos)
         sim.notes.push_back("compartments " + names[k] + " are connected: one floodwater lump (permeability " + Num(mu) + ")");
     }

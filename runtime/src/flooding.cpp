@@ -277,8 +277,15 @@ FloodingModel::FloodingModel(std::vector<LumpCompartment> compartments, std::vec
   }
 }
 
+void LumpCompartment::SetAir(const AirSpec& air) {
+  if (!(air.vent_area_m2 >= 0.0) || !(air.vent_cd > 0.0 && air.vent_cd <= 1.0))
+    throw InputError("compartment '" + name_ + "': expected a vent area >= 0 and a discharge coefficient in (0, 1], found " + Num(air.vent_area_m2) +
+                     " m^2 and " + Num(air.vent_cd));
+  air_ = air;
+}
+
 FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship,
-                                             const std::vector<double>& water_m3, std::vector<double>* levels) const {
+                                             const std::vector<double>& water_m3, std::vector<double>* levels, const std::vector<double>* air_m3) const {
   Rates r;
   const std::size_t n = compartments_.size();
   r.dvdt_m3_s.assign(n, 0.0);
@@ -290,34 +297,70 @@ FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const c
     levels->resize(n);
     for (std::size_t i = 0; i < n; ++i) (*levels)[i] = r.states[i].level_z_earth_m;
   }
-  r.opening_m3_s.reserve(openings_.size());
-  for (const auto& o : openings_) {
+  // The openings at this attitude: earth polygons, centroids, the levels on both sides.
+  struct Placed {
     std::vector<Vec3> poly;
-    poly.reserve(o.polygon_ship_m.size());
     Vec3 centroid = Vec3::Zero(), centroid_ship = Vec3::Zero();
+    double top = -1e300, la = 0.0, lb = 0.0, outside = std::numeric_limits<double>::quiet_NaN();
+  };
+  std::vector<Placed> placed(openings_.size());
+  for (std::size_t k = 0; k < openings_.size(); ++k) {
+    const auto& o = openings_[k];
+    auto& pl = placed[k];
+    pl.poly.reserve(o.polygon_ship_m.size());
     for (const auto& p : o.polygon_ship_m) {
-      poly.push_back(earth_from_ship.Apply(p));
-      centroid += poly.back();
-      centroid_ship += p;
+      pl.poly.push_back(earth_from_ship.Apply(p));
+      pl.centroid += pl.poly.back();
+      pl.centroid_ship += p;
+      pl.top = std::max(pl.top, pl.poly.back().z());
     }
-    centroid /= static_cast<double>(poly.size());
-    centroid_ship /= static_cast<double>(poly.size());
-    // The opening's normal in the ship frame, from side a to side b (towards b's compartment, or
-    // away from a's when b is the sea).
-    Vec3 normal = VectorArea(o.polygon_ship_m).normalized();
-    const Vec3 towards = o.side_b >= 0 ? Vec3(compartments_[static_cast<std::size_t>(o.side_b)].centroid_ship() - centroid_ship)
-                                       : Vec3(centroid_ship - compartments_[static_cast<std::size_t>(o.side_a)].centroid_ship());
-    if (normal.dot(towards) < 0.0) normal = -normal;
-    const OpeningFlow flow(o.name, std::move(poly), o.discharge_coefficient);
-    double outside = std::numeric_limits<double>::quiet_NaN();
+    pl.centroid /= static_cast<double>(pl.poly.size());
+    pl.centroid_ship /= static_cast<double>(pl.poly.size());
     auto level = [&](int side) {
       if (side < 0) {
-        outside = sea.Elevation(centroid.x(), centroid.y(), t_s);
-        return outside;
+        pl.outside = sea.Elevation(pl.centroid.x(), pl.centroid.y(), t_s);
+        return pl.outside;
       }
       return r.states[static_cast<std::size_t>(side)].level_z_earth_m;
     };
-    const double la = level(o.side_a), lb = level(o.side_b);
+    pl.la = level(o.side_a);
+    pl.lb = level(o.side_b);
+  }
+  // The air: trapped in a compartment with an air law while none of its openings rises above the
+  // water on both sides; its gauge pressure from its amount and the volume left to it.
+  r.air_gauge_pa.assign(n, 0.0);
+  r.dair_m3_s.assign(n, 0.0);
+  std::vector<bool> trapped(n, false);
+  const bool with_air = air_m3 && air_m3->size() == n;
+  if (with_air) {
+    for (std::size_t i = 0; i < n; ++i) trapped[i] = compartments_[i].air().law != AirSpec::Law::kNone;
+    for (std::size_t k = 0; k < openings_.size(); ++k)
+      if (placed[k].top > std::max(placed[k].la, placed[k].lb))
+        for (int side : {openings_[k].side_a, openings_[k].side_b})
+          if (side >= 0) trapped[static_cast<std::size_t>(side)] = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!trapped[i]) continue;
+      const AirSpec& air = compartments_[i].air();
+      const double volume = std::max(compartments_[i].capacity_m3() - r.states[i].water_m3, 1e-9 * compartments_[i].capacity_m3());
+      const double ratio = std::max((*air_m3)[i], 0.0) / volume;  // density over the atmosphere's
+      const double exponent = air.law == AirSpec::Law::kAdiabatic ? 1.4 : 1.0;
+      r.air_gauge_pa[i] = AirSpec::kAtmosphere_pa * (std::pow(ratio, exponent) - 1.0);
+    }
+  }
+  r.opening_m3_s.reserve(openings_.size());
+  for (std::size_t k = 0; k < openings_.size(); ++k) {
+    const auto& o = openings_[k];
+    auto& pl = placed[k];
+    // The opening's normal in the ship frame, from side a to side b (towards b's compartment, or
+    // away from a's when b is the sea).
+    Vec3 normal = VectorArea(o.polygon_ship_m).normalized();
+    const Vec3 towards = o.side_b >= 0 ? Vec3(compartments_[static_cast<std::size_t>(o.side_b)].centroid_ship() - pl.centroid_ship)
+                                       : Vec3(pl.centroid_ship - compartments_[static_cast<std::size_t>(o.side_a)].centroid_ship());
+    if (normal.dot(towards) < 0.0) normal = -normal;
+    // A trapped air's pressure acts as a higher water level on its side (the head it adds).
+    auto head = [&](int side, double level) { return side >= 0 ? level + r.air_gauge_pa[static_cast<std::size_t>(side)] / (sea.rho() * sea.g()) : level; };
+    const double la = head(o.side_a, pl.la), lb = head(o.side_b, pl.lb);
+    const OpeningFlow flow(o.name, std::move(pl.poly), o.discharge_coefficient);
     double q = flow.Flow(la, lb, sea.g(), o.small);
     // A full compartment takes no more water, an empty one gives none.
     auto blocked = [&](int into, int from) {
@@ -325,16 +368,33 @@ FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const c
     };
     if ((q > 0.0 && blocked(o.side_b, o.side_a)) || (q < 0.0 && blocked(o.side_a, o.side_b))) q = 0.0;
     r.opening_m3_s.push_back(q);
-    r.outside_level_m.push_back(outside);
+    r.outside_level_m.push_back(pl.outside);
     const double wet = flow.AreaBelow(std::max(la, lb));
     r.jet_speed_m_s.push_back(wet > 0.0 ? std::abs(q) / (o.discharge_coefficient * wet) : 0.0);
     r.jet_direction_ship.push_back(normal);
-    r.opening_centroid_ship.push_back(centroid_ship);
+    r.opening_centroid_ship.push_back(pl.centroid_ship);
     if (o.side_a >= 0) r.dvdt_m3_s[static_cast<std::size_t>(o.side_a)] -= q;
     if (o.side_b >= 0) r.dvdt_m3_s[static_cast<std::size_t>(o.side_b)] += q;
     if (o.side_a < 0) r.from_sea_m3_s += q;
     if (o.side_b < 0) r.from_sea_m3_s -= q;
   }
+  // The air's amount: trapped, it leaves through the vent only (an orifice, rho_air the
+  // compressed density); free, it follows the volume left to it (the water's inflow pushes it
+  // out), relaxed to it over a second.
+  if (with_air)
+    for (std::size_t i = 0; i < n; ++i) {
+      const AirSpec& air = compartments_[i].air();
+      if (air.law == AirSpec::Law::kNone) continue;
+      const double volume = compartments_[i].capacity_m3() - r.states[i].water_m3;
+      if (trapped[i]) {
+        const double dp = r.air_gauge_pa[i];
+        const double rho_air = AirSpec::kDensity_kg_m3 * std::max((*air_m3)[i], 0.0) / std::max(volume, 1e-9 * compartments_[i].capacity_m3());
+        if (air.vent_area_m2 > 0.0 && dp != 0.0 && rho_air > 0.0)
+          r.dair_m3_s[i] = -(dp > 0.0 ? 1.0 : -1.0) * air.vent_cd * air.vent_area_m2 * std::sqrt(2.0 * std::abs(dp) * rho_air) / AirSpec::kDensity_kg_m3;
+      } else {
+        r.dair_m3_s[i] = -r.dvdt_m3_s[i] + (volume - (*air_m3)[i]) / 1.0;
+      }
+    }
   return r;
 }
 

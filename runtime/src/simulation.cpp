@@ -229,7 +229,13 @@ struct Model {
 
     if (s.flooding) {
       std::vector<double> water(y.begin() + 12, y.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
-      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels);
+      // The air's amounts follow the water and the sea's total (entries 13 + nc on).
+      const bool air = y.size() == 13 + 2 * nc;
+      std::vector<double> air_m3;
+      if (air) air_m3.assign(y.begin() + 13 + static_cast<std::ptrdiff_t>(nc), y.end());
+      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels, air ? &air_m3 : nullptr);
+      if (air)
+        for (std::size_t i = 0; i < nc; ++i) dy[13 + nc + i] = rates.dair_m3_s[i];
       for (std::size_t i = 0; i < nc; ++i) {
         const auto& st = rates.states[i];
         const double mw = rho * st.water_m3;
@@ -371,7 +377,8 @@ SimulationResult Simulate(const SimulationSetup& s) {
   Model model{s, memory, nc};
   // The ship's mass matrix about O in the ship frame (the parallel-axis theorem).
   model.ship_mass = dynamics::RigidBodyMass(s.mass_kg, s.cog_ship_m - s.reference_ship_m, s.radii_of_gyration_m);
-  State y(12 + nc + (s.flooding ? 1 : 0), 0.0);
+  const bool air = s.flooding && s.flooding->HasAir();
+  State y(12 + nc + (s.flooding ? 1 : 0) + (air ? nc : 0), 0.0);
   for (int i = 0; i < 6; ++i) {
     y[static_cast<std::size_t>(i)] = s.position0[i];
     y[static_cast<std::size_t>(6 + i)] = s.active[static_cast<std::size_t>(i)] ? s.velocity0[i] : 0.0;
@@ -385,6 +392,9 @@ SimulationResult Simulate(const SimulationSetup& s) {
     double w0 = 0.0;
     for (double v : s.water0_m3) w0 += v;
     y[12 + nc] = w0;  // the water already in counts as having come in
+    // The air at atmospheric pressure in what the water leaves.
+    if (air)
+      for (std::size_t i = 0; i < nc; ++i) y[13 + nc + i] = s.flooding->compartments()[i].capacity_m3() - s.water0_m3[i];
   }
 
   // The time step against the highest natural frequency (RK4's accuracy limit omega dt <= 2).
@@ -461,14 +471,26 @@ SimulationResult Simulate(const SimulationSetup& s) {
       ser.from_sea_m3.push_back(y[12 + nc]);
       out.worst_conservation = std::max(out.worst_conservation, std::abs(total - y[12 + nc]) / std::max(capacity, 1e-300));
       const auto pose = PoseOf(pos, s.reference_ship_m);
-      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water);
+      std::vector<double> air_m3;
+      if (air) air_m3.assign(y.begin() + 13 + static_cast<std::ptrdiff_t>(nc), y.end());
+      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, nullptr, air ? &air_m3 : nullptr);
+      ser.air_gauge_pa.push_back(rates.air_gauge_pa);
       std::vector<double> outside(no), bottom(no);
       for (std::size_t k = 0; k < no; ++k) {
         double lo = 1e300;
         for (const auto& p : s.flooding->openings()[k].polygon_ship_m) lo = std::min(lo, pose.Apply(p).z());
         bottom[k] = lo;
         outside[k] = rates.outside_level_m[k];
-        if (out.opening_immersed_s[k] < 0.0 && std::isfinite(outside[k]) && lo < outside[k]) out.opening_immersed_s[k] = t;
+        if (out.opening_immersed_s[k] < 0.0 && std::isfinite(outside[k]) && lo < outside[k]) {
+          // Located inside the step: the zero of the margin (lowest point above the outside
+          // level), linear between the last output and this one.
+          out.opening_immersed_s[k] = t;
+          if (ser.t_s.size() >= 2 && ser.opening_bottom_m.size() == ser.t_s.size() - 1) {
+            const double t0 = ser.t_s[ser.t_s.size() - 2];
+            const double m0 = ser.opening_bottom_m.back()[k] - ser.opening_outside_m.back()[k], m1 = lo - outside[k];
+            if (std::isfinite(m0) && m0 > 0.0) out.opening_immersed_s[k] = t0 + (t - t0) * m0 / (m0 - m1);
+          }
+        }
       }
       ser.opening_outside_m.push_back(outside);
       ser.opening_bottom_m.push_back(bottom);

@@ -51,6 +51,10 @@ struct CompartmentSpec {
   std::optional<BoxSpec> box;   // ... or a box clipped to the hull
   double permeability = 0.95;
   std::vector<std::string> connected_to;
+  // The time domain: the air above the floodwater compressed while no opening lets it out
+  // ("none", "isothermal" or "adiabatic"), through a vent of this area (m^2; 0: none).
+  std::string air = "none";
+  double vent_area_m2 = 0.0;
   int line = 0;  // where the entry starts in the case file
 };
 

@@ -63,6 +63,17 @@ struct LumpState {
   bool empty = false;
 };
 
+// The air above a compartment's floodwater (docs/theory/runtime.md "Air compression"): trapped
+// while no opening of the compartment has a part above the water on both its sides, then
+// compressed isothermally (p V = const) or adiabatically (p V^1.4 = const) from the atmosphere,
+// escaping through a vent of area vent_area_m2 (discharge coefficient vent_cd) as an orifice flow.
+struct AirSpec {
+  enum class Law { kNone, kIsothermal, kAdiabatic };
+  Law law = Law::kNone;
+  double vent_area_m2 = 0.0, vent_cd = 0.6;
+  static constexpr double kAtmosphere_pa = 101325.0, kDensity_kg_m3 = 1.225;  // ISA sea level
+};
+
 class LumpCompartment {
  public:
   // mesh: closed and outward (ship frame); permeability in (0, 1]. InputError naming the
@@ -71,6 +82,9 @@ class LumpCompartment {
 
   const std::string& name() const { return name_; }
   double permeability() const { return mu_; }
+  // InputError for a negative vent area or coefficient outside (0, 1].
+  void SetAir(const AirSpec& air);
+  const AirSpec& air() const { return air_; }
   // The water it can hold, mu V.
   double capacity_m3() const { return capacity_; }
   // The free surface, centroid and moments of `water_m3` at the attitude earth_from_ship (the
@@ -103,6 +117,7 @@ class LumpCompartment {
   core::Mesh mesh_;
   std::vector<std::array<core::Vec3, 3>> triangles_;  // ship frame
   double mu_ = 1.0, capacity_ = 0.0;
+  AirSpec air_;
   core::Vec3 centroid_ = core::Vec3::Zero();
 };
 
@@ -141,13 +156,24 @@ class FloodingModel {
     // and its centroid (ship frame).
     std::vector<double> jet_speed_m_s;
     std::vector<core::Vec3> jet_direction_ship, opening_centroid_ship;
+    // Per compartment: the air's gauge pressure (Pa; 0 when it is not trapped or not modelled) and
+    // the rate of its amount, as a volume at atmospheric density (m^3/s).
+    std::vector<double> air_gauge_pa, dair_m3_s;
   };
   // At time t with the ship at earth_from_ship and water_m3 per compartment, in a sea; g for the
   // flow. levels, when given: each lump's level search starts from its entry (when it has one per
   // lump) and the levels found are written back. NumericalError for a water volume that is not
   // finite.
+  // Whether a compartment has an air law (the run then carries each one's air amount).
+  bool HasAir() const {
+    for (const auto& c : compartments_)
+      if (c.air().law != AirSpec::Law::kNone) return true;
+    return false;
+  }
+  // air_m3: per compartment the air's amount as a volume at atmospheric density (none: no air
+  // model anywhere); a compartment whose air is trapped floods against its gauge pressure.
   Rates Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship, const std::vector<double>& water_m3,
-                 std::vector<double>* levels = nullptr) const;
+                 std::vector<double>* levels = nullptr, const std::vector<double>* air_m3 = nullptr) const;
 
  private:
   std::vector<LumpCompartment> compartments_;

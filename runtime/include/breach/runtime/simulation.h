@@ -107,6 +107,7 @@ struct SimulationSeries {
   std::vector<std::vector<double>> opening_outside_m, opening_bottom_m;
   std::vector<std::vector<double>> opening_flow_m3_s;
   std::vector<std::vector<double>> tank_volume_m3;  // per step, per tank (conserved)
+  std::vector<std::vector<double>> air_gauge_pa;    // per step, per compartment: its air's gauge pressure (0: not trapped)
 };
 
 struct SimulationResult {
