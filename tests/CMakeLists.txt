@@ -47,7 +47,7 @@ foreach(label unit verification regression slow)
 endforeach()
 
 # The command line as a user runs it, one script per topic (tests/cli_<topic>.cmake), label cli.
-foreach(topic mesh stability bem run runtime db)
+foreach(topic mesh stability bem run runtime db e2e)
   add_test(NAME cli.${topic}
     COMMAND ${CMAKE_COMMAND} -DBREACH=$<TARGET_FILE:breach> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${topic}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_${topic}.cmake)

@@ -102,6 +102,7 @@ nlohmann::json SummaryJson(const RunSummary& r) {
                         {"ttc_s", r.simulation.contains("ttc_s") ? r.simulation["ttc_s"] : nlohmann::json(nullptr)},
                         {"simulated_s", r.simulation.value("simulated_s", 0.0)},
                         {"max_roll_deg", r.simulation.value("max_roll_deg", 0.0)},
+                        {"final_heel_deg", r.simulation.value("final_heel_deg", 0.0)},
                         {"sea", r.simulation.value("sea", "")}};
   }
   return j;
@@ -180,7 +181,15 @@ void WriteRunHtml(const std::string& path, const RunSummary& r, const std::vecto
   }
   h << "<h2>Files</h2><ul>";
   for (const auto& f : files) h << "<li><code>" << Escape(f) << "</code></li>";
-  h << "</ul></body></html>\n";
+  // A self-check on opening: a picture that does not load (a missing file, a broken embedding)
+  // is named in a banner at the top, and the body says how many loaded (headless checks read it).
+  h << "</ul>\n<script>\nwindow.addEventListener('load', function () {\n"
+       "  var bad = [], imgs = document.images;\n"
+       "  for (var i = 0; i < imgs.length; ++i) if (!imgs[i].complete || imgs[i].naturalWidth === 0) bad.push(imgs[i].alt || ('picture ' + (i + 1)));\n"
+       "  document.body.setAttribute('data-pictures-loaded', String(imgs.length - bad.length) + ' of ' + imgs.length);\n"
+       "  if (bad.length) { var d = document.createElement('p'); d.className = 'warn'; d.id = 'missing-pictures';\n"
+       "    d.textContent = 'Pictures that did not load: ' + bad.join(', '); document.body.insertBefore(d, document.body.firstChild); }\n"
+       "});\n</script>\n</body></html>\n";
   const std::string text = h.str();
   core::WriteFileAtomically(path, [&](std::ostream& o) { o << text; });
 }

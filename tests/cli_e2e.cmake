@@ -1,0 +1,113 @@
+# breach run end to end on a deliberately coarse case (issue 19): a 40 x 12 x 6 m box barge at 3 m
+# draft (KG 4 m) with a full-breadth midship compartment (8 m long, keel to deck) opened by a side
+# hole, through every stage (check, hydrostatics and GZ, the Hull Reshaped Method, the intact and
+# damaged panel-method sweeps, the time domain, the report) in under 3 minutes. summary.json against
+# the box's exact numbers: intact draft T = 3 m and GM = T/2 + B^2/(12 T) - KG = 1.5 m; damaged by
+# lost buoyancy (the 8 m lost over the full breadth and depth) T' = T L / (L - l) = 3.75 m, upright,
+# GM' = T'/2 + B^2 (L - l) / (12 L T) - KG = 1.075 m; in calm water the time domain floods it and
+# it survives, upright at the end (the inflow's jet rolls it by about 1 deg on the way).
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+find_program(PY NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PY)
+  find_program(PY python3 REQUIRED)
+endif()
+expect_status(0 ${BREACH} mesh generate box --length 40 --beam 12 --height 6 --panel-size 2 -o ${WORK}/box.gdf)
+file(WRITE ${WORK}/box.toml "[ship]
+name = \"box-barge\"
+mesh = \"box.gdf\"
+draft_m = 3.0
+displacement_m3 = 1440.0
+cog_m = [0.0, 0.0, 4.0]
+radii_of_gyration_m = [4.5, 11.0, 11.0]
+reference_point_m = [0.0, 0.0, 3.0]
+shell_thickness_m = 0.0
+[[compartment]]
+name = \"midship\"
+box = { x_m = [-4.0, 4.0], y_m = [-6.0, 6.0], z_m = [0.0, 6.0] }
+permeability = 1.0
+[[opening]]
+name = \"hole\"
+kind = \"shell\"
+polygon_m = [[-1.0, -6.0, 0.5], [1.0, -6.0, 0.5], [1.0, -6.0, 2.5], [-1.0, -6.0, 2.5]]
+connects = [\"midship\"]
+[bem]
+omega_rad_s = [0.6, 1.0, 1.4]
+headings_deg = [90.0]
+[simulation]
+duration_s = 120.0
+time_step_s = 0.1
+dofs = [\"sway\", \"heave\", \"roll\"]
+roll_damping_b1_nms = 1.5e7
+")
+string(TIMESTAMP t0 "%s")
+expect_status(0 ${BREACH} run ${WORK}/box.toml -o ${WORK}/out)
+string(TIMESTAMP t1 "%s")
+math(EXPR wall "${t1} - ${t0}")
+if(wall GREATER 180)
+  message(FATAL_ERROR "breach run on the coarse box barge took ${wall} s (the issue asks under 3 minutes)")
+endif()
+foreach(f report.html summary.json simulation.h5 simulation.png bem.h5 bem-damaged.h5 gz.png)
+  if(NOT EXISTS ${WORK}/out/${f})
+    message(FATAL_ERROR "breach run on the box barge: ${f} missing from ${WORK}/out")
+  endif()
+endforeach()
+execute_process(COMMAND ${PY} -c "
+import json, sys
+s = json.load(open(sys.argv[1]))
+L, B, T, KG, l = 40.0, 12.0, 3.0, 4.0, 8.0
+Td = T * L / (L - l)
+exact = {
+    ('intact', 'z_m'): (s['intact']['equilibrium']['z_m'], T, 1e-6),
+    ('intact', 'GM_T'): (s['intact']['gm_t_m'], T / 2 + B * B / (12 * T) - KG, 1e-6),
+    ('intact', 'heel'): (s['intact']['equilibrium']['heel_deg'], 0.0, 1e-6),
+    ('damaged', 'z_m'): (s['damaged']['equilibrium']['z_m'], Td, 1e-6),
+    ('damaged', 'heel'): (s['damaged']['equilibrium']['heel_deg'], 0.0, 1e-6),
+    ('damaged', 'GM_T'): (s['damaged']['gm_t_m'], Td / 2 + B * B * (L - l) / (12 * L * T) - KG, 1e-6),
+    ('displacement', 'kg'): (s['displacement_kg'], 1025.0 * L * B * T, 1e-3),
+}
+bad = [f'{k}: {v[0]} (exact {v[1]})' for k, v in exact.items() if abs(v[0] - v[1]) > v[2]]
+td = s['time_domain']
+if td['outcome'] != 'survived' or abs(td['final_heel_deg']) > 0.05 or td['max_roll_deg'] > 2.0:
+    bad.append(f\"time domain: {td['outcome']}, final heel {td['final_heel_deg']} deg, largest roll {td['max_roll_deg']} deg\")
+if bad:
+    print('; '.join(bad))
+    sys.exit(1)
+print('summary ok')
+" ${WORK}/out/summary.json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "breach run on the box barge: summary.json against the exact box numbers: ${out}${err}")
+endif()
+message(STATUS "breach run on the coarse box barge: ${wall} s; ${out}")
+
+# The report in a browser (headless Chromium, Debian's `chromium`): every picture loads (the
+# report's own check writes "N of N" on its body and names any that does not), no script error
+# on the console, and a screenshot of its first screen that is not blank
+# (tests/support/check_screenshot.py decodes it).
+find_program(CHROMIUM NAMES chromium chromium-browser)
+if(NOT CHROMIUM)
+  message(FATAL_ERROR "chromium is not installed (tools/packages.txt lists it; tools/quickstart.sh test installs it)")
+endif()
+set(browser ${CHROMIUM} --headless --no-sandbox --disable-gpu --user-data-dir=${WORK}/chromium-profile --window-size=1280,1000)
+execute_process(COMMAND ${browser} --dump-dom file://${WORK}/out/report.html RESULT_VARIABLE rc OUTPUT_VARIABLE dom ERROR_VARIABLE browser_err TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "chromium --dump-dom failed (${rc}): ${browser_err}")
+endif()
+string(REGEX MATCH "data-pictures-loaded=\"([0-9]+) of ([0-9]+)\"" loaded "${dom}")
+if(NOT loaded OR NOT CMAKE_MATCH_1 EQUAL CMAKE_MATCH_2 OR CMAKE_MATCH_1 LESS 5)
+  message(FATAL_ERROR "the report in Chromium: pictures loaded '${loaded}' (expected all, at least 5)")
+endif()
+if(dom MATCHES "id=\"missing-pictures\"")
+  message(FATAL_ERROR "the report in Chromium names pictures that did not load")
+endif()
+file(REMOVE ${WORK}/report-screen.png)
+execute_process(COMMAND ${browser} --enable-logging=stderr --v=0 --screenshot=${WORK}/report-screen.png file://${WORK}/out/report.html
+                RESULT_VARIABLE rc OUTPUT_VARIABLE shot_out ERROR_VARIABLE shot_err TIMEOUT 120)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/report-screen.png)
+  message(FATAL_ERROR "chromium --screenshot failed (${rc}): ${shot_err}")
+endif()
+if(shot_err MATCHES "Uncaught|CONSOLE\\(.*[Ee]rror")
+  message(FATAL_ERROR "the report in Chromium: a script error on the console: ${shot_err}")
+endif()
+expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_screenshot.py ${WORK}/report-screen.png)
+expect_text("${last_out}" "check_screenshot: ok")
+message(STATUS "report in Chromium: ${loaded}; ${last_out}")
