@@ -1,4 +1,5 @@
 // `breach hrm CASE -o damaged.vtp|.gdf`: the reshaped (damaged) hull and the damaged condition.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -27,7 +28,19 @@ int RunHrm(const HrmArgs& a) {
   const core::Case& c = *intact.case_file;
   const core::Mesh reshaped = hrm::ReshapeHull(intact.hull, d.model);
   const auto check = meshtool::CheckMesh(reshaped);
-  if (!check.passed()) throw core::NumericalError("the reshaped hull fails its own mesh check; nothing written");
+  if (!check.passed()) {
+    std::string why;
+    for (const auto& f : check.findings)
+      if (f.severity == meshtool::Severity::kError) {
+        why += (why.empty() ? "" : "; ") + f.message;
+        if (!f.panels.empty()) {
+          why += " (panels";
+          for (std::size_t i = 0; i < std::min<std::size_t>(f.panels.size(), 8); ++i) why += " " + std::to_string(f.panels[i]);
+          why += f.panels.size() > 8 ? " ...)" : ")";
+        }
+      }
+    throw core::NumericalError("the reshaped hull fails its own mesh check: " + why + "; nothing written");
+  }
   const loading::DamagedWaterplanes planes = loading::WaterplanesOf(d, intact);
   const core::Mesh& lid = planes.lid;
   const core::Mesh& free_surface = planes.free_surface;

@@ -338,3 +338,26 @@ TEST_CASE("The automatic lid leaves out a strake's open waterline chain and says
   strakes_only.waterline = {{core::Vec3(5, 0, 0), core::Vec3(6, 0, 0)}};
   CHECK_THROWS_WITH(hrm::AutoLid(strakes_only, false, false), Catch::Matchers::Contains("no closed loop that encloses area"));
 }
+
+TEST_CASE("A compartment meeting a curved shell at a grazing angle still gives a closed reshaped hull", "[verification][hrm]") {
+  // Found by the tutorial: the generated ro-ro at 4 m panels, a full-breadth engine room forward
+  // of the parallel midbody (x 40-56 m, z 1.5-9.5 m, where the bilge and the flare curve). The
+  // exact Boolean rounded to doubles left a sliver with coincident corners and two copies of a
+  // vertex 0.1 mm apart: `breach hrm` refused its own output. Now the reshaped hull passes its
+  // check, and its volume is the hull's less the space.
+  meshtool::RoroParticulars p;
+  const core::Mesh hull = meshtool::GenerateRoro(p, 4.0);
+  const std::string text =
+      "[ship]\nmesh = \"roro.gdf\"\nmass_kg = 2.1487e7\ncog_m = [77.79, 0.0, 10.5]\n"
+      "[[compartment]]\nname = \"engine-room\"\nbox = { x_m = [40.0, 56.0], y_m = [-13.5, 13.5], z_m = [1.5, 9.5] }\npermeability = 0.85\n"
+      "[[opening]]\nname = \"side-damage\"\nsolas_position_x_m = 48.0\n";
+  const auto model = hrm::BuildDamageModel(loading::DamageSpecOf(core::ParseCase(text, "/cases/roro/case.toml")), hull);
+  const auto reshaped = hrm::ReshapeHull(hull, model);
+  const auto report = meshtool::CheckMesh(reshaped);
+  INFO(report.findings.size() << " findings; volume " << report.stats.volume);
+  CHECK(report.passed());
+  CHECK(report.stats.boundary_edges == 0);
+  // The hull less the space (inside its 0.02 m plating) and the opening's hole through the plating
+  // (a few m^3 of some 50,000).
+  CHECK(Rel(report.stats.volume, core::Integrate(hull).volume.x() - model.compartments[0].volume_m3) < 1e-4);
+}

@@ -333,6 +333,12 @@ Mesh ReshapeHull(const Mesh& hull, const DamageModel& model) {
   for (const auto& op : model.openings)
     if (!op.cutter.panels.empty()) space = Boolean(space, op.cutter, BooleanOp::kUnion, "opening '" + op.name + "'");
   Mesh out = Boolean(hull, space, BooleanOp::kDifference, "reshaped hull");
+  // The exact result rounded to doubles can leave a sliver whose corners coincide, and beside it
+  // two copies of a vertex closer than 1e-6 of the hull's size (a compartment face meeting a
+  // curved shell at a grazing angle): dropped and merged, the surface stays closed.
+  meshtool::RepairOptions tidy;
+  tidy.orient = false;
+  meshtool::RepairMesh(out, tidy);
   // Tags: a panel whose fluid side (a small step along its normal) is inside the flooded space is
   // a compartment wall; the others are shell (deck when facing up at the top). Shell panels that
   // share a vertex with a wall panel form the opening rim.
