@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,142 +70,161 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
   report::RunSummary summary;
   summary.case_path = case_path;
   summary.condition = &st;
-
-  stage = "hull check and pictures";
-  // 1. Check the hull (panels per wavelength at the case's highest frequency); pictures, ParaView.
-  meshtool::CheckOptions check_options;
-  check_options.g_m_s2 = cs.environment.g_m_s2;
-  if (cs.bem && !cs.bem->omega_rad_s.empty())
-    check_options.omega_max_rad_s = *std::max_element(cs.bem->omega_rad_s.begin(), cs.bem->omega_rad_s.end());
-  const auto check = meshtool::CheckMesh(st.hull, check_options);
-  summary.check = &check;
-  summary.pictures = report::RenderViews(st.hull, {"iso", "starboard", "bow", "bottom"}, cs.ship.draft_m,
-                                         !st.hull.tags.empty(), out_dir, "hull-", cs.ship.name + " intact hull");
-  written.insert(written.end(), summary.pictures.begin(), summary.pictures.end());
-  summary.paraview = file("hull.vtp");
-  meshtool::WriteMesh(summary.paraview, st.hull);
-
-  stage = "intact stability";
-  // 2. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
-  const loading::IntactCondition intact = loading::AnalyseIntact(st);
-  summary.intact = &intact;
-  summary.gz_table = file("gz-intact.csv");
-  report::WriteGzCsv(summary.gz_table, intact.gz);
-
-  stage = "damaged condition (Hull Reshaped Method)";
-  // 3. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings.
-  std::optional<loading::DamagedCondition> damage;
-  if (!cs.compartments.empty() && !cs.openings.empty()) {
-    damage = loading::AnalyseDamage(st);
-    summary.damage = &*damage;
-    const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
-    summary.damaged_paraview = file("hull-damaged.vtp");
-    meshtool::WriteMesh(summary.damaged_paraview, reshaped);
-    report::WriteGzCsv(file("gz-damaged.csv"), damage->gz);
-    const auto views = report::RenderViews(reshaped, {"iso", "starboard"}, damage->lost_buoyancy.position.z_m, true,
-                                           out_dir, "hull-damaged-", cs.ship.name + " reshaped hull (damaged)");
-    summary.pictures.insert(summary.pictures.end(), views.begin(), views.end());
-    written.insert(written.end(), views.begin(), views.end());
-  }
-  stage = "GZ plots";
-  // The intact curve with the IMO intact criteria; the damaged one with SOLAS Reg. 7-2 (never the
-  // intact criteria on a damaged curve).
-  const std::string gz_png = file("gz.png");
-  report::PlotGz(gz_png, {{"intact", &intact.gz}}, cs.ship.name + " (intact)");
-  summary.pictures.push_back(gz_png);
-  if (damage) {
-    const std::string damaged_png = file("gz-damaged.png");
-    report::PlotDamagedGz(damaged_png, &intact.gz, *damage, cs.ship.name);
-    summary.pictures.push_back(damaged_png);
-  }
-
-  stage = "intact panel-method sweep";
-  std::optional<bem::SweepResult> intact_sweep;
-  std::vector<double> intact_headings;
-  // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
-  if (cs.bem && !cs.bem->omega_rad_s.empty()) {
-    BemRequest sweep;
-    sweep.input = case_path;
-    sweep.omega_rad_s = cs.bem->omega_rad_s;
-    if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
-    sweep.lid = cs.bem->lid;
-    sweep.output = summary.bem = file("bem.h5");
-    sweep.plot = file("bem.png");
-    sweep.table = false;
-    sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
-      summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
-      intact_sweep = r;
-      intact_headings = s.spec().options.headings_rad;
-    };
-    const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
-    RunBemSweep(sweep, &body);
-    summary.pictures.push_back(sweep.plot);
-    summary.pictures.push_back(file("bem-rao.png"));
-    // 5. The damaged ship's: the reshaped hull with its plating as thin walls, at the lost-buoyancy
-    // equilibrium, with the elevation of the flooded free surface (docs/theory/bem.md).
-    if (damage) {
-      stage = "damaged panel-method sweep";
-      BemRequest dmg = sweep;
-      dmg.condition = "damaged";
-      dmg.output = summary.bem_damaged = file("bem-damaged.h5");
-      dmg.plot = file("bem-damaged.png");
-      dmg.on_result = [&summary](const bem::Sweep& s, const bem::SweepResult& r) { summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r); };
-      RunDamagedBemSweep(dmg, st, *damage);
-      summary.pictures.push_back(dmg.plot);
-      summary.pictures.push_back(file("bem-damaged-rao.png"));
-    }
-  }
-
-  // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam
-  // waves), rigid-lump flooding, radiation and diffraction from the intact sweep above unless the
-  // case names a database; until capsize or the end time.
-  std::optional<loading::SimulationCase> sim;
-  std::optional<runtime::SimulationResult> sim_result;
-  if (cs.simulation) {
-    stage = "time-domain simulation";
-    sim.emplace(loading::PrepareSimulation(st));
-    if (intact_sweep && sim->spec.database.empty()) loading::UseBemSweep(*sim, intact_headings, *intact_sweep, "the intact sweep (bem.h5)");
-    sim->setup.stop_at_capsize = true;
-    core::Progress progress("time-domain simulation", 1000);
-    sim->setup.on_step = [&](double, double f) { progress.Update(static_cast<std::size_t>(f * 1000.0)); };
-    sim_result = runtime::Simulate(sim->setup);
-    progress.Finish();
-    loading::WriteSimulationH5(file("simulation.h5"), *sim, *sim_result);
-    loading::WriteSimulationCsv(file("simulation.csv"), *sim, *sim_result);
-    const std::string png = file("simulation.png");
-    report::PlotSimulation(png, *sim, *sim_result);
-    summary.pictures.push_back(png);
-    summary.simulation = SimulationJson(*sim, *sim_result);
-    summary.simulation_file = (fs::path(out_dir) / "simulation.h5").string();
-  }
-
-  stage = "report";
-  // 7. The documents: the key figures (summary.json) and the report (report.html, the pictures
-  // embedded).
-  {
-    std::vector<std::string> warnings;
-    for (const auto& f : check.findings)
-      if (f.severity != meshtool::Severity::kInfo) warnings.push_back("hull mesh: " + f.message);
-    if (!intact.gz.criteria.imo_pass) warnings.push_back("the intact GZ curve does not meet the IMO IS Code 2008 criteria");
-    if (damage && damage->survival.s < 1.0) warnings.push_back("SOLAS s-factor below 1: " + std::to_string(damage->survival.s));
+  std::vector<std::string> warnings;
+  // The documents (summary.json, report.html): at the end, or with what the stages before a
+  // failing one found, the failure named in them.
+  auto write_documents = [&]() {
     const std::string summary_path = file("summary.json");
     const nlohmann::json sj = report::SummaryJson(summary);
     core::WriteFileAtomically(summary_path, [&](std::ostream& o) { o << sj.dump(2) << "\n"; });
     const std::string html = file("report.html");
     report::WriteRunHtml(html, summary, warnings, written);
     std::fprintf(stderr, "breach run: report %s, key figures %s\n", html.c_str(), summary_path.c_str());
+  };
+  // What the summary points to lives out here, so that a failing stage's report still sees it.
+  std::optional<meshtool::CheckReport> check_result;
+  std::optional<loading::IntactCondition> intact_result;
+  std::optional<loading::DamagedCondition> damage;
+  try {
+
+    stage = "hull check and pictures";
+    // 1. Check the hull (panels per wavelength at the case's highest frequency); pictures, ParaView.
+    meshtool::CheckOptions check_options;
+    check_options.g_m_s2 = cs.environment.g_m_s2;
+    if (cs.bem && !cs.bem->omega_rad_s.empty())
+      check_options.omega_max_rad_s = *std::max_element(cs.bem->omega_rad_s.begin(), cs.bem->omega_rad_s.end());
+    const auto& check = check_result.emplace(meshtool::CheckMesh(st.hull, check_options));
+    summary.check = &check;
+    for (const auto& f : check.findings)
+      if (f.severity != meshtool::Severity::kInfo) warnings.push_back("hull mesh: " + f.message);
+    summary.pictures = report::RenderViews(st.hull, {"iso", "starboard", "bow", "bottom"}, cs.ship.draft_m,
+                                           !st.hull.tags.empty(), out_dir, "hull-", cs.ship.name + " intact hull");
+    written.insert(written.end(), summary.pictures.begin(), summary.pictures.end());
+    summary.paraview = file("hull.vtp");
+    meshtool::WriteMesh(summary.paraview, st.hull);
+
+    stage = "intact stability";
+    // 2. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
+    const loading::IntactCondition& intact = intact_result.emplace(loading::AnalyseIntact(st));
+    summary.intact = &intact;
+    summary.gz_table = file("gz-intact.csv");
+    report::WriteGzCsv(summary.gz_table, intact.gz);
+
+    stage = "damaged condition (Hull Reshaped Method)";
+    // 3. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings.
+    if (!cs.compartments.empty() && !cs.openings.empty()) {
+      damage = loading::AnalyseDamage(st);
+      summary.damage = &*damage;
+      const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
+      summary.damaged_paraview = file("hull-damaged.vtp");
+      meshtool::WriteMesh(summary.damaged_paraview, reshaped);
+      report::WriteGzCsv(file("gz-damaged.csv"), damage->gz);
+      const auto views = report::RenderViews(reshaped, {"iso", "starboard"}, damage->lost_buoyancy.position.z_m, true,
+                                             out_dir, "hull-damaged-", cs.ship.name + " reshaped hull (damaged)");
+      summary.pictures.insert(summary.pictures.end(), views.begin(), views.end());
+      written.insert(written.end(), views.begin(), views.end());
+    }
+    stage = "GZ plots";
+    // The intact curve with the IMO intact criteria; the damaged one with SOLAS Reg. 7-2 (never the
+    // intact criteria on a damaged curve).
+    const std::string gz_png = file("gz.png");
+    report::PlotGz(gz_png, {{"intact", &intact.gz}}, cs.ship.name + " (intact)");
+    summary.pictures.push_back(gz_png);
+    if (damage) {
+      const std::string damaged_png = file("gz-damaged.png");
+      report::PlotDamagedGz(damaged_png, &intact.gz, *damage, cs.ship.name);
+      summary.pictures.push_back(damaged_png);
+    }
+
+    stage = "intact panel-method sweep";
+    std::optional<bem::SweepResult> intact_sweep;
+    std::vector<double> intact_headings;
+    // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
+    if (cs.bem && !cs.bem->omega_rad_s.empty()) {
+      BemRequest sweep;
+      sweep.input = case_path;
+      sweep.omega_rad_s = cs.bem->omega_rad_s;
+      if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
+      sweep.lid = cs.bem->lid;
+      sweep.output = summary.bem = file("bem.h5");
+      sweep.plot = file("bem.png");
+      sweep.table = false;
+      sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
+        summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
+        intact_sweep = r;
+        intact_headings = s.spec().options.headings_rad;
+      };
+      const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
+      RunBemSweep(sweep, &body);
+      summary.pictures.push_back(sweep.plot);
+      summary.pictures.push_back(file("bem-rao.png"));
+      // 5. The damaged ship's: the reshaped hull with its plating as thin walls, at the lost-buoyancy
+      // equilibrium, with the elevation of the flooded free surface (docs/theory/bem.md).
+      if (damage) {
+        stage = "damaged panel-method sweep";
+        BemRequest dmg = sweep;
+        dmg.condition = "damaged";
+        dmg.output = summary.bem_damaged = file("bem-damaged.h5");
+        dmg.plot = file("bem-damaged.png");
+        dmg.on_result = [&summary](const bem::Sweep& s, const bem::SweepResult& r) { summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r); };
+        RunDamagedBemSweep(dmg, st, *damage);
+        summary.pictures.push_back(dmg.plot);
+        summary.pictures.push_back(file("bem-damaged-rao.png"));
+      }
+    }
+
+    // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam
+    // waves), rigid-lump flooding, radiation and diffraction from the intact sweep above unless the
+    // case names a database; until capsize or the end time.
+    std::optional<loading::SimulationCase> sim;
+    std::optional<runtime::SimulationResult> sim_result;
+    if (cs.simulation) {
+      stage = "time-domain simulation";
+      sim.emplace(loading::PrepareSimulation(st));
+      if (intact_sweep && sim->spec.database.empty()) loading::UseBemSweep(*sim, intact_headings, *intact_sweep, "the intact sweep (bem.h5)");
+      sim->setup.stop_at_capsize = true;
+      core::Progress progress("time-domain simulation", 1000);
+      sim->setup.on_step = [&](double, double f) { progress.Update(static_cast<std::size_t>(f * 1000.0)); };
+      sim_result = runtime::Simulate(sim->setup);
+      progress.Finish();
+      loading::WriteSimulationH5(file("simulation.h5"), *sim, *sim_result);
+      loading::WriteSimulationCsv(file("simulation.csv"), *sim, *sim_result);
+      const std::string png = file("simulation.png");
+      report::PlotSimulation(png, *sim, *sim_result);
+      summary.pictures.push_back(png);
+      summary.simulation = SimulationJson(*sim, *sim_result);
+      summary.simulation_file = (fs::path(out_dir) / "simulation.h5").string();
+    }
+
+    stage = "report";
+    // 7. The documents: the key figures (summary.json) and the report (report.html, the pictures
+    // embedded).
+    if (!intact.gz.criteria.imo_pass) warnings.push_back("the intact GZ curve does not meet the IMO IS Code 2008 criteria");
+    if (damage && damage->survival.s < 1.0) warnings.push_back("SOLAS s-factor below 1: " + std::to_string(damage->survival.s));
+    write_documents();
+    if (a.json)
+      PrintJson(report::RunJson(summary));
+    else
+      report::PrintRun(summary);
+    if (!a.json && sim) {
+      std::printf("\n");
+      PrintSimulationSetup(*sim);
+      PrintSimulationResult(*sim, *sim_result);
+      std::printf("  time series: %s (HDF5), simulation.csv, simulation.png\n", summary.simulation_file.c_str());
+    }
+    return check.passed() ? kExitOk : kExitCheckFailed;
+  } catch (const std::exception& e) {
+    if (stage != "report") {
+      summary.failed_stage = stage;
+      summary.failed_error = e.what();
+      try {
+        write_documents();
+      } catch (const std::exception& again) {
+        std::fprintf(stderr, "breach run: the report of the failed run could not be written either: %s\n", again.what());
+      }
+    }
+    throw;
   }
-  if (a.json)
-    PrintJson(report::RunJson(summary));
-  else
-    report::PrintRun(summary);
-  if (!a.json && sim) {
-    std::printf("\n");
-    PrintSimulationSetup(*sim);
-    PrintSimulationResult(*sim, *sim_result);
-    std::printf("  time series: %s (HDF5), simulation.csv, simulation.png\n", summary.simulation_file.c_str());
-  }
-  return check.passed() ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace

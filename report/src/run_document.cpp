@@ -70,12 +70,14 @@ nlohmann::json Roll(const std::optional<RollPeriod>& p) {
 
 nlohmann::json SummaryJson(const RunSummary& r) {
   const core::Case& cs = *r.condition->case_file;
-  const auto& eq = r.intact->equilibrium;
   nlohmann::json j;
   j["schema"] = "breach run summary 1";
   j["case"] = r.case_path;
   j["ship"] = cs.ship.name;
   j["displacement_kg"] = r.condition->options.mass_kg ? nlohmann::json(*r.condition->options.mass_kg) : nlohmann::json(nullptr);
+  if (!r.failed_stage.empty()) j["failed"] = {{"stage", r.failed_stage}, {"error", r.failed_error}};
+  if (!r.intact) return j;  // the run failed before the intact condition
+  const auto& eq = r.intact->equilibrium;
   j["intact"] = {{"equilibrium", {{"z_m", eq.position.z_m}, {"heel_deg", RadToDeg(eq.position.heel_rad)}, {"trim_deg", RadToDeg(eq.position.trim_rad)}}},
                  {"gm_t_m", eq.hydrostatics.gm_t_m ? nlohmann::json(*eq.hydrostatics.gm_t_m) : nlohmann::json(nullptr)},
                  {"gm0_m", r.intact->gz.criteria.gm0_m},
@@ -129,33 +131,38 @@ void WriteRunHtml(const std::string& path, const RunSummary& r, const std::vecto
   h << "<h2>Conventions and units</h2><p>SI units; angles in degrees in this report (radians inside). Ship frame x forward, y to port, z up; heel "
        "positive starboard down, trim positive bow down. Waves travel towards the heading (90 deg: beam sea from starboard). Complex amplitudes "
        "e<sup>+i&omega;t</sup>. DOF order surge, sway, heave, roll, pitch, yaw.</p>\n";
-  const auto& in = s["intact"];
-  h << "<h2>Intact condition</h2><table><tr><th>equilibrium z at the pivot</th><td>" << Fixed(in["equilibrium"]["z_m"], 3)
-    << " m</td></tr><tr><th>heel, trim</th><td>" << Fixed(in["equilibrium"]["heel_deg"], 2) << " deg, " << Fixed(in["equilibrium"]["trim_deg"], 3)
-    << " deg</td></tr><tr><th>GM<sub>0</sub></th><td>" << Fixed(in["gm0_m"], 3) << " m</td></tr><tr><th>GZ max</th><td>" << Fixed(in["gz_max_m"], 3)
-    << " m at " << Fixed(in["angle_gz_max_deg"], 1) << " deg</td></tr><tr><th>IMO IS Code criteria</th><td class=\""
-    << (in["imo_pass"].get<bool>() ? "pass\">PASS" : "fail\">FAIL") << "</td></tr></table>\n";
-  h << "<table><tr><th>criterion</th><th>value</th><th>required</th><th></th></tr>";
-  for (const auto& c : in["imo_criteria"])
-    h << "<tr><td>" << Escape(c["criterion"].get<std::string>()) << "</td><td>" << Fixed(c["value"], 4) << "</td><td>" << Fixed(c["required"], 4)
-      << "</td><td class=\"" << (c["pass"].get<bool>() ? "pass\">pass" : "fail\">FAIL") << "</td></tr>";
-  h << "</table>\n";
-  if (s.contains("damaged")) {
-    const auto& d = s["damaged"];
-    h << "<h2>Damaged condition</h2><table><tr><th>equilibrium (lost buoyancy) z at the pivot</th><td>" << Fixed(d["equilibrium"]["z_m"], 3)
-      << " m</td></tr><tr><th>heel, trim</th><td>" << Fixed(d["equilibrium"]["heel_deg"], 2) << " deg, " << Fixed(d["equilibrium"]["trim_deg"], 3)
-      << " deg</td></tr><tr><th>GM<sub>T</sub></th><td>" << (d["gm_t_m"].is_null() ? std::string("-") : Fixed(d["gm_t_m"], 3) + " m")
-      << "</td></tr><tr><th>floodwater (added weight)</th><td>" << Fixed(d["floodwater_t"], 0) << " t</td></tr><tr><th>residual freeboard, deck edge</th><td>"
-      << Fixed(d["freeboard_deck_edge_m"], 2) << " m</td></tr><tr><th>SOLAS s-factor</th><td>" << Fixed(d["solas_s_factor"], 3) << " (GZmax "
-      << Fixed(d["solas_gz_max_m"], 3) << " m, range " << Fixed(d["solas_range_deg"], 1) << " deg)</td></tr></table>\n";
+  if (!r.failed_stage.empty())
+    h << "<div class=\"warn\" id=\"failed-stage\"><b class=\"fail\">The stage '" << Escape(r.failed_stage) << "' failed:</b> " << Escape(r.failed_error)
+      << "<br>What follows is what the stages before it found; the later stages did not run.</div>\n";
+  if (s.contains("intact")) {
+    const auto& in = s["intact"];
+    h << "<h2>Intact condition</h2><table><tr><th>equilibrium z at the pivot</th><td>" << Fixed(in["equilibrium"]["z_m"], 3)
+      << " m</td></tr><tr><th>heel, trim</th><td>" << Fixed(in["equilibrium"]["heel_deg"], 2) << " deg, " << Fixed(in["equilibrium"]["trim_deg"], 3)
+      << " deg</td></tr><tr><th>GM<sub>0</sub></th><td>" << Fixed(in["gm0_m"], 3) << " m</td></tr><tr><th>GZ max</th><td>" << Fixed(in["gz_max_m"], 3)
+      << " m at " << Fixed(in["angle_gz_max_deg"], 1) << " deg</td></tr><tr><th>IMO IS Code criteria</th><td class=\""
+      << (in["imo_pass"].get<bool>() ? "pass\">PASS" : "fail\">FAIL") << "</td></tr></table>\n";
+    h << "<table><tr><th>criterion</th><th>value</th><th>required</th><th></th></tr>";
+    for (const auto& c : in["imo_criteria"])
+      h << "<tr><td>" << Escape(c["criterion"].get<std::string>()) << "</td><td>" << Fixed(c["value"], 4) << "</td><td>" << Fixed(c["required"], 4)
+        << "</td><td class=\"" << (c["pass"].get<bool>() ? "pass\">pass" : "fail\">FAIL") << "</td></tr>";
+    h << "</table>\n";
+    if (s.contains("damaged")) {
+      const auto& d = s["damaged"];
+      h << "<h2>Damaged condition</h2><table><tr><th>equilibrium (lost buoyancy) z at the pivot</th><td>" << Fixed(d["equilibrium"]["z_m"], 3)
+        << " m</td></tr><tr><th>heel, trim</th><td>" << Fixed(d["equilibrium"]["heel_deg"], 2) << " deg, " << Fixed(d["equilibrium"]["trim_deg"], 3)
+        << " deg</td></tr><tr><th>GM<sub>T</sub></th><td>" << (d["gm_t_m"].is_null() ? std::string("-") : Fixed(d["gm_t_m"], 3) + " m")
+        << "</td></tr><tr><th>floodwater (added weight)</th><td>" << Fixed(d["floodwater_t"], 0) << " t</td></tr><tr><th>residual freeboard, deck edge</th><td>"
+        << Fixed(d["freeboard_deck_edge_m"], 2) << " m</td></tr><tr><th>SOLAS s-factor</th><td>" << Fixed(d["solas_s_factor"], 3) << " (GZmax "
+        << Fixed(d["solas_gz_max_m"], 3) << " m, range " << Fixed(d["solas_range_deg"], 1) << " deg)</td></tr></table>\n";
+    }
+    h << "<h2>Roll natural period</h2><table>";
+    for (const char* which : {"intact", "damaged"}) {
+      const auto& p = s["roll_natural_period"][which];
+      if (p.is_null()) continue;
+      h << "<tr><th>" << which << "</th><td>" << (p["period_s"].is_null() ? Escape(p.value("why", "")) : Fixed(p["period_s"], 2) + " s") << "</td></tr>";
+    }
+    h << "</table>\n";
   }
-  h << "<h2>Roll natural period</h2><table>";
-  for (const char* which : {"intact", "damaged"}) {
-    const auto& p = s["roll_natural_period"][which];
-    if (p.is_null()) continue;
-    h << "<tr><th>" << which << "</th><td>" << (p["period_s"].is_null() ? Escape(p.value("why", "")) : Fixed(p["period_s"], 2) + " s") << "</td></tr>";
-  }
-  h << "</table>\n";
   if (s.contains("time_domain")) {
     const auto& t = s["time_domain"];
     const std::string outcome = t["outcome"];

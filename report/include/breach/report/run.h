@@ -49,6 +49,8 @@ struct RunSummary {
   // The time-domain simulation's result (breach simulate's JSON), when the case has [simulation].
   nlohmann::json simulation;
   std::string simulation_file;
+  // A stage that failed: its name and error (the report says so; the stages before it stand).
+  std::string failed_stage, failed_error;
 };
 nlohmann::json RunJson(const RunSummary& run);
 void PrintRun(const RunSummary& run);
