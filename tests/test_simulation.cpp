@@ -46,6 +46,26 @@ struct Barge {
   }
 };
 
+// The 40 x 12 x 6 m barge of the flooding tests at 3 m draft (KG 4 m) and its starboard
+// compartment x in [-4, 4], y in [-6, 0] (keel to deck), the setup for its loads, sea and flooding.
+struct FloodingBarge {
+  core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
+  core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
+  runtime::HullPressure loads{hull};
+  runtime::SimulationSetup Setup(const runtime::Sea& sea, const runtime::FloodingModel& flooding) const {
+    runtime::SimulationSetup s;
+    s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
+    s.cog_ship_m = Vec3(0, 0, 4.0);
+    s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
+    s.reference_ship_m = Vec3(0, 0, 3.0);
+    s.hull = &loads;
+    s.sea = &sea;
+    s.flooding = &flooding;
+    s.water0_m3 = {0.0};
+    return s;
+  }
+};
+
 // Kinetic energy about O plus m g z_G - rho g V_sub z_B (both heights in the earth frame), from
 // meshtool's exact hydrostatics at the pose.
 double Energy(const runtime::SimulationSetup& s, const core::Mesh& hull, const Vector6& pos, const Vector6& vel) {
@@ -130,9 +150,9 @@ TEST_CASE("Simulation: a damaged box barge flooding through a side opening settl
   // Barge 40 x 12 x 6 m at 3 m draft (KG 4 m), a compartment x in [-4, 4], y in [-6, 0] (the
   // starboard half), its side opened from 0.5 to 2.5 m above the keel over 2 m. Calm water,
   // linear damping on heave, roll and pitch so that it settles; surge, sway and yaw frozen.
-  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
-  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
-  const runtime::HullPressure loads(hull);
+  const FloodingBarge barge;
+  const core::Mesh& hull = barge.hull;
+  const core::Mesh& room = barge.room;
   const auto calm = runtime::Sea::Regular(0.0, 10.0, 0.0, std::nullopt, kRho, kG);
   std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
   runtime::FloodOpening side;
@@ -140,15 +160,7 @@ TEST_CASE("Simulation: a damaged box barge flooding through a side opening settl
   side.polygon_ship_m = {Vec3(-1, -6, 0.5), Vec3(1, -6, 0.5), Vec3(1, -6, 2.5), Vec3(-1, -6, 2.5)};
   const runtime::FloodingModel flooding(std::move(comps), {side});
 
-  runtime::SimulationSetup s;
-  s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
-  s.cog_ship_m = Vec3(0, 0, 4.0);
-  s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
-  s.reference_ship_m = Vec3(0, 0, 3.0);
-  s.hull = &loads;
-  s.sea = &calm;
-  s.flooding = &flooding;
-  s.water0_m3 = {0.0};
+  runtime::SimulationSetup s = barge.Setup(calm, flooding);
   s.active = {false, false, true, true, true, false};
   runtime::HydroInput h;
   h.heel_rad = {0.0};
@@ -526,25 +538,15 @@ TEST_CASE("Simulation: an opening's first immersion is located inside the step",
   // first reaches the opening's lower edge where eta(0, -6, t) = 1 m, found here by bisection on
   // the wave itself; at a 0.1 s step the run places it within 5 ms (linear in the margin inside the
   // step; before, at the step's end).
-  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
-  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
-  const runtime::HullPressure loads(hull);
+  const FloodingBarge barge;
   const double k = std::pow(2.0 * kPi / 8.0, 2) / kG;
   const auto sea = runtime::Sea::Regular(1.5, 8.0, kPi / 2.0, std::nullopt, kRho, kG, -(kPi + 6.0 * k));
-  std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
+  std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", barge.room, 1.0)};
   runtime::FloodOpening side;
   side.name = "damage";
   side.polygon_ship_m = {Vec3(-1, -6, 4.0), Vec3(1, -6, 4.0), Vec3(1, -6, 5.0), Vec3(-1, -6, 5.0)};
   const runtime::FloodingModel flooding(std::move(comps), {side});
-  runtime::SimulationSetup s;
-  s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
-  s.cog_ship_m = Vec3(0, 0, 4.0);
-  s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
-  s.reference_ship_m = Vec3(0, 0, 3.0);
-  s.hull = &loads;
-  s.sea = &sea;
-  s.flooding = &flooding;
-  s.water0_m3 = {0.0};
+  runtime::SimulationSetup s = barge.Setup(sea, flooding);
   s.active = {true, false, false, false, false, false};
   s.dt_s = 0.1;
   s.t_end_s = 6.0;
@@ -568,12 +570,10 @@ TEST_CASE("Simulation: trapped air stops the flooding where its pressure balance
   // leave: the water rises until p_atm (V0 / V_air)^n - p_atm = rho g (0 - h), h the inside level
   // (n = 1 isothermal, 1.4 adiabatic), solved here by bisection; with a 0.01 m^2 vent it goes on
   // filling towards the sea level.
-  const core::Mesh hull = meshtool::GenerateBox(Vec3(-20, -6, 0), Vec3(20, 6, 6), 20, 6, 3);
-  const core::Mesh room = meshtool::GenerateBox(Vec3(-4, -6, 0), Vec3(4, 0, 6), 2, 2, 2);
-  const runtime::HullPressure loads(hull);
+  const FloodingBarge barge;
   const runtime::Sea calm({}, std::nullopt, kRho, kG);
   auto run = [&](runtime::AirSpec::Law law, double vent, double duration) {
-    std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", room, 1.0)};
+    std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", barge.room, 1.0)};
     runtime::AirSpec air;
     air.law = law;
     air.vent_area_m2 = vent;
@@ -582,15 +582,7 @@ TEST_CASE("Simulation: trapped air stops the flooding where its pressure balance
     side.name = "damage";
     side.polygon_ship_m = {Vec3(-1, -6, 0.5), Vec3(1, -6, 0.5), Vec3(1, -6, 1.5), Vec3(-1, -6, 1.5)};
     const runtime::FloodingModel flooding(std::move(comps), {side});
-    runtime::SimulationSetup s;
-    s.mass_kg = kRho * 40.0 * 12.0 * 3.0;
-    s.cog_ship_m = Vec3(0, 0, 4.0);
-    s.radii_of_gyration_m = Vec3(4.5, 11.0, 11.0);
-    s.reference_ship_m = Vec3(0, 0, 3.0);
-    s.hull = &loads;
-    s.sea = &calm;
-    s.flooding = &flooding;
-    s.water0_m3 = {0.0};
+    runtime::SimulationSetup s = barge.Setup(calm, flooding);
     s.active = {true, false, false, false, false, false};
     s.dt_s = 0.05;
     s.t_end_s = duration;
