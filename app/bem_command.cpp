@@ -44,9 +44,26 @@ int RunAndReport(const BemRequest& a, const bem::Sweep& sweep, const database::B
   std::optional<database::BemCheckpoint> checkpoint;
   if (!a.output.empty()) {
     writer.emplace(a.output, sweep, info);
-    checkpoint.emplace(a.output + ".checkpoint", database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart);
+    const auto key = database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION);
+    if (a.cache) {
+      // The cache stays after the sweep; one written for another run (the key differs) is replaced.
+      try {
+        checkpoint.emplace(a.output + ".cache", key, a.restart, true);
+      } catch (const core::InputError& e) {
+        std::fprintf(stderr, "bem: the cache %s.cache is of another run (%s): recomputing\n", a.output.c_str(), e.what());
+        checkpoint.emplace(a.output + ".cache", key, true, true);
+      }
+      std::size_t held = 0;
+      for (double w : spec.omega_rad_s) held += checkpoint->Find(w) != nullptr;
+      if (held > 0 || checkpoint->has_limits())
+        std::fprintf(stderr, "bem: %zu of %zu frequencies%s from the cache %s (the same hull, panels, water and loading): %s\n", held,
+                     spec.omega_rad_s.size(), checkpoint->has_limits() ? " and the limits" : "", checkpoint->path().c_str(),
+                     held == spec.omega_rad_s.size() ? "nothing to recompute" : "the others are solved");
+    } else {
+      checkpoint.emplace(a.output + ".checkpoint", key, a.restart);
+      TellResume(*checkpoint);
+    }
     observers.insert(observers.end(), {&*writer, &*checkpoint});  // the writer first: the checkpoint goes when the file is written
-    TellResume(*checkpoint);
   }
   std::optional<InterruptToStop> interrupt;
   if (checkpoint) interrupt.emplace();  // Ctrl-C stops after the frequency in progress, kept

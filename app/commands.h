@@ -66,6 +66,10 @@ struct BemRequest {
   // The panels solved (body, thin walls, lid, tagged "part"), written before the solve (.vtp,
   // .vtk, .gdf, .stl): what the panel method was given, for a look in ParaView.
   std::string write_mesh;
+  // A cache of the finished frequencies kept beside the output (`output`.cache, breach run): a
+  // rerun of the same sweep (the same key: geometry, panels, water, headings, mass...) solves only
+  // the frequencies it does not hold; a cache of another run is replaced.
+  bool cache = false;
   // Called with the finished sweep and its results (breach run takes the roll period from them).
   std::function<void(const bem::Sweep&, const bem::SweepResult&)> on_result;
 };

@@ -147,6 +147,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
       sweep.lid = cs.bem->lid;
       sweep.output = summary.bem = file("bem.h5");
+      sweep.cache = true;  // bem.h5.cache: a rerun solves only what changed
       sweep.plot = file("bem.png");
       sweep.table = false;
       sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {

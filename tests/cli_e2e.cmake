@@ -134,3 +134,25 @@ string(JSON damaged_z GET "${broken_summary}" damaged equilibrium z_m)
 if(NOT failed_stage STREQUAL "time-domain simulation" OR damaged_z LESS 3.7499 OR damaged_z GREATER 3.7501)
   message(FATAL_ERROR "summary.json of the failed run: failed stage '${failed_stage}', damaged draft ${damaged_z} (the stages before it stand: 3.75 m)")
 endif()
+
+# Caching (issue 19): the panel-method sweeps keep their frequencies beside their results
+# (bem.h5.cache, bem-damaged.h5.cache, keyed by everything that decides their numbers); a second
+# run with nothing changed solves none (and says so) and gives the same figures; a change of the
+# wave amplitude alone reuses both sweeps, and the time domain reruns with the new sea.
+expect_status(0 ${BREACH} run ${WORK}/box.toml -o ${WORK}/out)
+expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache")
+expect_text("${last_err}" "from the cache ${WORK}/out/bem-damaged.h5.cache")
+expect_text("${last_err}" "nothing to recompute")
+file(READ ${WORK}/out/summary.json again_summary)
+string(JSON again_gm GET "${again_summary}" damaged gm_t_m)
+string(JSON again_roll GET "${again_summary}" time_domain max_roll_deg)
+file(WRITE ${WORK}/box-waves.toml "${box_text}wave_amplitude_m = 0.5\nwave_period_s = 8.0\n")
+expect_status(0 ${BREACH} run ${WORK}/box-waves.toml -o ${WORK}/out)
+expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache (the same hull, panels, water and loading): nothing to recompute")
+file(READ ${WORK}/out/summary.json waves_summary)
+string(JSON waves_roll GET "${waves_summary}" time_domain max_roll_deg)
+string(JSON waves_sea GET "${waves_summary}" time_domain sea)
+expect_text("${waves_sea}" "amplitude 0.5 m")
+if(waves_roll EQUAL again_roll)
+  message(FATAL_ERROR "breach run with waves: the time domain did not rerun (largest roll ${waves_roll} deg as in calm water)")
+endif()

@@ -79,8 +79,19 @@ WamitBody ReadWamit(const std::string& path, double rho, double g) {
   if (b.omega_rad_s.size() < 2)
     throw InputError("expected at least two wave periods in the WAMIT .1 file, found " + std::to_string(b.omega_rad_s.size()), {path});
 
-  // The .3 beside it.
   const std::string stem = path.size() > 2 && path.substr(path.size() - 2) == ".1" ? path.substr(0, path.size() - 2) : path;
+  // The .hst beside it: I J C, C / (rho g L^k).
+  if (std::ifstream hst(stem + ".hst"); hst) {
+    b.hydrostatics_file = stem + ".hst";
+    n = 0;
+    while (std::getline(hst, line)) {
+      ++n;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const auto v = Fields(b.hydrostatics_file, n, line, {3}, "I J C (WAMIT .hst)");
+      b.stiffness(Dof(b.hydrostatics_file, n, v[0]), Dof(b.hydrostatics_file, n, v[1])) = rho * g * v[2];
+    }
+  }
+  // The .3 beside it.
   b.excitation_file = stem + ".3";
   std::ifstream x3(b.excitation_file);
   if (!x3) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -101,7 +102,7 @@ void ApplyOverrides(core::SimulationSpec& spec, const SimulationOverrides& ov) {
 // (WAMIT's .3) less the linear Froude-Krylov force of the loads' own hull leaves the diffraction
 // part the runtime adds to its nonlinear Froude-Krylov. False when the file is neither (a breach
 // database).
-bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, double dt) {
+bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, double dt, double c33_here) {
   const std::string& path = spec.database;
   const bool wamit = path.size() > 2 && path.substr(path.size() - 2) == ".1";
   if (!wamit && !database::IsBemioFile(path)) return false;
@@ -112,6 +113,7 @@ bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, d
   std::vector<core::Matrix6Xcd> x;
   core::Matrix66 a_inf = core::Matrix66::Zero();
   bool has_inf = false, total = false;
+  double c33_file = std::numeric_limits<double>::quiet_NaN();
   std::string what;
   if (wamit) {
     auto w = database::ReadWamit(path, rho, g);
@@ -123,6 +125,7 @@ bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, d
     headings = std::move(w.headings_rad);
     x = std::move(w.excitation);
     total = true;
+    if (!w.hydrostatics_file.empty()) c33_file = w.stiffness(2, 2);
     what = "WAMIT output " + path + (w.excitation_file.empty() ? " (no .3 beside it: no diffraction)" : " and " + w.excitation_file) +
            " (rho and g of the case)";
   } else {
@@ -135,11 +138,21 @@ bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, d
     headings = std::move(b.headings_rad);
     total = b.scattering.empty();
     x = total ? std::move(b.excitation) : std::move(b.scattering);
+    c33_file = b.stiffness(2, 2);
     what = "BEMIO file " + path + " (from " + b.code + (b.headings_given ? "" : "; no wave_dir: its one heading taken as 0 deg") + ")";
     if (std::abs(b.rho_kg_m3 - rho) > 1e-9 * rho || std::abs(b.g_m_s2 - g) > 1e-9 * g)
       sim.notes.push_back("the BEMIO file's rho " + Num(b.rho_kg_m3) + " and g " + Num(b.g_m_s2) + " differ from the case's " + Num(rho) + " and " + Num(g) +
                           ": its dimensional values are used as they are");
   }
+  // No mesh hash to check it against: the heave stiffness rho g A_wp, which no reference point
+  // changes, must be this hull's at the start within 5 %.
+  if (std::isfinite(c33_file) && std::isfinite(c33_here) && c33_here > 0.0 && std::abs(c33_file - c33_here) > 0.05 * c33_here)
+    throw InputError("database " + path + ": its heave stiffness C33 " + Num(c33_file) + " N/m differs from this hull's at the start, " + Num(c33_here) +
+                         " N/m, by " + Num(100.0 * std::abs(c33_file - c33_here) / c33_here) + " % (more than 5 %): a file of another hull, draft or scale",
+                     {cs.path, spec.line, 0, -1});
+  const std::string hull_check = !std::isfinite(c33_file)   ? "no mesh hash or stiffness to check: it must be this hull's"
+                                 : std::isfinite(c33_here) ? "no mesh hash: its C33 within " + Num(100.0 * std::abs(c33_file - c33_here) / c33_here) + " % of this hull's"
+                                                           : "no mesh hash: its C33 not compared (the run starts flooded)";
   // Moved from the file's origin P to O: velocities v_P = v_O + w x r with r = P - O, so
   // [v_P; w] = T [v_O; w], T = [[I, -[r]x], [0, I]]; loads [F; M_O] = T^T [F; M_P]; the phase
   // from the crest at P to the crest at O, X_O = X_P e^{-i k (r_x cos b + r_y sin b)}.
@@ -205,8 +218,7 @@ bool UseForeignDatabase(SimulationCase& sim, const core::SimulationSpec& spec, d
   sim.tables = std::move(tables);
   sim.setup.hydro = std::move(h);
   sim.notes.push_back("radiation and diffraction from the " + what + ": one condition, no heel axis, about " +
-                      (spec.database_origin_m ? "database_origin_m" : std::string("the reference point")) +
-                      "; no mesh hash to check: it must be this hull's; " +
+                      (spec.database_origin_m ? "database_origin_m" : std::string("the reference point")) + "; " + hull_check + "; " +
                       (spec.radiation == "constant" ? "A and B constant at the wave frequency" : "Cummins' equation with K(t) to 60 s from its B"));
   return true;
 }
@@ -403,7 +415,8 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
 
   // Hydrodynamics from a database file.
   double dt = spec.time_step_s;
-  if (!spec.database.empty() && UseForeignDatabase(sim, spec, dt > 0.0 ? dt : 0.05)) {
+  if (!spec.database.empty() && UseForeignDatabase(sim, spec, dt > 0.0 ? dt : 0.05,
+                                                     eq_options.lost_spaces.empty() ? eq.hydrostatics.stiffness(2, 2) : std::numeric_limits<double>::quiet_NaN())) {
     if (dt == 0.0) dt = 0.05;
   } else if (!spec.database.empty()) {
     const auto summary = database::ReadDatabaseSummary(spec.database);

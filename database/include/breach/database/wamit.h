@@ -22,9 +22,12 @@ struct WamitBody {
   std::vector<double> headings_rad;
   std::vector<core::Matrix6Xcd> excitation;
   std::string excitation_file;
+  // From the .hst beside it when it exists (else hydrostatics_file is empty): C (N/m, N, N m).
+  core::Matrix66 stiffness = core::Matrix66::Zero();
+  std::string hydrostatics_file;
 };
 
-// path: the .1 file (the .3 beside it, same stem, is read when present). InputError naming the
+// path: the .1 file (the .3 and .hst beside it, same stem, are read when present). InputError naming the
 // file and line for a line that is not PER I J A [B] (or PER BETA I Mod Pha Re Im), a DOF outside
 // 1-6, a period of the .3 the .1 lacks, or fewer than two frequencies.
 WamitBody ReadWamit(const std::string& path, double rho_kg_m3, double g_m_s2);
