@@ -33,6 +33,24 @@ struct RunArgs {
 
 int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, std::vector<std::string>& written);
 
+// The report's warning for a sweep whose frequencies fail their sanity checks (symmetry, B >= 0,
+// energy balance, Haskind): the mesh does not resolve them, or they are irregular.
+void WarnSanity(const std::string& which, const bem::SweepResult& r, std::vector<std::string>& warnings) {
+  std::string list;
+  std::size_t failed = 0;
+  for (const auto& rec : r.frequencies)
+    if (!rec.sanity.ok()) {
+      ++failed;
+      char w[32];
+      std::snprintf(w, sizeof w, "%.4g", rec.result.omega_rad_s);
+      list += (list.empty() ? "" : ", ") + std::string(w);
+    }
+  if (failed > 0)
+    warnings.push_back("the " + which + " panel-method sweep: " + std::to_string(failed) + " of " + std::to_string(r.frequencies.size()) +
+                       " frequencies fail their sanity checks (omega " + list +
+                       " rad/s): the mesh does not resolve them or they are irregular frequencies; see \"sanity\" in the result file");
+}
+
 // A stage that fails leaves the files of the stages before it where they are and says which it was.
 int Run(const RunArgs& a) {
   std::string stage = "reading the case", out_dir;
@@ -151,6 +169,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       sweep.plot = file("bem.png");
       sweep.table = false;
       sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
+        WarnSanity("intact", r, warnings);
         summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
         intact_sweep = r;
         intact_headings = s.spec().options.headings_rad;
@@ -167,7 +186,10 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
         dmg.condition = "damaged";
         dmg.output = summary.bem_damaged = file("bem-damaged.h5");
         dmg.plot = file("bem-damaged.png");
-        dmg.on_result = [&summary](const bem::Sweep& s, const bem::SweepResult& r) { summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r); };
+        dmg.on_result = [&summary, &warnings](const bem::Sweep& s, const bem::SweepResult& r) {
+          WarnSanity("damaged", r, warnings);
+          summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r);
+        };
         RunDamagedBemSweep(dmg, st, *damage);
         summary.pictures.push_back(dmg.plot);
         summary.pictures.push_back(file("bem-damaged-rao.png"));
@@ -188,6 +210,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       sim->setup.on_step = [&](double, double f) { progress.Update(static_cast<std::size_t>(f * 1000.0)); };
       sim_result = runtime::Simulate(sim->setup);
       progress.Finish();
+      if (sim_result->reason.find("outside the database's heels") != std::string::npos) warnings.push_back("time domain: " + sim_result->reason);
       loading::WriteSimulationH5(file("simulation.h5"), *sim, *sim_result);
       loading::WriteSimulationCsv(file("simulation.csv"), *sim, *sim_result);
       const std::string png = file("simulation.png");

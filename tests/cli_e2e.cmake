@@ -78,6 +78,10 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "breach run on the box barge: summary.json against the exact box numbers: ${out}${err}")
 endif()
 message(STATUS "breach run on the coarse box barge: ${wall} s; ${out}")
+# Its damaged sweep on 2 m panels does not resolve the flow (asymmetric A, energy balance): the
+# report says so among its warnings, as the run's stderr did.
+file(READ ${WORK}/out/report.html box_html)
+expect_text("${box_html}" "the damaged panel-method sweep: 3 of 3 frequencies fail their sanity checks")
 
 # The report in a browser (headless Chromium, Debian's `chromium`): every picture loads (the
 # report's own check writes "N of N" on its body and names any that does not), no script error
