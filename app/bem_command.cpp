@@ -50,7 +50,12 @@ int RunAndReport(const BemRequest& a, const bem::Sweep& sweep, const database::B
       try {
         checkpoint.emplace(a.output + ".cache", key, a.restart, true);
       } catch (const core::InputError& e) {
-        std::fprintf(stderr, "bem: the cache %s.cache is of another run (%s): recomputing\n", a.output.c_str(), e.what());
+        // The checkpoint's message names what differs ("it differs in: ..."); its remedy is ours.
+        const std::string why = e.what();
+        const auto at = why.find("it differs in: ");
+        const std::string differs = at == std::string::npos ? why : why.substr(at + 15, why.find(')', at) - at - 15);
+        std::fprintf(stderr, "bem: the cache %s.cache holds another run (it differs in: %s): it is replaced, everything recomputed\n", a.output.c_str(),
+                     differs.c_str());
         checkpoint.emplace(a.output + ".cache", key, true, true);
       }
       std::size_t held = 0;

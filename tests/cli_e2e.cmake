@@ -160,3 +160,9 @@ expect_text("${waves_sea}" "amplitude 0.5 m")
 if(waves_roll EQUAL again_roll)
   message(FATAL_ERROR "breach run with waves: the time domain did not rerun (largest roll ${waves_roll} deg as in calm water)")
 endif()
+# A change that decides the sweeps' numbers (KG 4.2 m: the stiffness and the mass matrix) replaces
+# both caches and says what differs.
+string(REPLACE "cog_m = [0.0, 0.0, 4.0]" "cog_m = [0.0, 0.0, 4.2]" kg_text "${box_text}")
+file(WRITE ${WORK}/box-kg.toml "${kg_text}")
+expect_status(0 ${BREACH} run ${WORK}/box-kg.toml -o ${WORK}/out)
+expect_text("${last_err}" "bem: the cache ${WORK}/out/bem.h5.cache holds another run (it differs in: hydrostatic_stiffness, mass_matrix): it is replaced")
