@@ -116,6 +116,32 @@ void Mesh::BoundingBox(Vec3* lo, Vec3* hi) const {
   *hi = b;
 }
 
+bool PlanarQuad(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3) {
+  const Vec3 e1 = x1 - x0, e2 = x2 - x0, e3 = x3 - x0;
+  return std::abs(e1.cross(e2).dot(e3)) <= 1e-12 * e1.norm() * e2.norm() * e3.norm();
+}
+
+std::vector<std::array<std::int32_t, 3>> SurfaceTriangles(const Mesh& mesh, std::vector<Vec3>& vertices) {
+  std::vector<std::array<std::int32_t, 3>> out;
+  out.reserve(2 * mesh.panels.size());
+  for (const auto& p : mesh.panels) {
+    const auto& v = p.v;
+    if (p.is_triangle()) {
+      out.push_back({v[0], v[1], v[2]});
+      continue;
+    }
+    if (PlanarQuad(mesh.vertex(p, 0), mesh.vertex(p, 1), mesh.vertex(p, 2), mesh.vertex(p, 3))) {
+      out.push_back({v[0], v[1], v[2]});
+      out.push_back({v[0], v[2], v[3]});
+      continue;
+    }
+    vertices.push_back(0.25 * (mesh.vertex(p, 0) + mesh.vertex(p, 1) + mesh.vertex(p, 2) + mesh.vertex(p, 3)));
+    const auto c = static_cast<std::int32_t>(vertices.size() - 1);
+    for (std::size_t k = 0; k < 4; ++k) out.push_back({v[k], v[(k + 1) % 4], c});
+  }
+  return out;
+}
+
 MeshIntegrals Integrate(const Mesh& mesh) {
   MeshIntegrals out;
   Vec3 first = Vec3::Zero();
@@ -139,8 +165,7 @@ MeshIntegrals Integrate(const Mesh& mesh) {
     // corner comes first and under mirroring, unlike a split along one diagonal. A planar quad
     // (to round-off) is the same surface as its two triangles, which are cheaper.
     const Vec3 &x0 = mesh.vertex(p, 0), &x1 = mesh.vertex(p, 1), &x2 = mesh.vertex(p, 2), &x3 = mesh.vertex(p, 3);
-    const Vec3 e1 = x1 - x0, e2 = x2 - x0, e3 = x3 - x0;
-    if (std::abs(e1.cross(e2).dot(e3)) <= 1e-12 * e1.norm() * e2.norm() * e3.norm()) {
+    if (PlanarQuad(x0, x1, x2, x3)) {
       add_triangle(x0, x1, x2);
       add_triangle(x0, x2, x3);
       continue;

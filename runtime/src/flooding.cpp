@@ -118,25 +118,10 @@ LumpCompartment::LumpCompartment(std::string name, core::Mesh mesh, double perme
   if (!(integrals.volume.x() > 0.0)) throw InputError("compartment '" + name_ + "': its mesh encloses no volume (closed and outward expected)");
   capacity_ = mu_ * integrals.volume.x();
   centroid_ = integrals.volume_centroid;
-  // Its surface as triangles, as core::Integrate takes it (a flat quad as two, a warped one as
-  // four about its vertex mean).
-  for (std::size_t i = 0; i < mesh_.panels.size(); ++i) {
-    const auto& pn = mesh_.panels[i];
-    if (pn.is_triangle()) {
-      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 1), mesh_.vertex(pn, 2)});
-      continue;
-    }
-    const auto g = mesh_.Geometry(i);
-    if (g.warp <= 1e-9 * g.diameter) {
-      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 1), mesh_.vertex(pn, 2)});
-      triangles_.push_back({mesh_.vertex(pn, 0), mesh_.vertex(pn, 2), mesh_.vertex(pn, 3)});
-      continue;
-    }
-    Vec3 mean = Vec3::Zero();
-    for (int k = 0; k < 4; ++k) mean += mesh_.vertex(pn, k);
-    mean /= 4.0;
-    for (int k = 0; k < 4; ++k) triangles_.push_back({mesh_.vertex(pn, k), mesh_.vertex(pn, (k + 1) % 4), mean});
-  }
+  // Its surface as triangles, as core::Integrate takes it.
+  std::vector<Vec3> vertices = mesh_.vertices;
+  for (const auto& t : core::SurfaceTriangles(mesh_, vertices))
+    triangles_.push_back({vertices[static_cast<std::size_t>(t[0])], vertices[static_cast<std::size_t>(t[1])], vertices[static_cast<std::size_t>(t[2])]});
 }
 
 namespace {

@@ -18,25 +18,7 @@ HullPressure::HullPressure(const core::Mesh& hull, int subdivision) {
   if (hull.panels.empty()) throw core::InputError("nonlinear loads: the hull mesh has no panels");
   if (subdivision < 0 || subdivision > 6) throw core::InputError("nonlinear loads: expected a subdivision from 0 to 6, found " + std::to_string(subdivision));
   vertices_ = hull.vertices;
-  for (const auto& p : hull.panels) {
-    if (p.is_triangle()) {
-      tri_.push_back({p.v[0], p.v[1], p.v[2]});
-      continue;
-    }
-    // A flat quad as two triangles; a warped one as four about its vertex mean (as the
-    // hydrostatics take it).
-    const auto g = hull.Geometry(static_cast<std::size_t>(&p - hull.panels.data()));
-    if (g.warp <= 1e-9 * g.diameter) {
-      tri_.push_back({p.v[0], p.v[1], p.v[2]});
-      tri_.push_back({p.v[0], p.v[2], p.v[3]});
-      continue;
-    }
-    Vec3 mean = Vec3::Zero();
-    for (int k = 0; k < 4; ++k) mean += hull.vertex(p, k);
-    vertices_.push_back(mean / 4.0);
-    const int c = static_cast<int>(vertices_.size()) - 1;
-    for (int k = 0; k < 4; ++k) tri_.push_back({p.v[k], p.v[(k + 1) % 4], c});
-  }
+  for (const auto& t : core::SurfaceTriangles(hull, vertices_)) tri_.push_back({t[0], t[1], t[2]});
   for (int level = 0; level < subdivision; ++level) {
     std::map<std::pair<int, int>, int> mid;
     auto midpoint = [&](int a, int b) {

@@ -70,6 +70,14 @@ class Mesh {
 // digits: the geometry a stored result belongs to (checkpoints). Equal meshes, equal hashes.
 std::string GeometryHash(std::initializer_list<const Mesh*> meshes);
 
+// The mesh's surface as flat triangles, as the integrals below take it: a triangle as itself, a
+// quad planar to round-off (|triple product| <= 1e-12 |e1| |e2| |e3|) as two, a warped quad as the
+// four joining its edges to its vertex mean (appended to `vertices`, which starts as the mesh's).
+// Index triples into `vertices`.
+std::vector<std::array<std::int32_t, 3>> SurfaceTriangles(const Mesh& mesh, std::vector<Vec3>& vertices);
+// Whether the quad x0 x1 x2 x3 is planar to round-off (the test above).
+bool PlanarQuad(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
+
 // Surface integrals of a mesh, exact for its panels. A warped quad's surface is taken as the four
 // triangles joining its edges to its vertex mean (symmetric; equal to the flat quad when planar).
 struct MeshIntegrals {
