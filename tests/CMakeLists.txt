@@ -27,6 +27,7 @@ add_executable(breach_tests
   test_database_heel.cpp test_database_export.cpp test_refine.cpp
   test_interpolation.cpp
   test_sws.cpp
+  test_multimodal.cpp
   test_roll.cpp
   test_nonlinear_loads.cpp test_flooding.cpp test_simulation.cpp
   test_linear_motion.cpp
