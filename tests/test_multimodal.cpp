@@ -296,3 +296,74 @@ TEST_CASE("multimodal: bad input and a tank that dries", "[unit][multimodal]") {
   CHECK((message.find("floor") != std::string::npos || message.find("singular") != std::string::npos));
   for (double b : mm.beta()) CHECK(std::isfinite(b));
 }
+
+namespace {
+// The first-harmonic amplitude of beta_1 over the last 10 periods of a tank swayed
+// y = H cos(w t) from rest, damped by xi.
+double SteadyAmplitude(double breadth, double depth, double h_amp, double w_ratio, double xi, double t_end) {
+  runtime::ModalOptions o;
+  o.damping_ratio = xi;
+  Multimodal mm(Tank(breadth, depth), o);
+  const double w = w_ratio * mm.NaturalFrequency(1, kG), period = 2.0 * kPi / w, dt = period / 100.0;
+  const int steps = static_cast<int>(std::ceil(t_end / period)) * 100;
+  double c = 0.0, s = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    runtime::FrameMotion m = AtRest();
+    m.acceleration_m_s2 = core::Vec3(0.0, -h_amp * w * w * std::cos(w * mm.time_s()), 0.0);
+    mm.Advance(dt, m);
+    if (i >= steps - 1000) {
+      const double ph = w * mm.time_s();
+      c += mm.beta()[0] * std::cos(ph), s += mm.beta()[0] * std::sin(ph);
+    }
+  }
+  return 2.0 * std::hypot(c, s) / 1000.0;
+}
+
+// The third-order steady state (Moiseev's ordering, Faltinsen et al. 2000 section 6): the
+// amplitude A of |sigma^2 - w^2 + 2 sigma^2 w2 (k A)^2 + 2 i xi sigma w| A = (4 T_1 / pi) H w^2,
+// w2 Tadjbakhsh & Keller's; with w2 = 0 the linear response. Solved by bisection on the branch
+// that continues the linear one.
+double ThirdOrderAmplitude(double breadth, double depth, double h_amp, double w_ratio, double xi, bool nonlinear) {
+  const double k = kPi / breadth, t1 = std::tanh(k * depth), sigma = std::sqrt(kG * k * t1), w = w_ratio * sigma;
+  const double w2 = nonlinear ? TadjbakhshKeller(k * depth) : 0.0, p = 4.0 * t1 / kPi * h_amp * w * w;
+  auto residual = [&](double a) {
+    const double re = sigma * sigma - w * w + 2.0 * sigma * sigma * w2 * k * k * a * a, im = 2.0 * xi * sigma * w;
+    return std::hypot(re, im) * a - p;
+  };
+  double lo = 0.0, hi = p / (2.0 * xi * sigma * w);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+TEST_CASE("multimodal: forced steady state against the third-order theory", "[verification][multimodal]") {
+  // Off resonance, where the steady state is unique, the first mode's steady amplitude follows
+  // the third-order amplitude equation the paper's modal system reduces to: in deep water
+  // (h/L = 1, soft spring) swayed above resonance at k A ~ 0.15, and in the Faltinsen et al.
+  // (2000) tank (L = 1.73 m, h = 0.6 m, just above the critical depth: nearly linear at third
+  // order) with the paper's surge amplitude 0.032 m below resonance. Deep water: within 2 % of the
+  // third-order amplitude (found 1.35 % at k A = 0.17, the next order's size) and at least 4 times
+  // closer to it than to the linear one (8 % away). The paper's tank: within 4 % (found 3.1 %
+  // below it): that forcing is far outside Moiseev's ordering (H k = 0.06 against (k A)^3 =
+  // 0.003) and 2 w is near the second mode (sigma_2 = 1.56 sigma_1), so terms beyond the third
+  // order show; the comparison with the paper's measured records needs its figures, which are
+  // not in ../shared/reference.
+  {
+    const double b = 1.0, h = 1.0, hh = 0.004, r = 1.04, xi = 0.02;
+    const double sim = SteadyAmplitude(b, h, hh, r, xi, 90.0);
+    const double third = ThirdOrderAmplitude(b, h, hh, r, xi, true), lin = ThirdOrderAmplitude(b, h, hh, r, xi, false);
+    INFO("deep: k A " << sim * kPi / b << "; simulated " << sim << " m, third order " << third << ", linear " << lin);
+    CHECK(sim == Approx(third).epsilon(0.02));
+    CHECK(std::abs(sim - third) < 0.25 * std::abs(lin - third));
+  }
+  {
+    const double b = 1.73, h = 0.6, hh = 0.032, r = 0.85, xi = 0.02;
+    const double sim = SteadyAmplitude(b, h, hh, r, xi, 120.0);
+    const double third = ThirdOrderAmplitude(b, h, hh, r, xi, true), lin = ThirdOrderAmplitude(b, h, hh, r, xi, false);
+    INFO("Faltinsen et al. tank: k A " << sim * kPi / b << "; simulated " << sim << " m, third order " << third << ", linear " << lin);
+    CHECK(sim == Approx(third).epsilon(0.04));
+  }
+}
