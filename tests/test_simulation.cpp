@@ -488,6 +488,76 @@ TEST_CASE("Simulation: a partly filled tank (shallow-water solver) damps the rol
   CHECK(worst_conservation < 1e-12);
 }
 
+TEST_CASE("Simulation: a deep tank (multimodal solver and its linear limit) damps the roll most when tuned to it", "[verification][runtime]") {
+  // The box with KG 1 m, roll alone about G from 4 deg (no other damping), with a 1.5 x 6 m tank,
+  // 3 m deep on a floor 1 m above the keel (h/B = 0.5, the multimodal regime; first mode
+  // w_t = 2.17 rad/s), damped at 5 % of critical per mode (a baffled tank). The ship's roll radius
+  // of gyration sweeps its roll frequency through the tank's (about 3.3 to 1.5 rad/s with the
+  // water frozen): the roll decays fastest near tuning and least at the ends (Frahm's tank), for
+  // the nonlinear modal system and for its linear limit alike; the modes keep the tank's water
+  // exactly. (Faster still, near the third mode's 3.9 rad/s, the tank damps the roll again: a
+  // 1.2 m radius leaves 0.11 of it.)
+  const Barge b;
+  const double rho = kRho, lt = 1.5, bt = 6.0, depth = 3.0;
+  const double w_tank = std::sqrt(kG * kPi / bt * std::tanh(kPi / bt * depth));
+  for (auto model : {runtime::TankModel::kMultimodal, runtime::TankModel::kLinearSloshing}) {
+    auto decay = [&](double radius, double* w_roll) {
+      auto s = b.Setup();
+      const double water = rho * lt * bt * depth;
+      s.mass_kg = kRho * 800.0 - water;
+      s.cog_ship_m = Vec3(0, 0, (1.0 * kRho * 800.0 - water * (1.0 + depth / 2.0)) / s.mass_kg);
+      s.radii_of_gyration_m = Vec3(radius, 6.0, 6.0);
+      s.reference_ship_m = Vec3(0, 0, 1.0);  // roll alone turns the ship about O: here G
+      s.active = {false, false, false, true, false, false};
+      s.position0[3] = 4.0 * kPi / 180.0;
+      s.dt_s = 0.05;
+      s.t_end_s = 60.0;
+      runtime::SwsTank tank;
+      tank.name = "deep tank";
+      tank.grid.x0_m = -lt / 2.0;
+      tank.grid.y0_m = -bt / 2.0;
+      tank.grid.z0_m = 1.0;
+      tank.grid.length_x_m = lt;
+      tank.grid.length_y_m = bt;
+      tank.options.rho_kg_m3 = rho;
+      tank.depth_m = depth;
+      tank.model = model;
+      tank.modal.damping_ratio = 0.05;
+      s.tanks = {tank};
+      const auto r = runtime::Simulate(s);
+      INFO(r.reason);
+      REQUIRE(r.outcome == "survived");
+      for (const auto& v : r.series.tank_volume_m3) CHECK(v[0] == Approx(lt * bt * depth).epsilon(1e-14));
+      // The ship's own roll frequency with the tank's water frozen: g GM / r^2 about G, GM from
+      // the box (KB 2 m, BM = B^2 / 12 T) at KG 1 m, the water's own inertia about its centroid
+      // and its lever (2.5 m above G) included.
+      const double gm = 2.0 + 100.0 / 48.0 - 1.0, inertia = s.mass_kg * radius * radius + water * ((bt * bt + depth * depth) / 12.0 + 2.5 * 2.5);
+      *w_roll = std::sqrt(kG * kRho * 800.0 * gm / inertia);
+      double late = 0.0;
+      for (std::size_t i = 0; i < r.series.t_s.size(); ++i)
+        if (r.series.t_s[i] >= 40.0) late = std::max(late, std::abs(r.series.position[i][3]));
+      return late / s.position0[3];
+    };
+    std::vector<double> radii{1.6, 1.9, 2.1, 2.4, 2.8, 3.6}, left, wr;
+    for (double rg : radii) {
+      double w = 0.0;
+      left.push_back(decay(rg, &w));
+      wr.push_back(w);
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      INFO("model " << static_cast<int>(model) << ": roll radius " << radii[i] << " m, roll " << wr[i] << " rad/s, tank " << w_tank
+                    << " rad/s: roll left after 40-60 s " << left[i]);
+      CHECK(left[i] > 0.0);
+      if (left[i] < left[best]) best = i;
+    }
+    INFO("model " << static_cast<int>(model) << ": most damped at roll " << wr[best] << " rad/s (tank " << w_tank << " rad/s)");
+    CHECK(best > 0);
+    CHECK(best + 1 < radii.size());
+    CHECK(left[best] < 0.5 * std::min(left.front(), left.back()));
+  }
+}
+
 TEST_CASE("Simulation: the diffraction force at a heading between the database's is interpolated in the angle", "[unit][runtime]") {
   // Headings 90, 180 and 350 deg: a component at 135 deg gets the mean of the first two; one at
   // 5 deg lies 15 deg along the 100 deg arc across north from 350 to 90 deg; one at 270 deg 90 deg

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <deque>
+#include <variant>
 
 #include "breach/core/error.h"
 #include "breach/dynamics/rigid_body.h"
@@ -411,12 +412,24 @@ SimulationResult Simulate(const SimulationSetup& s) {
                        Num(out.omega_max_rad_s) + " rad/s (RK4 needs omega dt <= 2): take dt <= " + Num(2.0 / out.omega_max_rad_s) + " s");
   }
 
-  std::vector<ShallowWater> tanks;
+  std::vector<std::variant<ShallowWater, Multimodal>> tanks;
   for (const auto& t : s.tanks) {
-    tanks.emplace_back(t.grid, t.options);
     const double d = t.depth_m;
     if (!(d >= 0.0) || !std::isfinite(d)) throw InputError("simulation: tank '" + t.name + "' needs a depth >= 0 m, found " + Num(d));
-    tanks.back().SetState([d](double, double) { return d; });
+    if (t.model == TankModel::kShallowWater) {
+      ShallowWater sws(t.grid, t.options);
+      sws.SetState([d](double, double) { return d; });
+      tanks.emplace_back(std::move(sws));
+    } else {
+      if (!(d > 0.0)) throw InputError("simulation: tank '" + t.name + "': the multimodal solver needs water, found a depth of 0 m");
+      ModalTank mt;
+      mt.x_min_m = t.grid.x0_m, mt.y_min_m = t.grid.y0_m, mt.z_floor_m = t.grid.z0_m;
+      mt.length_x_m = t.grid.length_x_m, mt.breadth_m = t.grid.length_y_m, mt.depth_m = d;
+      ModalOptions o = t.modal;
+      o.model = t.model == TankModel::kMultimodal ? SloshingModel::kNonlinear : SloshingModel::kLinear;
+      o.rho_kg_m3 = t.options.rho_kg_m3;
+      tanks.emplace_back(Multimodal(mt, o));
+    }
   }
   Vector6 previous_velocity = Vector6::Zero();
   for (int i = 0; i < 6; ++i) previous_velocity[i] = y[static_cast<std::size_t>(6 + i)];
@@ -440,10 +453,10 @@ SimulationResult Simulate(const SimulationSetup& s) {
     m.angular_velocity_rad_s = w;
     m.angular_acceleration_rad_s2 = alpha;
     for (auto& tank : tanks) {
-      const SwsLoads l = tank.Loads(m);
+      const SwsLoads l = std::visit([&](const auto& solver) { return solver.Loads(m); }, tank);
       model.tank_loads.head<3>() += l.force_n;
       model.tank_loads.tail<3>() += l.moment_nm + to_origin.cross(l.force_n);
-      tank.Advance(dt, m);
+      std::visit([&](auto& solver) { solver.Advance(dt, m); }, tank);
     }
     previous_velocity = vel;
   };
@@ -460,7 +473,7 @@ SimulationResult Simulate(const SimulationSetup& s) {
     ser.wave_at_o_m.push_back(s.sea->Elevation(pos[0], pos[1], t));
     if (!tanks.empty()) {
       std::vector<double> vols;
-      for (const auto& tank : tanks) vols.push_back(tank.Volume());
+      for (const auto& tank : tanks) vols.push_back(std::visit([](const auto& solver) { return solver.Volume(); }, tank));
       ser.tank_volume_m3.push_back(vols);
     }
     if (s.flooding) {

@@ -29,6 +29,13 @@ namespace breach::runtime {
 
 enum class SloshingModel { kNonlinear, kLinear };
 
+// The filling from which the multimodal method takes over from the shallow-water solver when the
+// choice is automatic: depth / breadth >= 0.24, the lower bound of the finite-depth regime in
+// Faltinsen & Timokha (Sloshing, 2009, ch. 8), where standing waves of one dominant mode describe
+// resonant sloshing; below it (intermediate depth and shallow water) many modes resonate together
+// and bores and hydraulic jumps form, which the shallow-water solver captures.
+constexpr double kMultimodalMinDepthRatio = 0.24;
+
 // The tank: its floor [x_min, x_min + length_x] x [y_min, y_min + breadth] at height z_floor
 // (ship frame), water depth at rest.
 struct ModalTank {

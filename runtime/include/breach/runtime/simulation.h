@@ -23,6 +23,7 @@
 #include "breach/runtime/hull_loads.h"
 #include "breach/runtime/linear_motion.h"
 #include "breach/runtime/roll.h"
+#include "breach/runtime/multimodal.h"
 #include "breach/runtime/shallow_water.h"
 #include "breach/runtime/waves.h"
 
@@ -51,18 +52,25 @@ struct HydroInput {
   std::vector<core::Matrix66> constant_damping;
 };
 
-// Water that moves on a compartment's floor (a partly filled tank, water on a deck) by the
-// shallow-water solver (shallow_water.h), coupled to the ship (docs/theory/runtime.md "Floodwater
-// by the shallow-water solver"): at each step the solver is advanced over the step in the ship's
-// motion at its start (gravity in ship components, the acceleration of the ship-frame origin, the
-// angular velocity and acceleration from the last step's change), and its floor and wall
-// pressures load the ship over the next step. Its water is not part of `mass_kg`: the pressures
-// carry its weight and inertia.
+// Which solver moves a tank's water: the shallow-water solver (shallow_water.h, any filling, bores
+// and dry patches), the multimodal method (multimodal.h, standing waves across the tank, h/B >=
+// kMultimodalMinDepthRatio), or its linear limit.
+enum class TankModel { kShallowWater, kMultimodal, kLinearSloshing };
+
+// Water that moves on a compartment's floor (a partly filled tank, water on a deck) by one of the
+// floodwater solvers, coupled to the ship (docs/theory/runtime.md "Floodwater by the shallow-water
+// solver"): at each step the solver is advanced over the step in the ship's motion at its start
+// (gravity in ship components, the acceleration of the ship-frame origin, the angular velocity
+// and acceleration from the last step's change), and its floor and wall pressures load the ship
+// over the next step. Its water is not part of `mass_kg`: the pressures carry its weight and
+// inertia.
 struct SwsTank {
   std::string name;
-  SwsGrid grid;
+  SwsGrid grid;          // the floor (and the shallow-water solver's cells)
   SwsOptions options;
   double depth_m = 0.0;  // initial depth, at rest on the floor
+  TankModel model = TankModel::kShallowWater;
+  ModalOptions modal;    // the multimodal solver's (its model and density follow `model`, `options`)
 };
 
 struct SimulationSetup {
