@@ -138,6 +138,26 @@ expect_text("${notes}" "shallow-water solver")
 file(WRITE ${WORK}/bad-tank.toml "${barge_ship}[[tank]]\nname = \"t\"\ndepth_m = 0.5\n")
 expect_status(2 ${BREACH} simulate ${WORK}/bad-tank.toml)
 expect_text("${last_err}" "floor")
+# A deep tank (h/B = 0.33): the automatic choice takes the multimodal solver and says why; the
+# linear model on request; bad keys are refused naming them.
+file(WRITE ${WORK}/deep-tank.toml "${barge_ship}[[tank]]\nname = \"deep\"\nfloor = { x_m = [-1.0, 1.0], y_m = [-3.0, 3.0], z_m = 3.0 }\ndepth_m = 2.0\ndamping_ratio = 0.02\n[simulation]\nduration_s = 30.0\ndofs = [\"roll\"]\ninitial_heel_deg = 3.0\n")
+expect_status(0 ${BREACH} simulate ${WORK}/deep-tank.toml --json -q)
+string(JSON outcome GET "${last_out}" outcome)
+string(JSON notes GET "${last_out}" notes)
+if(NOT outcome STREQUAL "survived")
+  message(FATAL_ERROR "simulate with a deep tank: ${outcome}")
+endif()
+expect_text("${notes}" "multimodal solver")
+expect_text("${notes}" "chosen by the filling h/B = 0.333333 >= 0.24")
+file(WRITE ${WORK}/linear-tank.toml "${barge_ship}[[tank]]\nname = \"deep\"\nfloor = { x_m = [-1.0, 1.0], y_m = [-3.0, 3.0], z_m = 3.0 }\ndepth_m = 2.0\nmodel = \"linear\"\nmodes = 4\n[simulation]\nduration_s = 10.0\ndofs = [\"roll\"]\ninitial_heel_deg = 3.0\n")
+expect_status(0 ${BREACH} simulate ${WORK}/linear-tank.toml --json -q)
+string(JSON notes GET "${last_out}" notes)
+expect_text("${notes}" "4 modes across the tank (linear sloshing)")
+foreach(bad "model = \"vof\"" "modes = 0" "damping_ratio = 1.5" "model = \"sws\"\nmodes = 4")
+  file(WRITE ${WORK}/bad-tank2.toml "${barge_ship}[[tank]]\nfloor = { x_m = [-1.0, 1.0], y_m = [-3.0, 3.0], z_m = 3.0 }\ndepth_m = 2.0\n${bad}\n")
+  expect_status(2 ${BREACH} simulate ${WORK}/bad-tank2.toml)
+  expect_text("${last_err}" "bad-tank2.toml")
+endforeach()
 
 # A database from another code (issue 21): the BEMIO sphere of HydroChrono's decay test
 # (../shared/reference/formats/bemio-sphere.h5, WAMIT coefficients) as the case's database, heave

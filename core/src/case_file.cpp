@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "breach/core/error.h"
+#include "breach/core/format.h"
 
 namespace breach::core {
 namespace {
@@ -338,6 +339,21 @@ Case ParseCase(const std::string& text, const std::string& path) {
         t.cells_x = count(t.x_max - t.x_min);
         t.cells_y = count(t.y_max - t.y_min);
       }
+      t.model = r.OneOf("model", "auto", {"auto", "sws", "multimodal", "linear"});
+      if (const toml::node* mn = n.as_table()->get("modes")) {
+        const double m = r.NumberOr("modes", 8.0);
+        if (!(m >= 1.0 && m <= 32.0) || m != std::floor(m)) r.Fail(*mn, "modes", "expected a whole number of modes, 1 to 32, found " + FormatNumber(m, "%g"));
+        t.modes = static_cast<int>(m);
+      }
+      if (const toml::node* dn = n.as_table()->get("damping_ratio")) {
+        t.damping_ratio = r.NumberOr("damping_ratio", 0.0);
+        if (!(t.damping_ratio >= 0.0 && t.damping_ratio < 1.0))
+          r.Fail(*dn, "damping_ratio", "expected a fraction of critical damping in [0, 1), found " + FormatNumber(t.damping_ratio, "%g"));
+      }
+      if (t.model == "sws")
+        for (const char* key : {"modes", "damping_ratio"})
+          if (const toml::node* kn = n.as_table()->get(key))
+            r.Fail(*kn, key, "applies to the multimodal and linear models, not to model = \"sws\"");
       r.RejectUnknown();
       c.tanks.push_back(t);
     }

@@ -408,9 +408,27 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
     const Vec3 centre(0.5 * (t.x_min + t.x_max), 0.5 * (t.y_min + t.y_max), t.floor_z + 0.5 * t.depth_m);
     s.cog_ship_m = (s.mass_kg * s.cog_ship_m - water * centre) / (s.mass_kg - water);
     s.mass_kg -= water;
+    // The solver: the case's, or by the filling (runtime::kMultimodalMinDepthRatio).
+    const double filling = t.depth_m / tank.grid.length_y_m;
+    std::string model = t.model;
+    if (model == "auto") model = filling >= runtime::kMultimodalMinDepthRatio ? "multimodal" : "sws";
+    std::string how;
+    if (model == "sws") {
+      tank.model = runtime::TankModel::kShallowWater;
+      how = std::to_string(t.cells_x) + " x " + std::to_string(t.cells_y) + " cells (shallow-water solver)";
+    } else {
+      if (!(t.depth_m > 0.0))
+        throw InputError("tank '" + t.name + "': the " + model + " model needs water, found depth_m = 0", {file, t.line, 0, -1});
+      tank.model = model == "multimodal" ? runtime::TankModel::kMultimodal : runtime::TankModel::kLinearSloshing;
+      tank.modal.modes = t.modes;
+      tank.modal.damping_ratio = t.damping_ratio;
+      how = std::to_string(t.modes) + " modes across the tank (" + (model == "multimodal" ? "multimodal solver" : "linear sloshing") + ")";
+    }
+    if (t.model == "auto")
+      how += ", chosen by the filling h/B = " + Num(filling) + (filling >= runtime::kMultimodalMinDepthRatio ? " >= " : " < ") +
+             Num(runtime::kMultimodalMinDepthRatio);
     s.tanks.push_back(tank);
-    sim.notes.push_back("tank " + t.name + ": " + Num(water / 1000.0) + " t of water on " + std::to_string(t.cells_x) + " x " +
-                        std::to_string(t.cells_y) + " cells (shallow-water solver), part of the case's mass");
+    sim.notes.push_back("tank " + t.name + ": " + Num(water / 1000.0) + " t of water on " + how + ", part of the case's mass");
   }
 
   // Hydrodynamics from a database file.

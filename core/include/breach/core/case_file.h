@@ -65,6 +65,10 @@ struct TankSpec {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0, floor_z = 0.0;  // ship frame, m
   double depth_m = 0.0;  // water at rest
   int cells_x = 1, cells_y = 1;
+  // "auto" (by the filling depth / breadth), "sws", "multimodal" or "linear".
+  std::string model = "auto";
+  int modes = 8;              // multimodal and linear: the natural modes kept
+  double damping_ratio = 0.0; // multimodal and linear: each mode's, a fraction of critical
   int line = 0;
 };
 
