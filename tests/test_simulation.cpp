@@ -203,6 +203,81 @@ TEST_CASE("Simulation: a damaged box barge flooding through a side opening settl
   CHECK(r.opening_immersed_s[0] == 0.0);
 }
 
+TEST_CASE("Simulation: floodwater moved by the shallow-water solver (and the multimodal method as it deepens) settles at the lost-buoyancy equilibrium",
+          "[verification][runtime]") {
+  // The flooding barge of the test above, the room's water now on the room's floor (8 x 6 m, 0.5 m
+  // cells) by the shallow-water solver, or automatically by the filling: the solver while the
+  // depth is under 0.24 of the 6 m breadth, the multimodal method above. Water enters through the
+  // side opening onto the cells behind it, runs across the floor, and the ship settles where the
+  // rigid lump does: meshtool's lost-buoyancy equilibrium. The solver's water equals the volume
+  // that came in through the opening to round-off.
+  const FloodingBarge barge;
+  const auto calm = runtime::Sea::Regular(0.0, 10.0, 0.0, std::nullopt, kRho, kG);
+  std::vector<runtime::LumpCompartment> comps{runtime::LumpCompartment("room", barge.room, 1.0)};
+  runtime::FloodOpening side;
+  side.name = "damage";
+  side.polygon_ship_m = {Vec3(-1, -6, 0.5), Vec3(1, -6, 0.5), Vec3(1, -6, 2.5), Vec3(-1, -6, 2.5)};
+  const runtime::FloodingModel flooding(std::move(comps), {side});
+  meshtool::HydrostaticsOptions o;
+  o.rho_kg_m3 = kRho;
+  o.g_m_s2 = kG;
+  o.mass_kg = kRho * 40.0 * 12.0 * 3.0;
+  o.cog_m = Vec3(0, 0, 4.0);
+  o.lost_spaces = {{&barge.room, 1.0}};
+  meshtool::FloatingPosition start;
+  start.z_m = 3.0;
+  const auto eq = meshtool::SolveEquilibrium(barge.hull, o, start);
+  for (bool automatic : {false, true}) {
+    runtime::SimulationSetup s = barge.Setup(calm, flooding);
+    s.active = {false, false, true, true, true, false};
+    runtime::HydroInput h;
+    h.heel_rad = {0.0};
+    h.added_mass_infinite = {core::Matrix66::Zero()};
+    core::Matrix66 damping = core::Matrix66::Zero();
+    damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * s.mass_kg);
+    damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * s.mass_kg * 21.25);
+    damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * s.mass_kg * 121.0);
+    h.constant_damping = {damping};
+    s.hydro = h;
+    s.dt_s = 0.05;
+    s.t_end_s = 400.0;
+    runtime::FloodwaterSolver f;
+    f.compartment = 0;
+    f.automatic = automatic;
+    f.grid.x0_m = -4.0, f.grid.y0_m = -6.0, f.grid.z0_m = 0.0;
+    f.grid.length_x_m = 8.0, f.grid.length_y_m = 6.0;
+    f.grid.nx = 16, f.grid.ny = 12;
+    f.modal.damping_ratio = 0.05;
+    s.floodwater = {f};
+    const auto r = runtime::Simulate(s);
+    INFO("automatic " << automatic << ": " << r.outcome << " " << r.reason);
+    REQUIRE(r.outcome == "survived");
+    CHECK(r.worst_conservation < 1e-12);
+    REQUIRE(r.series.floodwater_volume_m3.size() == r.series.t_s.size());
+    const double water = r.series.water_m3.back()[0];
+    CHECK(r.series.floodwater_volume_m3.back()[0] == Approx(water).epsilon(1e-12));
+    const Vector6& end = r.series.position.back();
+    const auto pose = runtime::PoseOf(end, s.reference_ship_m);
+    std::string events;
+    for (const auto& e : r.floodwater_events) events += e + "; ";
+    INFO("simulation: z_m " << -pose.translation.z() << " m, heel " << end[3] * 180 / kPi << " deg, trim " << end[4] * 180 / kPi << " deg, water "
+                            << water << " m^3; lost buoyancy: " << eq.position.z_m << " m, " << eq.position.heel_rad * 180 / kPi
+                            << " deg; events: " << events);
+    // Found: 3.31543 m, 13.9436 deg (shallow-water solver), 3.31549 m, 13.9373 deg (automatic),
+    // against 3.31548 m, 13.9375 deg.
+    CHECK(-pose.translation.z() == Approx(eq.position.z_m).margin(3e-4));
+    CHECK(end[3] == Approx(eq.position.heel_rad).margin(3e-4));
+    CHECK(end[4] == Approx(eq.position.trim_rad).margin(2e-4));
+    if (automatic) {
+      // The room fills past 0.24 x 6 m = 1.44 m: one switch, to the multimodal method.
+      REQUIRE(r.floodwater_events.size() == 1);
+      CHECK(r.floodwater_events[0].find("shallow-water solver -> multimodal") != std::string::npos);
+    } else {
+      CHECK(r.floodwater_events.empty());
+    }
+  }
+}
+
 TEST_CASE("Simulation: capsize criteria, the time-step check and bad input", "[unit][runtime]") {
   const Barge b;
   auto s = b.Setup();

@@ -71,6 +71,12 @@ Multimodal::Multimodal(ModalTank tank, ModalOptions options) : tank_(tank), opti
     psi_a_.push_back(8.0 * b * b / (mp * mp * mp));
     psi_k_.push_back(mp / b);
   }
+  state_.assign(static_cast<std::size_t>(2 * n_), 0.0);
+  Prepare();
+}
+
+void Multimodal::Prepare() {
+  const double b = tank_.breadth_m;
   lin_b_.assign(static_cast<std::size_t>(n_), 0.0);
   lin_x_ = lin_psi_ = lin_b_;
   for (int q = 0; q < nq_; ++q) {
@@ -85,7 +91,19 @@ Multimodal::Multimodal(ModalTank tank, ModalOptions options) : tank_(tank), opti
       lin_psi_[i] += wq_[qs] * c * psi;
     }
   }
-  state_.assign(static_cast<std::size_t>(2 * n_), 0.0);
+}
+
+void Multimodal::SetDepth(double depth_m) {
+  if (!(depth_m > 0.0) || !std::isfinite(depth_m)) throw InputError("multimodal: the water's depth at rest must be > 0 m, found " + Num(depth_m));
+  const double old = tank_.depth_m;
+  tank_.depth_m = depth_m;
+  try {
+    Check(state_);
+  } catch (const NumericalError& e) {
+    tank_.depth_m = old;
+    throw InputError(std::string("multimodal: a depth of ") + Num(depth_m) + " m: " + e.what());
+  }
+  Prepare();
 }
 
 double Multimodal::NaturalFrequency(int n, double g) const {

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <complex>
 #include <deque>
+#include <span>
+#include <optional>
+#include <functional>
 #include <variant>
 
 #include "breach/core/error.h"
@@ -86,6 +89,12 @@ void SimulationSetup::Validate() const {
         if (d.size() != sea->components().size())
           bad("the diffraction is given for " + std::to_string(d.size()) + " wave components, the sea has " + std::to_string(sea->components().size()));
     }
+  }
+  std::vector<bool> taken(flooding ? flooding->compartments().size() : 0, false);
+  for (const auto& f : floodwater) {
+    if (!flooding || f.compartment >= taken.size()) bad("a floodwater solver names compartment " + std::to_string(f.compartment) + ", which the flooding model does not have");
+    if (taken[f.compartment]) bad("compartment " + flooding->compartments()[f.compartment].name() + " has two floodwater solvers");
+    taken[f.compartment] = true;
   }
 }
 
@@ -197,6 +206,10 @@ struct Model {
   mutable std::vector<double> flood_levels{};  // the lumps' last levels: where the next search starts
   // The tanks' loads over the present step (ship frame, about O).
   Vector6 tank_loads = Vector6::Zero();
+  // Compartments whose water a floodwater solver moves (its loads are in tank_loads), and the
+  // solvers' free surface at each opening (FloodingModel::Evaluate's surface_ship).
+  std::vector<char> by_solver{};
+  std::vector<Vec3> surface_points{};
 
   void operator()(const State& y, State& dy, double t) const {
     ++evaluations;
@@ -234,10 +247,13 @@ struct Model {
       const bool air = y.size() == 13 + 2 * nc;
       std::vector<double> air_m3;
       if (air) air_m3.assign(y.begin() + 13 + static_cast<std::ptrdiff_t>(nc), y.end());
-      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels, air ? &air_m3 : nullptr);
+      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels, air ? &air_m3 : nullptr,
+                                              surface_points.empty() ? nullptr : &surface_points);
       if (air)
         for (std::size_t i = 0; i < nc; ++i) dy[13 + nc + i] = rates.dair_m3_s[i];
       for (std::size_t i = 0; i < nc; ++i) {
+        dy[12 + i] = rates.dvdt_m3_s[i];
+        if (!by_solver.empty() && by_solver[i]) continue;  // its pressures are in tank_loads
         const auto& st = rates.states[i];
         const double mw = rho * st.water_m3;
         const Vec3 c = st.centroid_ship_m - o;
@@ -435,9 +451,10 @@ SimulationResult Simulate(const SimulationSetup& s) {
   for (int i = 0; i < 6; ++i) previous_velocity[i] = y[static_cast<std::size_t>(6 + i)];
   // The tanks over one step from the ship's state at its start: their loads for the step, then
   // their water advanced.
+  FrameMotion motion;  // the ship's motion at the present step's start, as the water feels it
   auto step_tanks = [&](double dt) {
     model.tank_loads.setZero();
-    if (tanks.empty()) return;
+    if (tanks.empty() && s.floodwater.empty()) return;
     Vector6 pos, vel;
     for (int i = 0; i < 6; ++i) pos[i] = y[static_cast<std::size_t>(i)], vel[i] = y[static_cast<std::size_t>(6 + i)];
     const Mat3 r = core::RotationFromAttitude(pos[3], pos[4], pos[5]);
@@ -452,6 +469,7 @@ SimulationResult Simulate(const SimulationSetup& s) {
     m.acceleration_m_s2 = a_o + alpha.cross(to_origin) + w.cross(w.cross(to_origin));
     m.angular_velocity_rad_s = w;
     m.angular_acceleration_rad_s2 = alpha;
+    motion = m;
     for (auto& tank : tanks) {
       const SwsLoads l = std::visit([&](const auto& solver) { return solver.Loads(m); }, tank);
       model.tank_loads.head<3>() += l.force_n;
@@ -459,6 +477,168 @@ SimulationResult Simulate(const SimulationSetup& s) {
       std::visit([&](auto& solver) { solver.Advance(dt, m); }, tank);
     }
     previous_velocity = vel;
+  };
+
+  // The floodwater solvers of flooded compartments (FloodwaterSolver).
+  struct FloodSolver {
+    const FloodwaterSolver* spec = nullptr;
+    double mu = 1.0, capacity = 0.0;
+    std::optional<ShallowWater> sws;
+    std::optional<Multimodal> mms;
+    double Area() const { return spec->grid.length_x_m * spec->grid.length_y_m; }
+    // Its water, permeability applied (m^3).
+    double Water() const { return mu * (sws ? sws->Volume() : mms->Volume()); }
+    const char* Name() const { return sws ? "shallow-water solver" : (mms->options().model == SloshingModel::kLinear ? "linear sloshing" : "multimodal"); }
+  };
+  std::vector<FloodSolver> solvers;
+  model.by_solver.assign(nc, 0);
+  auto make_sws = [&](FloodSolver& f, const std::function<double(double, double)>& depth) {
+    SwsOptions o = f.spec->options;
+    o.rho_kg_m3 = s.sea->rho() * f.mu;
+    f.mms.reset();
+    f.sws.emplace(f.spec->grid, o);
+    f.sws->SetState(depth);
+  };
+  auto make_mms = [&](FloodSolver& f, double depth, std::span<const double> beta) {
+    ModalTank mt;
+    const SwsGrid& g = f.spec->grid;
+    mt.x_min_m = g.x0_m, mt.y_min_m = g.y0_m, mt.z_floor_m = g.z0_m, mt.length_x_m = g.length_x_m, mt.breadth_m = g.length_y_m, mt.depth_m = depth;
+    ModalOptions o = f.spec->modal;
+    o.model = f.spec->model == TankModel::kLinearSloshing ? SloshingModel::kLinear : SloshingModel::kNonlinear;
+    o.rho_kg_m3 = s.sea->rho() * f.mu;
+    f.sws.reset();
+    f.mms.emplace(mt, o);
+    f.mms->SetState(beta);
+  };
+  for (const auto& spec : s.floodwater) {
+    FloodSolver f;
+    f.spec = &spec;
+    const auto& lump = s.flooding->compartments()[spec.compartment];
+    f.mu = lump.permeability();
+    f.capacity = lump.capacity_m3();
+    const double depth = s.water0_m3[spec.compartment] / (f.mu * f.Area());
+    bool modal = spec.model != TankModel::kShallowWater;
+    if (spec.automatic) modal = depth / spec.grid.length_y_m >= kMultimodalMinDepthRatio;
+    if (modal && !(depth > 0.0))
+      throw InputError("simulation: compartment " + lump.name() + " starts empty: the multimodal method needs water (let the shallow-water solver take it first)");
+    if (modal)
+      make_mms(f, depth, {});
+    else
+      make_sws(f, [depth](double, double) { return depth; });
+    model.by_solver[spec.compartment] = 1;
+    solvers.push_back(std::move(f));
+  }
+  if (!solvers.empty()) model.surface_points.assign(2 * s.flooding->openings().size(), Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0));
+  // Each solver's loads over the step, and its free surface at its openings (ship frame).
+  auto flood_loads = [&]() {
+    if (solvers.empty()) return;
+    const Vec3 to_origin = -s.reference_ship_m;
+    const auto& openings = s.flooding->openings();
+    for (const auto& f : solvers) {
+      const SwsLoads l = f.sws ? f.sws->Loads(motion) : f.mms->Loads(motion);
+      model.tank_loads.head<3>() += l.force_n;
+      model.tank_loads.tail<3>() += l.moment_nm + to_origin.cross(l.force_n);
+      const SwsGrid& g = f.spec->grid;
+      for (std::size_t k = 0; k < openings.size(); ++k)
+        for (int side = 0; side < 2; ++side) {
+          if ((side == 0 ? openings[k].side_a : openings[k].side_b) != static_cast<int>(f.spec->compartment)) continue;
+          Vec3 c = Vec3::Zero();
+          for (const auto& p : openings[k].polygon_ship_m) c += p;
+          c /= static_cast<double>(openings[k].polygon_ship_m.size());
+          const double x = std::clamp(c.x(), g.x0_m, g.x0_m + g.length_x_m), yy = std::clamp(c.y(), g.y0_m, g.y0_m + g.length_y_m);
+          // The shallow-water solver: the surface over the cell behind the opening. The multimodal
+          // method: the lump's level (its modes converge slowly at the walls, where a heeled
+          // surface's cosine series falls short by several per cent).
+          Vec3 point(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+          if (f.sws) {
+            const int i = std::clamp(static_cast<int>((x - g.x0_m) / g.dx()), 0, g.nx - 1), j = std::clamp(static_cast<int>((yy - g.y0_m) / g.dy()), 0, g.ny - 1);
+            point = Vec3(f.sws->x(i), f.sws->y(j), g.z0_m + f.sws->depth(i, j));
+          }
+          model.surface_points[2 * k + static_cast<std::size_t>(side)] = point;
+        }
+    }
+  };
+  // Each solver over the step just taken: the water that came in (y's volume change) through its
+  // openings, shared as their flows at the step's start were, then the switch by the filling.
+  auto flood_advance = [&](const State& before, double t, double dt) {
+    if (solvers.empty()) return;
+    const auto& openings = s.flooding->openings();
+    Vector6 pos;
+    for (int i = 0; i < 6; ++i) pos[i] = before[static_cast<std::size_t>(i)];
+    std::vector<double> water(before.begin() + 12, before.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
+    const auto rates = s.flooding->Evaluate(*s.sea, t, PoseOf(pos, s.reference_ship_m), water, nullptr, nullptr, &model.surface_points);
+    for (auto& f : solvers) {
+      const std::size_t c = f.spec->compartment;
+      const double rate = (y[12 + c] - before[12 + c]) / dt;  // m^3/s into the compartment
+      std::vector<std::size_t> mine;
+      std::vector<double> q;
+      double sum = 0.0;
+      for (std::size_t k = 0; k < openings.size(); ++k) {
+        const double sign = openings[k].side_b == static_cast<int>(c) ? 1.0 : (openings[k].side_a == static_cast<int>(c) ? -1.0 : 0.0);
+        if (sign == 0.0) continue;
+        mine.push_back(k);
+        q.push_back(sign * rates.opening_m3_s[k]);
+        sum += q.back();
+      }
+      const SwsGrid& g = f.spec->grid;
+      if (f.sws) {
+        std::vector<SwsInflow> in;
+        for (std::size_t m = 0; m < mine.size(); ++m) {
+          const auto& poly = openings[mine[m]].polygon_ship_m;
+          double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
+          for (const auto& p : poly) xl = std::min(xl, p.x()), xh = std::max(xh, p.x()), yl = std::min(yl, p.y()), yh = std::max(yh, p.y());
+          auto fit = [](double& lo, double& hi, double a, double len, double cell) {
+            lo = std::clamp(lo, a, a + len), hi = std::clamp(hi, a, a + len);
+            if (hi - lo < cell) {
+              const double mid = std::clamp(0.5 * (lo + hi), a + 0.5 * cell, a + len - 0.5 * cell);
+              lo = mid - 0.5 * cell, hi = mid + 0.5 * cell;
+            }
+          };
+          fit(xl, xh, g.x0_m, g.length_x_m, g.dx());
+          fit(yl, yh, g.y0_m, g.length_y_m, g.dy());
+          SwsInflow si;
+          si.x_lo_m = xl, si.x_hi_m = xh, si.y_lo_m = yl, si.y_hi_m = yh;
+          // The step's volume change shared as the flows were (its excess spread evenly), as the
+          // solver's gross volume (water / mu).
+          si.rate_m3_s = (q[m] + (rate - sum) / static_cast<double>(mine.size())) / f.mu;
+          in.push_back(si);
+        }
+        f.sws->Advance(dt, motion, in);
+      } else {
+        f.mms->Advance(dt, motion);
+        f.mms->SetDepth(std::max(y[12 + c], 1e-12) / (f.mu * f.Area()));
+      }
+      if (!f.spec->automatic) continue;
+      // The switch by the filling, with hysteresis.
+      const double breadth = g.length_y_m, filling = f.Water() / (f.mu * f.Area()) / breadth;
+      const char* from = f.Name();
+      if (f.sws && filling >= kMultimodalMinDepthRatio + 0.005) {
+        // The free surface's transverse profile (mean along x) onto the modes; velocities dropped.
+        const int modes = f.spec->modal.modes;
+        std::vector<double> beta(static_cast<std::size_t>(modes), 0.0);
+        const double mean = f.sws->Volume() / f.Area();
+        for (int j = 0; j < g.ny; ++j) {
+          double h = 0.0;
+          for (int i = 0; i < g.nx; ++i) h += f.sws->depth(i, j) / g.nx;
+          const double xi = (j + 0.5) * g.dy();
+          for (int n = 1; n <= modes; ++n)
+            beta[static_cast<std::size_t>(n - 1)] += 2.0 / breadth * (h - mean) * std::cos(n * 3.14159265358979323846 * xi / breadth) * g.dy();
+        }
+        try {
+          make_mms(f, mean, beta);
+        } catch (const core::InputError&) {
+          make_mms(f, mean, {});  // too steep for the modes: from rest
+        }
+      } else if (f.mms && filling < kMultimodalMinDepthRatio - 0.005) {
+        const double depth = f.mms->tank().depth_m;
+        const Multimodal old = *f.mms;
+        make_sws(f, [&](double, double yy) { return std::max(0.0, depth + old.Elevation(yy)); });
+      } else {
+        continue;
+      }
+      out.floodwater_events.push_back("t = " + Num(t + dt) + " s: " + s.flooding->compartments()[c].name() + ": " + from + " -> " + f.Name() +
+                                      " (depth / breadth " + Num(filling) + ")");
+    }
   };
 
   const std::size_t no = s.flooding ? s.flooding->openings().size() : 0;
@@ -475,6 +655,11 @@ SimulationResult Simulate(const SimulationSetup& s) {
       std::vector<double> vols;
       for (const auto& tank : tanks) vols.push_back(std::visit([](const auto& solver) { return solver.Volume(); }, tank));
       ser.tank_volume_m3.push_back(vols);
+    }
+    if (!solvers.empty()) {
+      std::vector<double> vols;
+      for (const auto& f : solvers) vols.push_back(f.Water());
+      ser.floodwater_volume_m3.push_back(vols);
     }
     if (s.flooding) {
       std::vector<double> water(y.begin() + 12, y.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
@@ -529,11 +714,13 @@ SimulationResult Simulate(const SimulationSetup& s) {
     const State before = y;
     try {
       step_tanks(s.dt_s);
+      flood_loads();
       if (s.integrator == Integrator::kRk4) {
         rk4.do_step(std::ref(model), y, t, s.dt_s);
       } else {
         ode::integrate_adaptive(dopri, std::ref(model), y, t, t + s.dt_s, s.dt_s / 4.0);
       }
+      flood_advance(before, t, s.dt_s);
     } catch (const core::Error& e) {
       y = before;
       out.outcome = "unstable";
@@ -554,6 +741,8 @@ SimulationResult Simulate(const SimulationSetup& s) {
     memory.Advance(Vector6(Eigen::Map<const Vector6>(y.data() + 6)).eval(), n + 1);
     record(t1);
     ++out.steps;
+    for (const auto& f : solvers)
+      out.worst_conservation = std::max(out.worst_conservation, std::abs(f.Water() - y[12 + f.spec->compartment]) / f.capacity);
     if (s.flooding && out.worst_conservation > 1e-9) {
       out.outcome = "unstable";
       out.reason = "the floodwater is not conserved at t = " + Num(t1) + " s (" + Num(out.worst_conservation) + " of the capacity)";

@@ -65,6 +65,10 @@ class Multimodal {
   // reach the floor.
   void SetState(std::span<const double> beta, std::span<const double> potential = {});
 
+  // A new depth at rest (water come in or gone out), the modal amplitudes kept. InputError for a
+  // depth <= 0 or one the present waves would reach the floor of.
+  void SetDepth(double depth_m);
+
   // Advances by dt in RK4 sub-steps with the frame motion held over the interval. NumericalError
   // naming the time if the free surface reaches the floor (the tank dries: the shallow-water
   // solver's regime), the modal system becomes singular (waves beyond what N modes can carry)
@@ -97,6 +101,7 @@ class Multimodal {
  private:
   struct Plane;  // the frame motion in the tank's plane
   Plane PlaneOf(const FrameMotion& m) const;
+  void Prepare();  // the depth-dependent tables
   // d(state)/dt; also the surface pressure's mean term for Loads when asked.
   void Rhs(const std::vector<double>& y, const Plane& p, std::vector<double>& dy) const;
   void Check(const std::vector<double>& y) const;

@@ -73,6 +73,24 @@ struct SwsTank {
   ModalOptions modal;    // the multimodal solver's (its model and density follow `model`, `options`)
 };
 
+// A flooded compartment whose water a floodwater solver moves instead of the rigid lump
+// (docs/theory/runtime.md "Floodwater of flooded compartments"): the compartment's floor is the
+// rectangle of `grid`; its water (permeability mu: the solver holds V / mu at density mu rho)
+// comes in and goes out through the flooding model's openings, each feeding the cells under its
+// footprint (shallow-water solver) or the depth (multimodal); the solver's free surface at an
+// opening sets the flow there; its pressures load the ship. With `automatic` the solver follows
+// the filling: the shallow-water solver below depth / breadth = kMultimodalMinDepthRatio, the
+// multimodal method above it (switching with 0.005 hysteresis, the free surface's transverse
+// profile carried across; the result lists each switch).
+struct FloodwaterSolver {
+  std::size_t compartment = 0;  // index in the flooding model
+  TankModel model = TankModel::kShallowWater;
+  bool automatic = false;
+  SwsGrid grid;
+  SwsOptions options;
+  ModalOptions modal;
+};
+
 struct SimulationSetup {
   // The ship: mass, centre of gravity and radii of gyration about it (ship frame), O.
   double mass_kg = 0.0;
@@ -86,6 +104,7 @@ struct SimulationSetup {
   const FloodingModel* flooding = nullptr;
   std::vector<double> water0_m3;
   std::vector<SwsTank> tanks;
+  std::vector<FloodwaterSolver> floodwater;  // compartments of `flooding` moved by a solver
   // Initial position: O's earth coordinates and the Euler angles (rad), ship-frame velocities.
   Vector6 position0 = Vector6::Zero(), velocity0 = Vector6::Zero();
   std::array<bool, 6> active{true, true, true, true, true, true};
@@ -115,6 +134,7 @@ struct SimulationSeries {
   std::vector<std::vector<double>> opening_outside_m, opening_bottom_m;
   std::vector<std::vector<double>> opening_flow_m3_s;
   std::vector<std::vector<double>> tank_volume_m3;  // per step, per tank (conserved)
+  std::vector<std::vector<double>> floodwater_volume_m3;  // per step, per floodwater solver: its water (m^3, permeability applied)
   std::vector<std::vector<double>> air_gauge_pa;    // per step, per compartment: its air's gauge pressure (0: not trapped)
 };
 
@@ -125,6 +145,8 @@ struct SimulationResult {
   double ttc_s = -1.0;    // time of capsize (criterion met), -1 when it survived
   // Per opening: the time its lowest point first went under the outside level (-1: never).
   std::vector<double> opening_immersed_s;
+  // The floodwater solvers' switches ("t = ... s: room: shallow-water solver -> multimodal ...").
+  std::vector<std::string> floodwater_events;
   // Wall-clock per load over the run, s.
   double time_pressure_s = 0.0, time_radiation_s = 0.0, time_flooding_s = 0.0, time_total_s = 0.0;
   double time_setup_s = 0.0;  // of time_total_s: the state-space fits of K(t) and the step check
