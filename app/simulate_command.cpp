@@ -111,6 +111,7 @@ nlohmann::json SimulationJson(const loading::SimulationCase& sim, const runtime:
       im[sim.opening_names[k]] = r.opening_immersed_s[k] >= 0.0 ? nlohmann::json(r.opening_immersed_s[k]) : nlohmann::json(nullptr);
     j["opening_first_immersed_s"] = im;
   }
+  j["floodwater_events"] = r.floodwater_events;
   return j;
 }
 
@@ -132,6 +133,7 @@ void PrintSimulationResult(const loading::SimulationCase& sim, const runtime::Si
       std::printf("  floodwater in %s: %.5g m^3 at the end\n", sim.compartment_names[k].c_str(), ser.water_m3.back()[k]);
     std::printf("  water conserved to %.2g of the compartments' capacity\n", r.worst_conservation);
   }
+  for (const auto& e : r.floodwater_events) std::printf("  floodwater model switched: %s\n", e.c_str());
   std::printf("  %zu steps in %.3g s wall clock (%.4g x real time): setup (K(t)'s state-space fits) %.3g s, nonlinear loads %.3g s, radiation and "
               "diffraction %.3g s, flooding %.3g s\n",
               r.steps, r.time_total_s, r.time_total_s > 0 ? simulated / r.time_total_s : 0.0, r.time_setup_s, r.time_pressure_s, r.time_radiation_s,

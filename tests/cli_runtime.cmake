@@ -124,6 +124,32 @@ string(JSON ranks GET "${last_out}" cells)
 if(NOT single STREQUAL ranks)
   message(FATAL_ERROR "ttc sweep over 2 MPI ranks differs from one process:\n${ranks}\nagainst\n${single}")
 endif()
+# The same damage with the room's floodwater moved by a solver chosen by the filling: the
+# shallow-water solver while the room is shallow, the multimodal method once it is deep (the
+# switch reported); the barge still settles at the lost-buoyancy heel, the water conserved.
+string(REPLACE "permeability = 1.0\n" "permeability = 1.0\nfloodwater = \"auto\"\n" barge_damage_sws "${barge_damage}")
+file(WRITE ${WORK}/barge-sws.toml "${barge_ship}${barge_damage_sws}[simulation]\nduration_s = 300.0\ndofs = [\"heave\", \"roll\", \"pitch\"]\nroll_damping_b1_nms = 1.5e7\n")
+expect_status(0 ${BREACH} simulate ${WORK}/barge-sws.toml --json -q)
+string(JSON outcome GET "${last_out}" outcome)
+string(JSON heel GET "${last_out}" final_heel_deg)
+string(JSON conservation GET "${last_out}" conservation_error)
+string(JSON events GET "${last_out}" floodwater_events)
+string(JSON notes GET "${last_out}" notes)
+if(NOT outcome STREQUAL "survived")
+  message(FATAL_ERROR "simulate barge (floodwater by solver): outcome ${outcome}")
+endif()
+expect_text("${events}" "room: shallow-water solver -> multimodal")
+expect_text("${notes}" "floodwater of room: the shallow-water solver while depth / breadth < 0.24")
+execute_process(COMMAND ${PY} -c "import sys; h, s, c = map(float, sys.argv[1:4]); sys.exit(0 if abs(h - s) < 0.05 and c < 1e-9 else 1)"
+                ${hrm_heel} ${heel} ${conservation} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate barge (floodwater by solver): settled at heel ${heel} deg, the lost-buoyancy equilibrium is ${hrm_heel} deg; water conserved to ${conservation}")
+endif()
+string(REPLACE "permeability = 1.0\n" "permeability = 1.0\nfloodwater = \"lump\"\nmodes = 4\n" barge_damage_bad "${barge_damage}")
+file(WRITE ${WORK}/barge-bad-fw.toml "${barge_ship}${barge_damage_bad}")
+expect_status(2 ${BREACH} simulate ${WORK}/barge-bad-fw.toml)
+expect_text("${last_err}" "does not apply to floodwater = \"lump\"")
+
 # A [[tank]] (shallow-water solver) in the case: the run carries it, says so, and survives; a tank
 # without a floor is refused naming the key.
 file(WRITE ${WORK}/tank.toml "${barge_ship}[[tank]]\nname = \"anti-roll\"\nfloor = { x_m = [-2.0, 2.0], y_m = [-5.5, 5.5], z_m = 5.0 }\ndepth_m = 0.5\n[simulation]\nduration_s = 30.0\ndofs = [\"roll\"]\ninitial_heel_deg = 3.0\n")

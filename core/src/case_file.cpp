@@ -299,6 +299,31 @@ Case ParseCase(const std::string& text, const std::string& path) {
         s.vent_area_m2 = r.NumberOr("vent_area_m2", 0.0);
         if (!(s.vent_area_m2 >= 0.0)) r.Fail(*vn, "vent_area_m2", "expected an area >= 0, found " + std::to_string(s.vent_area_m2));
       }
+      s.floodwater = r.OneOf("floodwater", "lump", {"lump", "auto", "sws", "multimodal", "linear"});
+      if (const toml::node* cn = n.as_table()->get("cells")) {
+        const auto cells = r.Numbers("cells");
+        if (cells.size() != 2) r.Fail(*cn, "cells", "expected [nx, ny]");
+        for (double c : cells) {
+          if (!(c == 1.0 || (c >= 4.0 && c <= 4000.0)) || c != std::floor(c))
+            r.Fail(*cn, "cells", "expected whole numbers of cells: 1 (a channel) or 4 to 4000 along each side");
+          s.cells.push_back(static_cast<int>(c));
+        }
+      }
+      if (const toml::node* mn = n.as_table()->get("modes")) {
+        const double m = r.NumberOr("modes", 8.0);
+        if (!(m >= 1.0 && m <= 32.0) || m != std::floor(m)) r.Fail(*mn, "modes", "expected a whole number of modes, 1 to 32, found " + FormatNumber(m, "%g"));
+        s.modes = static_cast<int>(m);
+      }
+      if (const toml::node* dn = n.as_table()->get("damping_ratio")) {
+        s.damping_ratio = r.NumberOr("damping_ratio", 0.0);
+        if (!(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0))
+          r.Fail(*dn, "damping_ratio", "expected a fraction of critical damping in [0, 1), found " + FormatNumber(s.damping_ratio, "%g"));
+      }
+      for (const char* key : {"cells", "modes", "damping_ratio"})
+        if (const toml::node* kn = n.as_table()->get(key))
+          if (s.floodwater == "lump" || (s.floodwater == "sws" && std::string(key) != "cells") ||
+              ((s.floodwater == "multimodal" || s.floodwater == "linear") && std::string(key) == "cells"))
+            r.Fail(*kn, key, "does not apply to floodwater = \"" + s.floodwater + "\"");
       r.RejectUnknown();
       c.compartments.push_back(std::move(s));
     }

@@ -378,6 +378,45 @@ SimulationCase PrepareSimulation(const LoadingCondition& intact, const Simulatio
     sim.compartment_names = names;
     sim.flooding = std::make_unique<runtime::FloodingModel>(std::move(lumps), std::move(openings));
     s.flooding = sim.flooding.get();
+    // Floodwater moved by a solver (docs/case-file.md `floodwater`): the compartment's floor is
+    // its mesh's bounding box at its lowest point (a box compartment's own floor).
+    for (std::size_t i = 0; i < comps.size() && i < cs.compartments.size(); ++i) {
+      const auto& spec_c = cs.compartments[i];
+      if (spec_c.floodwater == "lump") continue;
+      const auto it = group.find(Root(parent, i));
+      const core::SourceLocation where{file, spec_c.line, 0, -1};
+      if (it == group.end()) {
+        sim.notes.push_back("compartment " + spec_c.name + ": floodwater = \"" + spec_c.floodwater + "\" unused (no opening reaches it)");
+        continue;
+      }
+      const auto k = static_cast<std::size_t>(it->second);
+      if (names[k].find('+') != std::string::npos)
+        throw InputError("compartment '" + spec_c.name + "': floodwater = \"" + spec_c.floodwater + "\" needs a compartment of its own; it is connected (" +
+                             names[k] + ": one lump)",
+                         where);
+      Vec3 lo, hi;
+      comps[i].mesh.BoundingBox(&lo, &hi);
+      runtime::FloodwaterSolver f;
+      f.compartment = k;
+      f.grid.x0_m = lo.x(), f.grid.y0_m = lo.y(), f.grid.z0_m = lo.z();
+      f.grid.length_x_m = hi.x() - lo.x(), f.grid.length_y_m = hi.y() - lo.y();
+      auto count = [](double len) { return len < 1.0 ? 1 : std::max(4, static_cast<int>(std::lround(len / 0.5))); };
+      f.grid.nx = spec_c.cells.empty() ? count(f.grid.length_x_m) : spec_c.cells[0];
+      f.grid.ny = spec_c.cells.empty() ? count(f.grid.length_y_m) : spec_c.cells[1];
+      f.automatic = spec_c.floodwater == "auto";
+      f.model = spec_c.floodwater == "multimodal" ? runtime::TankModel::kMultimodal
+                : spec_c.floodwater == "linear"   ? runtime::TankModel::kLinearSloshing
+                                                  : runtime::TankModel::kShallowWater;
+      f.modal.modes = spec_c.modes;
+      f.modal.damping_ratio = spec_c.damping_ratio;
+      s.floodwater.push_back(f);
+      std::string how = spec_c.floodwater == "sws"          ? "the shallow-water solver"
+                        : spec_c.floodwater == "multimodal" ? "the multimodal method"
+                        : spec_c.floodwater == "linear"     ? "linear sloshing"
+                                                            : "the shallow-water solver while depth / breadth < 0.24, the multimodal method above";
+      sim.notes.push_back("floodwater of " + spec_c.name + ": " + how + " on its " + Num(f.grid.length_x_m) + " x " + Num(f.grid.length_y_m) +
+                          " m floor (" + std::to_string(f.grid.nx) + " x " + std::to_string(f.grid.ny) + " cells)");
+    }
     s.water0_m3.assign(sim.flooding->compartments().size(), 0.0);
     if (spec.start == "flooded") {
       // Water at the sea level inside the flooded lumps at the damaged equilibrium.

@@ -55,6 +55,12 @@ struct CompartmentSpec {
   // ("none", "isothermal" or "adiabatic"), through a vent of this area (m^2; 0: none).
   std::string air = "none";
   double vent_area_m2 = 0.0;
+  // The time domain: its floodwater as the rigid lump ("lump") or moved by a solver ("sws",
+  // "multimodal", "linear", or "auto" by the filling), on its floor of `cells` (sws) or `modes`.
+  std::string floodwater = "lump";
+  std::vector<int> cells;     // [nx, ny]; empty: about 0.5 m cells
+  int modes = 8;
+  double damping_ratio = 0.0;
   int line = 0;  // where the entry starts in the case file
 };
 
