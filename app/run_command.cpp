@@ -331,6 +331,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       sim_result = runtime::Simulate(sim->setup);
       progress.Finish();
       if (sim_result->reason.find("outside the database's heels") != std::string::npos) warnings.push_back("time domain: " + sim_result->reason);
+      for (const auto& e : sim_result->floodwater_events) warnings.push_back("time domain: floodwater model switched at " + e);
       loading::WriteSimulationH5(file("simulation.h5"), *sim, *sim_result);
       loading::WriteSimulationCsv(file("simulation.csv"), *sim, *sim_result);
       const std::string png = file("simulation.png");

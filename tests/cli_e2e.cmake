@@ -192,3 +192,18 @@ string(REPLACE "cog_m = [0.0, 0.0, 4.0]" "cog_m = [0.0, 0.0, 4.2]" kg_text "${bo
 file(WRITE ${WORK}/box-kg.toml "${kg_text}")
 expect_status(0 ${BREACH} run ${WORK}/box-kg.toml -o ${WORK}/out)
 expect_text("${last_err}" "bem: the cache ${WORK}/out/bem.h5.cache holds another run (it differs in: hydrostatic_stiffness, mass_matrix): it is replaced")
+# The midship water moved by a floodwater solver chosen by the filling (issue 17): the run reruns
+# only the time domain (the sweeps from their caches), the shallow-water solver hands the filling
+# compartment to the multimodal method, and the report's warnings say the model switched.
+string(REPLACE "permeability = 1.0\n" "permeability = 1.0\nfloodwater = \"auto\"\n" fw_text "${box_text}")
+file(WRITE ${WORK}/box-fw.toml "${fw_text}")
+expect_status(0 ${BREACH} run ${WORK}/box-fw.toml -o ${WORK}/out-fw)
+file(READ ${WORK}/out-fw/summary.json fw_summary)
+string(JSON fw_outcome GET "${fw_summary}" time_domain outcome)
+string(JSON fw_events GET "${fw_summary}" time_domain floodwater_events)
+if(NOT fw_outcome STREQUAL "survived")
+  message(FATAL_ERROR "breach run with floodwater = auto: ${fw_outcome}")
+endif()
+expect_text("${fw_events}" "midship: shallow-water solver -> multimodal")
+file(READ ${WORK}/out-fw/report.html fw_html)
+expect_text("${fw_html}" "floodwater model switched at t = ")

@@ -113,7 +113,8 @@ nlohmann::json SummaryJson(const RunSummary& r) {
                         {"simulated_s", r.simulation.value("simulated_s", 0.0)},
                         {"max_roll_deg", r.simulation.value("max_roll_deg", 0.0)},
                         {"final_heel_deg", r.simulation.value("final_heel_deg", 0.0)},
-                        {"sea", r.simulation.value("sea", "")}};
+                        {"sea", r.simulation.value("sea", "")},
+                        {"floodwater_events", r.simulation.contains("floodwater_events") ? r.simulation["floodwater_events"] : nlohmann::json::array()}};
   }
   return j;
 }
