@@ -211,6 +211,55 @@ TEST_CASE("Shallow water: a linear sloshing mode of a shallow tank oscillates at
   CHECK(s.Volume() == Approx(h).epsilon(1e-12));
 }
 
+namespace {
+// Chester & Bones' shallow tank (physics.md: L = 0.6096 m, h = 0.0508 m, h/L = 0.0833) swayed
+// x = a cos(w t) at the shallow-water resonance w = pi sqrt(g h) / L, 200 cells, from rest for 60
+// periods. Returned: the range of the wall's elevation over the last 10 periods and the largest
+// surface slope then, against the linear standing wave's k A.
+struct Bore {
+  double range = 0.0, slope = 0.0;
+};
+Bore ChesterBones(double a) {
+  const double len = 0.6096, depth = 0.0508, pi = std::acos(-1.0);
+  runtime::SwsGrid grid;
+  grid.length_x_m = len;
+  grid.nx = 200;
+  ShallowWater s(grid);
+  s.SetState([&](double, double) { return depth; });
+  const double w = pi * std::sqrt(kG * depth) / len, period = 2.0 * pi / w, dt = period / 200.0;
+  double lo = 1e9, hi = -1e9, slope = 0.0;
+  for (int k = 0; k < 200 * 60; ++k) {
+    runtime::FrameMotion m = Upright();
+    m.acceleration_m_s2 = core::Vec3(-a * w * w * std::cos(w * s.time_s()), 0.0, 0.0);
+    s.Advance(dt, m);
+    if (k >= 200 * 50) {
+      lo = std::min(lo, s.depth(0, 0)), hi = std::max(hi, s.depth(0, 0));
+      for (int i = 0; i + 1 < grid.nx; ++i) slope = std::max(slope, std::abs(s.depth(i + 1, 0) - s.depth(i, 0)) / grid.dx());
+    }
+  }
+  return {hi - lo, slope};
+}
+}  // namespace
+
+TEST_CASE("Shallow water: Chester & Bones' tank swayed at resonance forms a travelling bore", "[verification][sws]") {
+  // Qualitative (their measured heights are not in ../shared/reference): at resonance a
+  // nondispersive shallow tank carries a bore running to and fro (Chester 1968; Verhagen & van
+  // Wijngaarden 1965), its energy lost in the jump balancing the forcing. Asserted: (1) at their
+  // forcing a / L = 0.001254 the steady surface is a bore: its steepest slope is at least 5 times
+  // the slope k H / 2 of a sinusoidal standing wave of the same height; (2) the response is the
+  // resonant bore's, not a damped linear oscillator's: forcing 4 times smaller leaves a wave
+  // about half as high (the resonant bore's height grows as the square root of the forcing; a
+  // linear response would fall 4 times), asserted a ratio within 1.6-2.6.
+  const double len = 0.6096, pi = std::acos(-1.0);
+  const Bore strong = ChesterBones(0.001254 * len), weak = ChesterBones(0.001254 * len / 4.0);
+  const double sine_slope = pi / len * strong.range / 2.0;
+  INFO("wall elevation range " << strong.range << " m (h = 0.0508 m), steepest slope " << strong.slope << " vs a sine's " << sine_slope
+                               << "; forcing / 4: range " << weak.range << " m, ratio " << strong.range / weak.range);
+  CHECK(strong.slope > 5.0 * sine_slope);
+  CHECK(strong.range / weak.range > 1.6);
+  CHECK(strong.range / weak.range < 2.6);
+}
+
 TEST_CASE("Shallow water: down-flooding onto a dry deck spreads symmetrically and holds exactly what flowed in",
           "[verification][sws]") {
   // A 1 m x 1 m deck opening at the centre of a 20 m x 20 m deck, constant head H = 1 m:
