@@ -3,6 +3,9 @@
 // body for the panel method (intact: the wetted hull and its lid; damaged: the reshaped hull with
 // its plating as thin walls) and a sweep whose checkpoint is kept in OUTPUT.parts/ until the
 // database is written (a rerun recomputes nothing finished); then one file (docs/database.md).
+#include <mpi.h>
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 #include <array>
@@ -26,6 +29,7 @@
 #include "breach/runtime/radiation.h"
 #include "breach/loading/damage.h"
 #include "commands.h"
+#include "mpi_session.h"
 
 namespace breach::app {
 namespace {
@@ -36,6 +40,7 @@ struct DbArgs {
   std::string case_path, output;
   bool quiet = false, restart = false;
   std::size_t max_panels = 40'000;
+  int threads = 0;  // 0: the cores (OpenMP's default)
 };
 
 std::string Fmt(double v) {
@@ -48,6 +53,11 @@ int BuildDatabase(const DbArgs& a) {
   if (core::FileExtension(a.case_path) != "toml") throw InputError("db build: expected a case file (.toml), found '" + a.case_path + "'");
   if (core::FileExtension(a.output) != "h5") throw InputError("db build: -o must name an .h5 file, found '" + a.output + "'");
   CheckOutputFile("db build: -o", a.output);  // the command line's validator checked it too; a caller may not have
+  // Under mpirun the (condition, heel, omega) solves are dealt to the ranks (docs/database.md
+  // "Distributed builds"); rank 0 gathers them through the checkpoints and writes the file.
+  const MpiSession mpi;
+  const bool root = mpi.rank == 0;
+  if (a.threads > 0) omp_set_num_threads(a.threads);
   const core::Case cs = core::LoadCase(a.case_path);
   core::DatabaseSpec spec = cs.database.value_or(core::DatabaseSpec{});
   // Defaults: the [bem] lists; intact, and damaged when the case has a damage.
@@ -96,7 +106,9 @@ int BuildDatabase(const DbArgs& a) {
     }
     for (std::size_t h = 0; h < axes.heel_rad.size(); ++h) {
       ++done;
-      std::fprintf(stderr, "db: %s at heel %g deg (%zu of %zu)\n", name.c_str(), spec.heel_deg[h], done, total);
+      if (root)
+        std::fprintf(stderr, "db: %s at heel %g deg (%zu of %zu)%s\n", name.c_str(), spec.heel_deg[h], done, total,
+                     mpi.active ? (" over " + std::to_string(mpi.size) + " MPI ranks").c_str() : "");
       const meshtool::Equilibrium eq = loading::EquilibriumAtHeel(st, dmg ? &*dmg : nullptr, axes.heel_rad[h]);
       BemRequest req;
       req.input = a.case_path;
@@ -133,7 +145,47 @@ int BuildDatabase(const DbArgs& a) {
       const bem::Sweep sweep(fb.wet.mesh, lid, sspec, planes, thin);
       char part[64];
       std::snprintf(part, sizeof part, "/c%zu-h%zu.checkpoint", c, h);
-      database::BemCheckpoint checkpoint(parts + part, database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), a.restart, true);
+      const std::string main_part = parts + part;
+      const nlohmann::json key = database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION);
+      if (mpi.size > 1) {
+        // This rank's share: frequency i of entry k goes to rank (i + k) mod N, the limits to
+        // rank k mod N; each rank keeps its own checkpoint (MAIN.rankR) until rank 0 takes it in.
+        const std::size_t k = done - 1, ranks = static_cast<std::size_t>(mpi.size), me = static_cast<std::size_t>(mpi.rank);
+        bem::SweepSpec mine = sspec;
+        mine.omega_rad_s.clear();
+        for (std::size_t i = 0; i < sspec.omega_rad_s.size(); ++i)
+          if ((i + k) % ranks == me) mine.omega_rad_s.push_back(sspec.omega_rad_s[i]);
+        mine.frequency_limits = sspec.frequency_limits && k % ranks == me;
+        if (!mine.omega_rad_s.empty() || mine.frequency_limits) {
+          const bem::Sweep share(fb.wet.mesh, lid, mine, planes, thin);
+          database::BemCheckpoint rank_checkpoint(main_part + ".rank" + std::to_string(mpi.rank), key, a.restart, true);
+          BemProgress rank_progress(a.quiet || !root, std::nullopt, fb.wet.mesh.num_panels() + thin.num_panels());
+          std::vector<bem::SweepObserver*> rank_observers{&rank_progress, &rank_checkpoint};
+          InterruptToStop interrupt;
+          if (!share.Run(rank_observers).complete) {
+            std::fprintf(stderr, "db: rank %d stopped by Ctrl-C; %s keeps every finished frequency: rerun the same command to continue\n", mpi.rank, parts.c_str());
+            MPI_Abort(MPI_COMM_WORLD, kExitIncomplete);
+          }
+        }
+        Barrier(mpi);
+      }
+      if (!root) continue;  // rank 0 gathers, refines and writes
+      database::BemCheckpoint checkpoint(main_part, key, a.restart, true);
+      // The ranks' parts, this run's or those of a distributed run that stopped (a rank that died
+      // loses only its unfinished solves); after --restart only this run's own.
+      {
+        const std::string stem = std::filesystem::path(main_part).filename().string() + ".rank";
+        std::vector<std::filesystem::path> rank_parts;
+        for (const auto& f : std::filesystem::directory_iterator(parts))
+          if (f.path().filename().string().rfind(stem, 0) == 0) rank_parts.push_back(f.path());
+        std::sort(rank_parts.begin(), rank_parts.end());
+        for (const auto& f : rank_parts) {
+          const std::string index = f.filename().string().substr(stem.size());
+          const bool ours = mpi.size > 1 && !index.empty() && index.find_first_not_of("0123456789") == std::string::npos && std::stoi(index) < mpi.size;
+          if (!a.restart || ours) checkpoint.Absorb(f.string());
+          std::filesystem::remove(f);
+        }
+      }
       TellResume(checkpoint);
       BemProgress progress(a.quiet, std::nullopt, fb.wet.mesh.num_panels() + thin.num_panels());
       std::vector<bem::SweepObserver*> observers{&progress, &checkpoint};
@@ -155,6 +207,7 @@ int BuildDatabase(const DbArgs& a) {
       problems.push_back({fb, lid, thin, planes, sspec, parts + part});
     }
   }
+  if (!root) return kExitOk;  // the refinement and the file are rank 0's
   // Frequency refinement where a diagonal damping or a roll RAO is peaked: the new frequencies
   // are solved for every entry (one omega axis), from and into the same parts.
   if (spec.refine) {
@@ -423,6 +476,7 @@ void AddDatabaseCommands(CLI::App& app, Runner* run) {
   b->add_flag("--quiet", args->quiet, "No progress lines within each sweep");
   b->add_flag("--restart", args->restart, "Discard the finished parts of an earlier, unfinished build (OUTPUT.parts/) instead of resuming");
   b->add_option("--max-panels", args->max_panels, "Damaged conditions: refuse more panels than this (default 40000)");
+  b->add_option("--threads", args->threads, "Threads per process (default: the cores; under mpirun give the cores per rank)")->check(CLI::PositiveNumber);
   b->callback([run, args] { *run = [args] { return BuildDatabase(*args); }; });
   auto info_path = std::make_shared<std::string>();
   auto info_json = std::make_shared<bool>(false);

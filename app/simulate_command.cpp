@@ -20,6 +20,7 @@
 #include "breach/report/plot.h"
 #include "breach/report/time_series.h"
 #include "commands.h"
+#include "mpi_session.h"
 
 namespace breach::app {
 namespace {
@@ -189,28 +190,6 @@ std::pair<std::string, std::vector<double>> ParseSweep(const std::string& text) 
   return {name, ParseList(text.substr(eq + 1), "--sweep " + name)};
 }
 
-// MPI when the process was started by mpirun (OpenMPI's or a PMI launcher's variables): the runs
-// of a sweep are dealt to the ranks round-robin and gathered on rank 0, which alone prints and
-// writes; started otherwise, one process runs them all. The same runs give the same results
-// either way (each run is deterministic).
-struct MpiSession {
-  bool active = false;
-  int rank = 0, size = 1;
-  MpiSession() {
-    if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE")) return;
-    int init = 0;
-    MPI_Initialized(&init);
-    if (!init) MPI_Init(nullptr, nullptr);
-    active = true;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-  }
-  ~MpiSession() {
-    if (active) MPI_Finalize();
-  }
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-};
 
 // Wilson's score interval for k successes in n trials at 95 %.
 std::pair<double, double> Wilson(std::size_t k, std::size_t n) {

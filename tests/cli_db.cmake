@@ -236,6 +236,35 @@ expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/again.h5 --quiet
 expect_status(0 ${PY} ${CHECK} ${WORK}/again.h5 ${WORK}/plain.json ${WORK}/ship.h5)
 expect_text("${last_out}" "every variable equals")
 
+# Distributed over two MPI ranks (one thread each: the serial reference also one, since the
+# state-space fit's last bits follow the thread count, 4e-12 of its peak), the same database:
+# every variable within 1e-12 of its peak (tests/support/compare_databases.py; found 3e-16 for
+# the coefficients, 5e-13 for the derived state-space figures). Then a distributed build stopped
+# midway (SIGTERM to mpirun after 4 s) is completed by a plain rerun from the ranks' parts.
+find_program(MPIRUN mpirun)
+if(NOT MPIRUN)
+  message(FATAL_ERROR "mpirun not found: tools/packages.txt installs openmpi-bin")
+endif()
+set(COMPARE ${CMAKE_CURRENT_LIST_DIR}/support/compare_databases.py)
+expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/one-thread.h5 --quiet --threads 1)
+expect_status(0 ${MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks.h5 --quiet --threads 1)
+expect_text("${last_err}" "over 2 MPI ranks")
+if(EXISTS ${WORK}/ranks.h5.parts)
+  message(FATAL_ERROR "db build over MPI ranks left its parts folder")
+endif()
+expect_status(0 ${PY} ${COMPARE} ${WORK}/one-thread.h5 ${WORK}/ranks.h5 1e-12)
+file(REMOVE_RECURSE ${WORK}/ranks2.h5 ${WORK}/ranks2.h5.parts)
+execute_process(COMMAND timeout -s TERM 4 ${MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks2.h5 --quiet --threads 1
+                RESULT_VARIABLE rc_term OUTPUT_QUIET ERROR_QUIET)
+execute_process(COMMAND sleep 1)
+if(rc_term EQUAL 0)
+  message(STATUS "db build over MPI finished before the stop: its resume is not exercised on this machine")
+elseif(EXISTS ${WORK}/ranks2.h5)
+  message(FATAL_ERROR "db build over MPI stopped: a database file appeared anyway")
+endif()
+expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks2.h5 --quiet --threads 1)
+expect_status(0 ${PY} ${COMPARE} ${WORK}/one-thread.h5 ${WORK}/ranks2.h5 1e-12)
+
 # Bad input: one message each, exit 2.
 file(WRITE ${WORK}/bad-key.toml "${case_text}
 [database]

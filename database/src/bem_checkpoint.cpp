@@ -186,6 +186,15 @@ BemCheckpoint::BemCheckpoint(std::string path, Json key, bool restart, bool keep
   loaded_ = done_.size();
 }
 
+void BemCheckpoint::Absorb(const std::string& other_path) {
+  const BemCheckpoint other(other_path, key_, false, true);
+  bool changed = false;
+  if (!limits_ && other.limits_) limits_ = other.limits_, changed = true;
+  for (const auto& r : other.done_)
+    if (!Find(r.result.omega_rad_s)) done_.push_back(r), changed = true;
+  if (changed) Save();
+}
+
 void BemCheckpoint::OnLimits(const bem::FrequencyLimits& limits, bool stored, double) {
   if (stored) return;
   limits_ = limits;

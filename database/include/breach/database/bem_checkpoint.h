@@ -31,6 +31,11 @@ class BemCheckpoint : public bem::SweepObserver {
   std::size_t loaded_frequencies() const { return loaded_; }
   bool has_limits() const { return limits_.has_value(); }
 
+  // Takes in the limits and the frequencies of another checkpoint of the same run (a rank's part
+  // of a distributed sweep) that this one lacks, and saves. InputError, naming the file, for one
+  // that cannot be read or belongs to another run.
+  void Absorb(const std::string& other_path);
+
   const bem::FrequencyLimits* StoredLimits() const override { return limits_ ? &*limits_ : nullptr; }
   // The finished frequency equal to omega (bit for bit), or nullptr.
   const bem::FrequencyRecord* Find(double omega_rad_s) const override;
