@@ -236,8 +236,9 @@ expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/again.h5 --quiet
 expect_status(0 ${PY} ${CHECK} ${WORK}/again.h5 ${WORK}/plain.json ${WORK}/ship.h5)
 expect_text("${last_out}" "every variable equals")
 
-# Distributed over two MPI ranks (one thread each: the serial reference also one, since the
-# state-space fit's last bits follow the thread count, 4e-12 of its peak), the same database:
+# Distributed over two MPI ranks (one thread each; the serial reference also one: the thread
+# count moves the coefficients' last bits, which the state-space matrices amplify to 4e-12 of
+# their peak), the same database:
 # every variable within 1e-12 of its peak (tests/support/compare_databases.py; found 3e-16 for
 # the coefficients, 5e-13 for the derived state-space figures). Then a distributed build stopped
 # midway (SIGTERM to mpirun after 4 s) is completed by a plain rerun from the ranks' parts.
