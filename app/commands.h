@@ -46,6 +46,10 @@ void AddResonanceCommand(CLI::App& app, Runner* run);
 // solves nothing. Empty path: no cache.
 loading::ResonanceAnalysis AnalyseResonanceCached(const loading::ResonanceSetup& setup, const bem::Sweep& sweep, const bem::SweepResult& result,
                                                   double tolerance, int max_solves, const std::string& cache_path, bool quiet);
+// breach db build's work for breach run: the case's [database] into `output` (an .h5), the exit
+// status; and breach db plot's: the database's pictures into `dir` (first heading), their paths.
+int BuildCaseDatabase(const std::string& case_path, const std::string& output, bool quiet);
+std::vector<std::string> PlotCaseDatabase(const std::string& database, const std::string& dir);
 // A simulation's setup and result as text on stdout, and its result as JSON (breach simulate,
 // breach ttc, breach run).
 void PrintSimulationSetup(const loading::SimulationCase& sim);

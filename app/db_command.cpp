@@ -466,6 +466,22 @@ int PlotDatabase(const std::string& path, const std::string& dir, std::optional<
 
 }  // namespace
 
+int BuildCaseDatabase(const std::string& case_path, const std::string& output, bool quiet) {
+  DbArgs a;
+  a.case_path = case_path;
+  a.output = output;
+  a.quiet = quiet;
+  return BuildDatabase(a);
+}
+
+std::vector<std::string> PlotCaseDatabase(const std::string& path, const std::string& dir) {
+  const database::DatabaseSummary d = database::ReadDatabaseSummary(path);
+  std::vector<database::DatabaseSlice> slices;
+  for (const auto& c : d.axes.conditions)
+    for (std::size_t h = 0; h < d.axes.heel_rad.size(); ++h) slices.push_back(database::ReadDatabaseSlice(path, c, h));
+  return report::PlotDatabase(dir, slices, 0);
+}
+
 void AddDatabaseCommands(CLI::App& app, Runner* run) {
   auto* db = app.add_subcommand("db", "The hydrodynamic database: conditions x heel x frequency x heading in one HDF5 file");
   db->require_subcommand(1);

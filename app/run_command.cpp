@@ -41,7 +41,9 @@ struct RunArgs {
 // What a run's outputs were made from: the program, the case's text and every file it names (the
 // hull, the loads' hull, compartment meshes, a database), by content (FNV-1a 64 over the bytes).
 // A rerun with the same fingerprint and its outputs in place recomputes nothing.
-std::string RunFingerprint(const core::Case& cs, const std::string& case_path, std::size_t* files) {
+// without_simulation: the case's text without its [simulation] tables and without the files only
+// they name (what the hydrodynamic database is made from).
+std::string RunFingerprint(const core::Case& cs, const std::string& case_path, std::size_t* files, bool without_simulation = false) {
   core::Fnv1a h;
   auto read = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -50,11 +52,27 @@ std::string RunFingerprint(const core::Case& cs, const std::string& case_path, s
     return b.str();
   };
   h.AddString(std::string("breach ") + BREACH_VERSION);
-  h.AddString(read(case_path));
+  std::string text = read(case_path);
+  if (without_simulation) {
+    // Drop every line from a [simulation] (or [simulation.*]) header to the next other header.
+    std::istringstream in(text);
+    std::string line, kept;
+    bool skipping = false;
+    while (std::getline(in, line)) {
+      const auto first = line.find_first_not_of(" \t");
+      if (first != std::string::npos && line[first] == '[') {
+        const std::string header = line.substr(first);
+        skipping = header.rfind("[simulation]", 0) == 0 || header.rfind("[simulation.", 0) == 0;
+      }
+      if (!skipping) kept += line + "\n";
+    }
+    text = kept;
+  }
+  h.AddString(text);
   std::vector<std::string> paths{cs.ship.mesh_path};
   for (const auto& c : cs.compartments)
     if (!c.mesh_path.empty()) paths.push_back(c.mesh_path);
-  if (cs.simulation) {
+  if (cs.simulation && !without_simulation) {
     if (!cs.simulation->pressure_mesh.empty()) paths.push_back(cs.simulation->pressure_mesh);
     if (!cs.simulation->database.empty()) paths.push_back(cs.simulation->database);
   }
@@ -314,6 +332,31 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
           for (const auto& w : resonance->warnings) warnings.push_back("resonance analysis: " + w);
         }
       }
+    }
+
+    // 5b. The hydrodynamic database of the case's [database] (conditions x heel x frequency),
+    // kept while the case's text outside [simulation] and the files it names are unchanged.
+    if (cs.database) {
+      stage = "hydrodynamic database";
+      const std::string db = file("database.h5"), key_path = db + ".key";
+      std::size_t key_files = 0;
+      const std::string key = RunFingerprint(cs, case_path, &key_files, true);
+      std::string old_key;
+      {
+        std::ifstream in(key_path);
+        std::getline(in, old_key);
+      }
+      if (fs::exists(db) && old_key == key) {
+        std::fprintf(stderr, "breach run: database %s is current (the case outside [simulation] and its files unchanged, %s): kept\n", db.c_str(), key.c_str());
+      } else {
+        std::error_code ec;
+        fs::remove(key_path, ec);
+        const int rc = BuildCaseDatabase(case_path, db, true);
+        if (rc != kExitOk) throw core::NumericalError("the database build stopped (exit " + std::to_string(rc) + "); rerun to continue it");
+        core::WriteFileAtomically(key_path, [&](std::ostream& o) { o << key << "\n"; });
+      }
+      for (const auto& f : PlotCaseDatabase(db, file("database"))) summary.pictures.push_back(f);
+      summary.database = db;
     }
 
     // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench_util.h"
+#include "breach/runtime/multimodal.h"
 #include "breach/runtime/shallow_water.h"
 
 using namespace breach;
@@ -91,5 +92,30 @@ int main() {
       if (t > 1) std::printf("%-34s %8s speed-up %.2f on %d threads\n", "", "", rate / single, t);
       if (threads == 1) break;
     }
+  }
+  // The multimodal method on a compartment of the ro-ro's size (16 x 21.6 m, 6 m deep), rolled as
+  // above, ship steps of 0.25 s (the bundled run's): wall time per simulated hour.
+  omp_set_num_threads(1);
+  for (int modes : {4, 8, 16}) {
+    runtime::ModalTank tank;
+    tank.length_x_m = 16.0, tank.breadth_m = 21.6, tank.depth_m = 6.0, tank.y_min_m = -10.8;
+    runtime::ModalOptions o;
+    o.modes = modes;
+    runtime::Multimodal mm(tank, o);
+    const double pi = std::acos(-1.0), dt = 0.25, hour = 3600.0;
+    const double t0 = bench::Seconds();
+    double loads = 0.0;
+    for (double t = 0.0; t < hour - 1e-9; t += dt) {
+      const double roll = 5.0 * pi / 180.0 * std::sin(0.5 * t), rate = 5.0 * pi / 180.0 * 0.5 * std::cos(0.5 * t);
+      runtime::FrameMotion m;
+      m.gravity_m_s2 = core::Vec3(0.0, 9.80665 * std::sin(roll), -9.80665 * std::cos(roll));
+      m.angular_velocity_rad_s = core::Vec3(rate, 0.0, 0.0);
+      m.angular_acceleration_rad_s2 = core::Vec3(-0.25 * 5.0 * pi / 180.0 * std::sin(0.5 * t), 0.0, 0.0);
+      loads += mm.Loads(m).moment_nm.x();
+      mm.Advance(dt, m);
+    }
+    const double s = bench::Seconds() - t0;
+    std::printf("multimodal, %2d modes, 16 x 21.6 x 6 m: one simulated hour in %.3f s (%.0f x real time, %.1f us per ship step with loads; %llu sub-steps)%s\n",
+                modes, s, hour / s, 1e6 * s / (hour / dt), static_cast<unsigned long long>(mm.substeps()), loads == 0.0 ? " (no loads?)" : "");
   }
 }

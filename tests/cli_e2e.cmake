@@ -33,6 +33,9 @@ connects = [\"midship\"]
 [bem]
 omega_rad_s = [0.6, 1.0, 1.4]
 headings_deg = [90.0]
+[database]
+heel_deg = [0.0, 5.0]
+refine = false
 [simulation]
 duration_s = 120.0
 time_step_s = 0.1
@@ -46,7 +49,7 @@ math(EXPR wall "${t1} - ${t0}")
 if(wall GREATER 180)
   message(FATAL_ERROR "breach run on the coarse box barge took ${wall} s (the issue asks under 3 minutes)")
 endif()
-foreach(f report.html summary.json simulation.h5 simulation.png bem.h5 bem-damaged.h5 gz.png)
+foreach(f report.html summary.json simulation.h5 simulation.png bem.h5 bem-damaged.h5 gz.png database.h5 database/added-mass.png database/rao.png)
   if(NOT EXISTS ${WORK}/out/${f})
     message(FATAL_ERROR "breach run on the box barge: ${f} missing from ${WORK}/out")
   endif()
@@ -88,6 +91,8 @@ message(STATUS "breach run on the coarse box barge: ${wall} s; ${out}")
 # Its damaged sweep on 2 m panels does not resolve the flow (asymmetric A, energy balance): the
 # report says so among its warnings, as the run's stderr did.
 file(READ ${WORK}/out/report.html box_html)
+# The database's pictures, a curve per condition and heel (issue 15: breach run builds and plots it).
+expect_text("${box_html}" "database/damping.png")
 expect_text("${box_html}" "the damaged panel-method sweep: 3 of 3 frequencies fail their sanity checks")
 expect_text("${box_html}" "Resonances of the flooded compartments")
 
@@ -179,6 +184,8 @@ string(JSON again_roll GET "${again_summary}" time_domain max_roll_deg)
 file(WRITE ${WORK}/box-waves.toml "${box_text}wave_amplitude_m = 0.5\nwave_period_s = 8.0\n")
 expect_status(0 ${BREACH} run ${WORK}/box-waves.toml -o ${WORK}/out)
 expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache (the same hull, panels, water and loading): nothing to recompute")
+# The database (made from the case outside [simulation]) is kept.
+expect_text("${last_err}" "is current (the case outside [simulation] and its files unchanged")
 file(READ ${WORK}/out/summary.json waves_summary)
 string(JSON waves_roll GET "${waves_summary}" time_domain max_roll_deg)
 string(JSON waves_sea GET "${waves_summary}" time_domain sea)

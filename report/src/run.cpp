@@ -124,6 +124,7 @@ nlohmann::json RunJson(const RunSummary& r) {
   }
   if (!r.bem.empty()) j["outputs"]["bem"] = r.bem;
   if (!r.bem_damaged.empty()) j["outputs"]["bem_damaged"] = r.bem_damaged;
+  if (!r.database.empty()) j["outputs"]["database"] = r.database;
   j["compartments"] = cs.compartments.size();
   j["openings"] = cs.openings.size();
   return j;
@@ -167,6 +168,7 @@ void PrintRun(const RunSummary& r) {
   }
   if (!r.bem.empty()) std::printf("  BEM results (HDF5, docs/formats.md): %s\n", r.bem.c_str());
   if (!r.bem_damaged.empty()) std::printf("  damaged BEM results (thin-wall plating, HDF5): %s\n", r.bem_damaged.c_str());
+  if (!r.database.empty()) std::printf("  hydrodynamic database (conditions x heel x frequency, netCDF-4): %s\n", r.database.c_str());
 }
 
 }  // namespace breach::report

@@ -216,8 +216,12 @@ void WriteRunHtml(const std::string& path, const RunSummary& r, const std::vecto
     if (!f) continue;
     std::ostringstream bytes;
     bytes << f.rdbuf();
-    h << "<figure><img alt=\"" << Escape(std::filesystem::path(p).filename().string()) << "\" src=\"data:image/png;base64," << Base64(bytes.str())
-      << "\"><figcaption>" << Escape(std::filesystem::path(p).filename().string()) << "</figcaption></figure>\n";
+    // Named as the output folder holds it (database/damping.png, bem.png).
+    const std::filesystem::path pic(p), folder = std::filesystem::path(path).parent_path();
+    const std::string name = pic.parent_path() == folder || pic.parent_path().empty() ? pic.filename().string()
+                                                                                       : (pic.parent_path().filename() / pic.filename()).string();
+    h << "<figure><img alt=\"" << Escape(name) << "\" src=\"data:image/png;base64," << Base64(bytes.str()) << "\"><figcaption>" << Escape(name)
+      << "</figcaption></figure>\n";
   }
   h << "<h2>Files</h2><ul>";
   for (const auto& f : files) h << "<li><code>" << Escape(f) << "</code></li>";

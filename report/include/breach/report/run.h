@@ -44,7 +44,7 @@ struct RunSummary {
   const loading::IntactCondition* intact = nullptr;
   const loading::DamagedCondition* damage = nullptr;  // null when the case declares no damage
   std::vector<std::string> pictures;
-  std::string paraview, damaged_paraview, gz_table, bem, bem_damaged;  // file paths (empty: not written)
+  std::string paraview, damaged_paraview, gz_table, bem, bem_damaged, database;  // file paths (empty: not written)
   std::optional<RollPeriod> roll_intact, roll_damaged;  // from the sweeps, when they ran
   // The flooded compartments' resonances (report::ResonanceJson), when the damaged sweep ran.
   nlohmann::json resonance;
