@@ -26,6 +26,9 @@
 #include "breach/core/progress.h"
 #include "breach/report/run_document.h"
 #include "breach/report/time_series.h"
+#include "breach/core/format.h"
+#include "breach/core/units.h"
+#include "breach/database/hydro_db.h"
 #include "commands.h"
 
 namespace breach::app {
@@ -357,6 +360,20 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       }
       for (const auto& f : PlotCaseDatabase(db, file("database"))) summary.pictures.push_back(f);
       summary.database = db;
+      // What the file says of itself, in the report's warnings: frequencies failing their sanity
+      // checks and K(t) that does not rebuild A and B within 2 % (Ogilvie's relations).
+      const database::DatabaseSummary ds = database::ReadDatabaseSummary(db);
+      for (std::size_t c = 0, k = 0; c < ds.axes.conditions.size(); ++c)
+        for (std::size_t h = 0; h < ds.axes.heel_rad.size(); ++h, ++k) {
+          const std::string where = "database, " + ds.axes.conditions[c] + " at " + core::FormatNumber(core::RadToDeg(ds.axes.heel_rad[h])) + " deg: ";
+          if (k < ds.sanity_failures.size() && ds.sanity_failures[k] > 0.0)
+            warnings.push_back(where + core::FormatNumber(ds.sanity_failures[k]) + " of " + std::to_string(ds.axes.omega_rad_s.size()) +
+                               " frequencies fail their sanity checks (breach db info)");
+          if (k < ds.irf_added_mass_error.size() && (ds.irf_added_mass_error[k] > 0.02 || ds.irf_damping_error[k] > 0.02))
+            warnings.push_back(where + "K(t) and A(inf) rebuild A within " + core::FormatNumber(100.0 * ds.irf_added_mass_error[k]) + " % and B within " +
+                               core::FormatNumber(100.0 * ds.irf_damping_error[k]) +
+                               " % of their peaks (2 % wanted): the frequency list ends where B is not yet small, or K(t) is cut too early");
+        }
     }
 
     // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam
