@@ -93,14 +93,16 @@ int main() {
       if (threads == 1) break;
     }
   }
-  // The multimodal method on a compartment of the ro-ro's size (16 x 21.6 m, 6 m deep), rolled as
-  // above, ship steps of 0.25 s (the bundled run's): wall time per simulated hour.
+  // The multimodal method on a compartment of the ro-ro's size (16 x 21.6 m, 6 m deep, first mode
+  // 1.0 rad/s, 2 % damping), rolled as above, ship steps of 0.25 s (the bundled run's): wall time
+  // per simulated hour.
   omp_set_num_threads(1);
   for (int modes : {4, 8, 16}) {
     runtime::ModalTank tank;
     tank.length_x_m = 16.0, tank.breadth_m = 21.6, tank.depth_m = 6.0, tank.y_min_m = -10.8;
     runtime::ModalOptions o;
     o.modes = modes;
+    o.damping_ratio = 0.02;
     runtime::Multimodal mm(tank, o);
     const double pi = std::acos(-1.0), dt = 0.25, hour = 3600.0;
     const double t0 = bench::Seconds();

@@ -118,7 +118,7 @@ double Multimodal::Elevation(double y_m) const {
   return z;
 }
 
-void Multimodal::Psi(double xi, double z, double* psi, double* psi_x, double* psi_z) const {
+void Multimodal::Psi(double xi, double z, double* psi, double* psi_x, double* psi_z, std::size_t terms) const {
   const double b = tank_.breadth_m, h = tank_.depth_m;
   const double x = xi - 0.5 * b;
   double s = -x * z, sx = -z, sz = -x;
@@ -126,7 +126,8 @@ void Multimodal::Psi(double xi, double z, double* psi, double* psi_x, double* ps
   const double th = kPi * xi / b, c2 = std::cos(2.0 * th), s2 = std::sin(2.0 * th);
   double c = std::cos(th), sn = std::sin(th), e = e1;
   const double stop = 1e-17 * b;
-  for (std::size_t m = 0; m < psi_a_.size(); ++m) {
+  const std::size_t count = std::min(terms, psi_a_.size());
+  for (std::size_t m = 0; m < count; ++m) {
     const double a = psi_a_[m] * e, ak = a * psi_k_[m];
     s += a * c;
     sx -= ak * sn;
@@ -342,7 +343,7 @@ SwsLoads Multimodal::Loads(const FrameMotion& motion) const {
   auto bernoulli = [&](double xi, double z) {
     const double x = xi - 0.5 * b;
     double psi = 0.0, psix = 0.0, psiz = 0.0;
-    if (rolling) Psi(xi, linear ? std::min(z, 0.0) : z, &psi, &psix, &psiz);
+    if (rolling) Psi(xi, linear ? std::min(z, 0.0) : z, &psi, &psix, &psiz, 128);
     double phit = 0.0, ux = pl.p * psix, uz = pl.p * psiz;
     for (std::size_t i = 0; i < n; ++i) {
       const double k = k_[i], c = std::cos(k * xi), s = std::sin(k * xi);

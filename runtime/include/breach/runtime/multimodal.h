@@ -106,7 +106,9 @@ class Multimodal {
   void Rhs(const std::vector<double>& y, const Plane& p, std::vector<double>& dy) const;
   void Check(const std::vector<double>& y) const;
   // Psi and its gradient at tank coordinates (X across from the centre, Z above the rest level).
-  void Psi(double xi, double z, double* psi, double* psi_x, double* psi_z) const;
+  // terms: at most this many of its series (the loads' wall and floor points, where it converges
+  // slowly and enters only through the roll terms: 128 leave errors below 1e-5 of B^2).
+  void Psi(double xi, double z, double* psi, double* psi_x, double* psi_z, std::size_t terms = static_cast<std::size_t>(-1)) const;
 
   ModalTank tank_;
   ModalOptions options_;
