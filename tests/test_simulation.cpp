@@ -64,6 +64,19 @@ struct FloodingBarge {
     s.water0_m3 = {0.0};
     return s;
   }
+  // No added mass, and linear damping of about 30 % of critical in heave, roll and pitch (from
+  // the box's stiffness and mass) so that it settles.
+  static runtime::HydroInput SettlingDamping(double mass_kg) {
+    runtime::HydroInput h;
+    h.heel_rad = {0.0};
+    h.added_mass_infinite = {core::Matrix66::Zero()};
+    core::Matrix66 damping = core::Matrix66::Zero();
+    damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * mass_kg);
+    damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * mass_kg * 21.25);
+    damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * mass_kg * 121.0);
+    h.constant_damping = {damping};
+    return h;
+  }
 };
 
 // Kinetic energy about O plus m g z_G - rho g V_sub z_B (both heights in the earth frame), from
@@ -162,16 +175,7 @@ TEST_CASE("Simulation: a damaged box barge flooding through a side opening settl
 
   runtime::SimulationSetup s = barge.Setup(calm, flooding);
   s.active = {false, false, true, true, true, false};
-  runtime::HydroInput h;
-  h.heel_rad = {0.0};
-  h.added_mass_infinite = {core::Matrix66::Zero()};
-  core::Matrix66 damping = core::Matrix66::Zero();
-  // About 30 % of critical in heave, roll and pitch (from the box's stiffness and mass).
-  damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * s.mass_kg);
-  damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * s.mass_kg * 21.25);
-  damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * s.mass_kg * 121.0);
-  h.constant_damping = {damping};
-  s.hydro = h;
+  s.hydro = FloodingBarge::SettlingDamping(s.mass_kg);
   s.dt_s = 0.05;
   s.t_end_s = 400.0;
   const auto r = runtime::Simulate(s);
@@ -230,15 +234,7 @@ TEST_CASE("Simulation: floodwater moved by the shallow-water solver (and the mul
   for (bool automatic : {false, true}) {
     runtime::SimulationSetup s = barge.Setup(calm, flooding);
     s.active = {false, false, true, true, true, false};
-    runtime::HydroInput h;
-    h.heel_rad = {0.0};
-    h.added_mass_infinite = {core::Matrix66::Zero()};
-    core::Matrix66 damping = core::Matrix66::Zero();
-    damping(2, 2) = 0.6 * std::sqrt(kRho * kG * 480.0 * s.mass_kg);
-    damping(3, 3) = 0.6 * std::sqrt(kRho * kG * 1440.0 * 1.0 * s.mass_kg * 21.25);
-    damping(4, 4) = 0.6 * std::sqrt(kRho * kG * 12.0 * 64000.0 / 12.0 * s.mass_kg * 121.0);
-    h.constant_damping = {damping};
-    s.hydro = h;
+    s.hydro = FloodingBarge::SettlingDamping(s.mass_kg);
     s.dt_s = 0.05;
     s.t_end_s = 400.0;
     runtime::FloodwaterSolver f;

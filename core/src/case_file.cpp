@@ -244,6 +244,36 @@ const toml::array* ArrayOfTables(const toml::table& root, std::string_view key, 
   return a;
 }
 
+
+// A floodwater solver's grid `cells = [nx, ny]` (empty when not given): 1 (a channel) or 4-4000
+// along each side.
+std::vector<int> ReadCells(TableReader& r, const toml::table& t) {
+  std::vector<int> out;
+  const toml::node* cn = t.get("cells");
+  if (!cn) return out;
+  const auto cells = r.Numbers("cells");
+  if (cells.size() != 2) r.Fail(*cn, "cells", "expected [nx, ny]");
+  for (double c : cells) {
+    if (!(c == 1.0 || (c >= 4.0 && c <= 4000.0)) || c != std::floor(c))
+      r.Fail(*cn, "cells", "expected whole numbers of cells: 1 (a channel) or 4 to 4000 along each side");
+    out.push_back(static_cast<int>(c));
+  }
+  return out;
+}
+
+// The multimodal method's `modes` (1-32) and `damping_ratio` ([0, 1)), each kept when not given.
+void ReadModal(TableReader& r, const toml::table& t, int* modes, double* damping_ratio) {
+  if (const toml::node* mn = t.get("modes")) {
+    const double m = r.NumberOr("modes", 8.0);
+    if (!(m >= 1.0 && m <= 32.0) || m != std::floor(m)) r.Fail(*mn, "modes", "expected a whole number of modes, 1 to 32, found " + FormatNumber(m, "%g"));
+    *modes = static_cast<int>(m);
+  }
+  if (const toml::node* dn = t.get("damping_ratio")) {
+    *damping_ratio = r.NumberOr("damping_ratio", 0.0);
+    if (!(*damping_ratio >= 0.0 && *damping_ratio < 1.0))
+      r.Fail(*dn, "damping_ratio", "expected a fraction of critical damping in [0, 1), found " + FormatNumber(*damping_ratio, "%g"));
+  }
+}
 }  // namespace
 
 Case ParseCase(const std::string& text, const std::string& path) {
@@ -300,25 +330,8 @@ Case ParseCase(const std::string& text, const std::string& path) {
         if (!(s.vent_area_m2 >= 0.0)) r.Fail(*vn, "vent_area_m2", "expected an area >= 0, found " + std::to_string(s.vent_area_m2));
       }
       s.floodwater = r.OneOf("floodwater", "lump", {"lump", "auto", "sws", "multimodal", "linear"});
-      if (const toml::node* cn = n.as_table()->get("cells")) {
-        const auto cells = r.Numbers("cells");
-        if (cells.size() != 2) r.Fail(*cn, "cells", "expected [nx, ny]");
-        for (double c : cells) {
-          if (!(c == 1.0 || (c >= 4.0 && c <= 4000.0)) || c != std::floor(c))
-            r.Fail(*cn, "cells", "expected whole numbers of cells: 1 (a channel) or 4 to 4000 along each side");
-          s.cells.push_back(static_cast<int>(c));
-        }
-      }
-      if (const toml::node* mn = n.as_table()->get("modes")) {
-        const double m = r.NumberOr("modes", 8.0);
-        if (!(m >= 1.0 && m <= 32.0) || m != std::floor(m)) r.Fail(*mn, "modes", "expected a whole number of modes, 1 to 32, found " + FormatNumber(m, "%g"));
-        s.modes = static_cast<int>(m);
-      }
-      if (const toml::node* dn = n.as_table()->get("damping_ratio")) {
-        s.damping_ratio = r.NumberOr("damping_ratio", 0.0);
-        if (!(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0))
-          r.Fail(*dn, "damping_ratio", "expected a fraction of critical damping in [0, 1), found " + FormatNumber(s.damping_ratio, "%g"));
-      }
+      s.cells = ReadCells(r, *n.as_table());
+      ReadModal(r, *n.as_table(), &s.modes, &s.damping_ratio);
       for (const char* key : {"cells", "modes", "damping_ratio"})
         if (const toml::node* kn = n.as_table()->get(key))
           if (s.floodwater == "lump" || (s.floodwater == "sws" && std::string(key) != "cells") ||
@@ -349,15 +362,9 @@ Case ParseCase(const std::string& text, const std::string& path) {
       const auto d = r.OptNumber("depth_m");
       if (!d || !(*d >= 0.0)) r.Fail(n, "depth_m", "expected the water's depth at rest, a number >= 0 m");
       t.depth_m = *d;
-      const toml::node* cn = n.as_table()->get("cells");
-      auto cells = r.Numbers("cells");
-      if (cn) {
-        if (cells.size() != 2) r.Fail(*cn, "cells", "expected [nx, ny]");
-        for (double c : cells)
-          if (!(c == 1.0 || (c >= 4.0 && c <= 4000.0)) || c != std::floor(c))
-            r.Fail(*cn, "cells", "expected whole numbers of cells: 1 (a channel) or 4 to 4000 along each side");
-        t.cells_x = static_cast<int>(cells[0]);
-        t.cells_y = static_cast<int>(cells[1]);
+      if (const std::vector<int> cells = ReadCells(r, *n.as_table()); !cells.empty()) {
+        t.cells_x = cells[0];
+        t.cells_y = cells[1];
       } else {
         // About 0.25 m cells, a channel along a side shorter than a metre.
         auto count = [](double len) { return len < 1.0 ? 1 : std::max(4, static_cast<int>(std::lround(len / 0.25))); };
@@ -365,16 +372,7 @@ Case ParseCase(const std::string& text, const std::string& path) {
         t.cells_y = count(t.y_max - t.y_min);
       }
       t.model = r.OneOf("model", "auto", {"auto", "sws", "multimodal", "linear"});
-      if (const toml::node* mn = n.as_table()->get("modes")) {
-        const double m = r.NumberOr("modes", 8.0);
-        if (!(m >= 1.0 && m <= 32.0) || m != std::floor(m)) r.Fail(*mn, "modes", "expected a whole number of modes, 1 to 32, found " + FormatNumber(m, "%g"));
-        t.modes = static_cast<int>(m);
-      }
-      if (const toml::node* dn = n.as_table()->get("damping_ratio")) {
-        t.damping_ratio = r.NumberOr("damping_ratio", 0.0);
-        if (!(t.damping_ratio >= 0.0 && t.damping_ratio < 1.0))
-          r.Fail(*dn, "damping_ratio", "expected a fraction of critical damping in [0, 1), found " + FormatNumber(t.damping_ratio, "%g"));
-      }
+      ReadModal(r, *n.as_table(), &t.modes, &t.damping_ratio);
       if (t.model == "sws")
         for (const char* key : {"modes", "damping_ratio"})
           if (const toml::node* kn = n.as_table()->get(key))
