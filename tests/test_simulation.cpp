@@ -211,8 +211,9 @@ TEST_CASE("Simulation: floodwater moved by the shallow-water solver (and the mul
           "[verification][runtime]") {
   // The flooding barge of the test above, the room's water now on the room's floor (8 x 6 m, 0.5 m
   // cells) by the shallow-water solver, or automatically by the filling: the solver while the
-  // depth is under 0.24 of the 6 m breadth, the multimodal method above. Water enters through the
-  // side opening onto the cells behind it, runs across the floor, and the ship settles where the
+  // depth is under 0.24 of the 6 m breadth, the multimodal method above (once the surface is
+  // calm). Water enters through the side opening onto the cells behind it with the jet's velocity,
+  // runs across the floor, and the ship settles where the
   // rigid lump does: meshtool's lost-buoyancy equilibrium. The solver's water equals the volume
   // that came in through the opening to round-off.
   const FloodingBarge barge;
@@ -259,7 +260,7 @@ TEST_CASE("Simulation: floodwater moved by the shallow-water solver (and the mul
     INFO("simulation: z_m " << -pose.translation.z() << " m, heel " << end[3] * 180 / kPi << " deg, trim " << end[4] * 180 / kPi << " deg, water "
                             << water << " m^3; lost buoyancy: " << eq.position.z_m << " m, " << eq.position.heel_rad * 180 / kPi
                             << " deg; events: " << events);
-    // Found: 3.31543 m, 13.9436 deg (shallow-water solver), 3.31549 m, 13.9373 deg (automatic),
+    // Found: 3.31553 m, 13.9316 deg (shallow-water solver), 3.31549 m, 13.9373 deg (automatic),
     // against 3.31548 m, 13.9375 deg.
     CHECK(-pose.translation.z() == Approx(eq.position.z_m).margin(3e-4));
     CHECK(end[3] == Approx(eq.position.heel_rad).margin(3e-4));

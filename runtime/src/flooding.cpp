@@ -270,8 +270,7 @@ void LumpCompartment::SetAir(const AirSpec& air) {
 }
 
 FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship,
-                                             const std::vector<double>& water_m3, std::vector<double>* levels, const std::vector<double>* air_m3,
-                                             const std::vector<Vec3>* surface_ship) const {
+                                             const std::vector<double>& water_m3, std::vector<double>* levels, const std::vector<double>* air_m3) const {
   Rates r;
   const std::size_t n = compartments_.size();
   r.dvdt_m3_s.assign(n, 0.0);
@@ -302,17 +301,15 @@ FloodingModel::Rates FloodingModel::Evaluate(const Sea& sea, double t_s, const c
     }
     pl.centroid /= static_cast<double>(pl.poly.size());
     pl.centroid_ship /= static_cast<double>(pl.poly.size());
-    auto level = [&](int side, std::size_t which) {
+    auto level = [&](int side) {
       if (side < 0) {
         pl.outside = sea.Elevation(pl.centroid.x(), pl.centroid.y(), t_s);
         return pl.outside;
       }
-      if (surface_ship && surface_ship->size() == 2 * openings_.size() && !std::isnan((*surface_ship)[2 * k + which].x()))
-        return earth_from_ship.Apply((*surface_ship)[2 * k + which]).z();
       return r.states[static_cast<std::size_t>(side)].level_z_earth_m;
     };
-    pl.la = level(o.side_a, 0);
-    pl.lb = level(o.side_b, 1);
+    pl.la = level(o.side_a);
+    pl.lb = level(o.side_b);
   }
   // The air: trapped in a compartment with an air law while none of its openings rises above the
   // water on both sides; its gauge pressure from its amount and the volume left to it.

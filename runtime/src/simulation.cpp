@@ -206,10 +206,8 @@ struct Model {
   mutable std::vector<double> flood_levels{};  // the lumps' last levels: where the next search starts
   // The tanks' loads over the present step (ship frame, about O).
   Vector6 tank_loads = Vector6::Zero();
-  // Compartments whose water a floodwater solver moves (its loads are in tank_loads), and the
-  // solvers' free surface at each opening (FloodingModel::Evaluate's surface_ship).
+  // Compartments whose water a floodwater solver moves (its loads are in tank_loads).
   std::vector<char> by_solver{};
-  std::vector<Vec3> surface_points{};
 
   void operator()(const State& y, State& dy, double t) const {
     ++evaluations;
@@ -247,8 +245,7 @@ struct Model {
       const bool air = y.size() == 13 + 2 * nc;
       std::vector<double> air_m3;
       if (air) air_m3.assign(y.begin() + 13 + static_cast<std::ptrdiff_t>(nc), y.end());
-      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels, air ? &air_m3 : nullptr,
-                                              surface_points.empty() ? nullptr : &surface_points);
+      const auto rates = s.flooding->Evaluate(*s.sea, t, pose, water, &flood_levels, air ? &air_m3 : nullptr);
       if (air)
         for (std::size_t i = 0; i < nc; ++i) dy[13 + nc + i] = rates.dair_m3_s[i];
       for (std::size_t i = 0; i < nc; ++i) {
@@ -528,34 +525,14 @@ SimulationResult Simulate(const SimulationSetup& s) {
     model.by_solver[spec.compartment] = 1;
     solvers.push_back(std::move(f));
   }
-  if (!solvers.empty()) model.surface_points.assign(2 * s.flooding->openings().size(), Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0));
-  // Each solver's loads over the step, and its free surface at its openings (ship frame).
+  // Each solver's loads over the step.
   auto flood_loads = [&]() {
     if (solvers.empty()) return;
     const Vec3 to_origin = -s.reference_ship_m;
-    const auto& openings = s.flooding->openings();
     for (const auto& f : solvers) {
       const SwsLoads l = f.sws ? f.sws->Loads(motion) : f.mms->Loads(motion);
       model.tank_loads.head<3>() += l.force_n;
       model.tank_loads.tail<3>() += l.moment_nm + to_origin.cross(l.force_n);
-      const SwsGrid& g = f.spec->grid;
-      for (std::size_t k = 0; k < openings.size(); ++k)
-        for (int side = 0; side < 2; ++side) {
-          if ((side == 0 ? openings[k].side_a : openings[k].side_b) != static_cast<int>(f.spec->compartment)) continue;
-          Vec3 c = Vec3::Zero();
-          for (const auto& p : openings[k].polygon_ship_m) c += p;
-          c /= static_cast<double>(openings[k].polygon_ship_m.size());
-          const double x = std::clamp(c.x(), g.x0_m, g.x0_m + g.length_x_m), yy = std::clamp(c.y(), g.y0_m, g.y0_m + g.length_y_m);
-          // The shallow-water solver: the surface over the cell behind the opening. The multimodal
-          // method: the lump's level (its modes converge slowly at the walls, where a heeled
-          // surface's cosine series falls short by several per cent).
-          Vec3 point(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
-          if (f.sws) {
-            const int i = std::clamp(static_cast<int>((x - g.x0_m) / g.dx()), 0, g.nx - 1), j = std::clamp(static_cast<int>((yy - g.y0_m) / g.dy()), 0, g.ny - 1);
-            point = Vec3(f.sws->x(i), f.sws->y(j), g.z0_m + f.sws->depth(i, j));
-          }
-          model.surface_points[2 * k + static_cast<std::size_t>(side)] = point;
-        }
     }
   };
   // Each solver over the step just taken: the water that came in (y's volume change) through its
@@ -566,7 +543,7 @@ SimulationResult Simulate(const SimulationSetup& s) {
     Vector6 pos;
     for (int i = 0; i < 6; ++i) pos[i] = before[static_cast<std::size_t>(i)];
     std::vector<double> water(before.begin() + 12, before.begin() + 12 + static_cast<std::ptrdiff_t>(nc));
-    const auto rates = s.flooding->Evaluate(*s.sea, t, PoseOf(pos, s.reference_ship_m), water, nullptr, nullptr, &model.surface_points);
+    const auto rates = s.flooding->Evaluate(*s.sea, t, PoseOf(pos, s.reference_ship_m), water);
     for (auto& f : solvers) {
       const std::size_t c = f.spec->compartment;
       const double rate = (y[12 + c] - before[12 + c]) / dt;  // m^3/s into the compartment
@@ -587,11 +564,13 @@ SimulationResult Simulate(const SimulationSetup& s) {
           const auto& poly = openings[mine[m]].polygon_ship_m;
           double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
           for (const auto& p : poly) xl = std::min(xl, p.x()), xh = std::max(xh, p.x()), yl = std::min(yl, p.y()), yh = std::max(yh, p.y());
+          // The footprint on the floor: the opening's extent, a band of two cells (at least) in
+          // from the wall where the opening is a wall's (its extent there is a line).
           auto fit = [](double& lo, double& hi, double a, double len, double cell) {
             lo = std::clamp(lo, a, a + len), hi = std::clamp(hi, a, a + len);
-            if (hi - lo < cell) {
-              const double mid = std::clamp(0.5 * (lo + hi), a + 0.5 * cell, a + len - 0.5 * cell);
-              lo = mid - 0.5 * cell, hi = mid + 0.5 * cell;
+            if (hi - lo < 2.0 * cell) {
+              const double mid = std::clamp(0.5 * (lo + hi), a + cell, a + len - cell);
+              lo = mid - cell, hi = mid + cell;
             }
           };
           fit(xl, xh, g.x0_m, g.length_x_m, g.dx());
@@ -601,18 +580,48 @@ SimulationResult Simulate(const SimulationSetup& s) {
           // The step's volume change shared as the flows were (its excess spread evenly), as the
           // solver's gross volume (water / mu).
           si.rate_m3_s = (q[m] + (rate - sum) / static_cast<double>(mine.size())) / f.mu;
+          // Entering water carries the jet's velocity along the floor (its momentum, which pushed
+          // the ship inwards as it came in, goes on in the water).
+          if (si.rate_m3_s > 0.0) {
+            const std::size_t k = mine[m];
+            const Vec3 inward = openings[k].side_b == static_cast<int>(c) ? rates.jet_direction_ship[k] : Vec3(-rates.jet_direction_ship[k]);
+            si.u_m_s = rates.jet_speed_m_s[k] * inward.x();
+            si.v_m_s = rates.jet_speed_m_s[k] * inward.y();
+          }
           in.push_back(si);
         }
         f.sws->Advance(dt, motion, in);
       } else {
-        f.mms->Advance(dt, motion);
-        f.mms->SetDepth(std::max(y[12 + c], 1e-12) / (f.mu * f.Area()));
+        const double depth_after = std::max(y[12 + c], 1e-12) / (f.mu * f.Area());
+        try {
+          f.mms->Advance(dt, motion);
+          f.mms->SetDepth(depth_after);
+        } catch (const core::Error& e) {
+          if (!f.spec->automatic) throw;
+          // Waves the modes cannot carry (violent flooding, the surface at the floor): back to the
+          // shallow-water solver with the modes' last surface, at rest.
+          const Multimodal old = *f.mms;
+          const double depth = old.tank().depth_m, scale = depth_after / depth;
+          make_sws(f, [&](double, double yy) { return std::max(0.0, scale * (depth + old.Elevation(yy))); });
+          out.floodwater_events.push_back("t = " + Num(t + dt) + " s: " + s.flooding->compartments()[c].name() +
+                                          ": multimodal -> shallow-water solver (the modes could not carry the waves: " + e.what() + ")");
+          continue;
+        }
       }
       if (!f.spec->automatic) continue;
-      // The switch by the filling, with hysteresis.
+      // The switch by the filling, with hysteresis; to the multimodal method only once the surface
+      // is calm enough for standing waves (no point more than half the mean depth from it).
       const double breadth = g.length_y_m, filling = f.Water() / (f.mu * f.Area()) / breadth;
       const char* from = f.Name();
+      bool calm = false;
       if (f.sws && filling >= kMultimodalMinDepthRatio + 0.005) {
+        const double mean = f.sws->Volume() / f.Area();
+        double worst = 0.0;
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < g.nx; ++i) worst = std::max(worst, std::abs(f.sws->depth(i, j) - mean));
+        calm = worst < 0.5 * mean;
+      }
+      if (f.sws && calm) {
         // The free surface's transverse profile (mean along x) onto the modes; velocities dropped.
         const int modes = f.spec->modal.modes;
         std::vector<double> beta(static_cast<std::size_t>(modes), 0.0);

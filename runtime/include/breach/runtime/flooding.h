@@ -172,12 +172,8 @@ class FloodingModel {
   }
   // air_m3: per compartment the air's amount as a volume at atmospheric density (none: no air
   // model anywhere); a compartment whose air is trapped floods against its gauge pressure.
-  // surface_ship: per opening two ship-frame points, [2 k] on side a and [2 k + 1] on side b, the
-  // compartment's free surface at the opening when a floodwater solver moves its water (its
-  // earth height replaces the lump's level there); a point with a NaN x keeps the lump's level.
   Rates Evaluate(const Sea& sea, double t_s, const core::RigidTransform& earth_from_ship, const std::vector<double>& water_m3,
-                 std::vector<double>* levels = nullptr, const std::vector<double>* air_m3 = nullptr,
-                 const std::vector<core::Vec3>* surface_ship = nullptr) const;
+                 std::vector<double>* levels = nullptr, const std::vector<double>* air_m3 = nullptr) const;
 
  private:
   std::vector<LumpCompartment> compartments_;
