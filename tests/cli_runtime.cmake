@@ -216,3 +216,28 @@ expect_text("${sphere_notes}" "BEMIO file")
 expect_text("${sphere_notes}" "no heel axis")
 expect_status(0 ${PY} ${CMAKE_CURRENT_LIST_DIR}/support/check_sphere_decay.py ${WORK}/sphere-run.csv 0.1)
 expect_text("${last_out}" "check_sphere_decay: ok")
+
+# The bundled ro-ro with its starboard wing as a compartment of its own and floodwater = "auto":
+# the SOLAS hole's violent inflow (about 300 m^3/s) goes to the shallow-water solver, the wing
+# hands its water to the multimodal method as it fills (and, when the modes cannot carry the
+# waves, back), and the run survives 60 s of the case's waves with the water conserved.
+file(READ ${CASE} roro_text)
+get_filename_component(hulls ${CMAKE_CURRENT_LIST_DIR}/../data/hulls ABSOLUTE)
+string(REPLACE "\"../../hulls/" "\"${hulls}/" roro_text "${roro_text}")
+string(REPLACE "permeability = 0.95\nconnected_to = [\"midship-centre\"]" "permeability = 0.95\nfloodwater = \"auto\"" roro_fw "${roro_text}")
+if(roro_fw STREQUAL roro_text)
+  message(FATAL_ERROR "the bundled case's wing compartment is not where this test expects it")
+endif()
+file(WRITE ${WORK}/roro-fw.toml "${roro_fw}")
+expect_status(0 ${BREACH} simulate ${WORK}/roro-fw.toml --duration 60 --json -q)
+string(JSON outcome GET "${last_out}" outcome)
+string(JSON conservation GET "${last_out}" conservation_error)
+string(JSON events GET "${last_out}" floodwater_events)
+if(NOT outcome STREQUAL "survived")
+  message(FATAL_ERROR "the ro-ro's wing by floodwater = auto: ${outcome}")
+endif()
+expect_text("${events}" "midship-wing-starboard: shallow-water solver -> multimodal")
+execute_process(COMMAND ${PY} -c "import sys; sys.exit(0 if float(sys.argv[1]) < 1e-9 else 1)" ${conservation} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the ro-ro's wing by floodwater = auto: water conserved to ${conservation}")
+endif()
