@@ -76,12 +76,13 @@ struct SwsTank {
 // A flooded compartment whose water a floodwater solver moves instead of the rigid lump
 // (docs/theory/runtime.md "Floodwater of flooded compartments"): the compartment's floor is the
 // rectangle of `grid`; its water (permeability mu: the solver holds V / mu at density mu rho)
-// comes in and goes out through the flooding model's openings, each feeding the cells under its
-// footprint (shallow-water solver) or the depth (multimodal); the solver's free surface at an
-// opening sets the flow there; its pressures load the ship. With `automatic` the solver follows
-// the filling: the shallow-water solver below depth / breadth = kMultimodalMinDepthRatio, the
-// multimodal method above it (switching with 0.005 hysteresis, the free surface's transverse
-// profile carried across; the result lists each switch).
+// comes in and goes out through the flooding model's openings (their flows from the level that
+// holds the water), each feeding the cells behind it with the jet's velocity (shallow-water
+// solver) or the depth (multimodal); its pressures load the ship. With `automatic` the solver
+// follows the filling: the shallow-water solver below depth / breadth = kMultimodalMinDepthRatio,
+// the multimodal method above it once the surface is calm (0.005 hysteresis, the free surface's
+// transverse profile carried across), back when the modes cannot carry the waves; the result
+// lists each switch.
 struct FloodwaterSolver {
   std::size_t compartment = 0;  // index in the flooding model
   TankModel model = TankModel::kShallowWater;
