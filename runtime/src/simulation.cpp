@@ -610,15 +610,23 @@ SimulationResult Simulate(const SimulationSetup& s) {
       }
       if (!f.spec->automatic) continue;
       // The switch by the filling, with hysteresis; to the multimodal method only once the surface
-      // is calm enough for standing waves (no point more than half the mean depth from it).
+      // is calm enough for standing waves: no cell more than half the mean depth from the plane
+      // that fits it across the tank (a heel's steady tilt is not a wave).
       const double breadth = g.length_y_m, filling = f.Water() / (f.mu * f.Area()) / breadth;
       const char* from = f.Name();
       bool calm = false;
       if (f.sws && filling >= kMultimodalMinDepthRatio + 0.005) {
-        const double mean = f.sws->Volume() / f.Area();
+        const double mean = f.sws->Volume() / f.Area(), ym = g.y0_m + 0.5 * breadth;
+        double sxy = 0.0, sxx = 0.0;
+        for (int j = 0; j < g.ny; ++j) {
+          double row = 0.0;
+          for (int i = 0; i < g.nx; ++i) row += f.sws->depth(i, j) / g.nx;
+          sxy += (f.sws->y(j) - ym) * (row - mean), sxx += (f.sws->y(j) - ym) * (f.sws->y(j) - ym);
+        }
+        const double slope = sxx > 0.0 ? sxy / sxx : 0.0;
         double worst = 0.0;
         for (int j = 0; j < g.ny; ++j)
-          for (int i = 0; i < g.nx; ++i) worst = std::max(worst, std::abs(f.sws->depth(i, j) - mean));
+          for (int i = 0; i < g.nx; ++i) worst = std::max(worst, std::abs(f.sws->depth(i, j) - mean - slope * (f.sws->y(j) - ym)));
         calm = worst < 0.5 * mean;
       }
       if (f.sws && calm) {
