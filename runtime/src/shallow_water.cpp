@@ -14,7 +14,7 @@ using core::Vec3;
 
 // Toro's WAF limiter function A(r, |c|) (Toro, "Shock-capturing methods for free-surface shallow
 // flows", 2001, ch. 10): A = 1 is the first-order upwind flux, A = |c| the second-order WAF flux.
-inline double LimiterA(WafLimiter limiter, double r, double c) {
+[[gnu::always_inline]] inline double LimiterA(WafLimiter limiter, double r, double c) {
   switch (limiter) {
     case WafLimiter::kNone:
       return 1.0;
@@ -36,174 +36,298 @@ inline double LimiterA(WafLimiter limiter, double r, double c) {
   return 1.0;
 }
 
-// The upwind-to-local ratio of a jump. A local jump within `tol` of zero (round-off) counts as
-// none: r = 1 when the upwind side has none either (smooth), r = 0 (upwind) otherwise. Both
-// choices are independent of the direction of the axis, so mirrored flows stay mirrored (a
-// round-off jump of either sign would otherwise switch the limiter between its extremes and
-// amplify round-off asymmetry into the flow).
-double Ratio(double upwind, double local, double tol) {
-  if (std::abs(local) > tol) return upwind / local;
-  return std::abs(upwind) > tol ? 0.0 : 1.0;
-}
-
 // Velocity of discharge q in depth h, desingularised in films thinner than eps (Kurganov &
 // Petrova 2007): q / h where h >> eps, tending to zero with h below it, so that a film of a
 // few molecules left by a draining front cannot carry an unbounded speed.
-double Velocity(double h, double q, double eps) {
+[[gnu::always_inline]] inline double Velocity(double h, double q, double eps) {
   if (h >= eps) return q / h;  // the two forms agree there
   const double h2 = h * h, h4 = h2 * h2, e4 = eps * eps * eps * eps;
   return std::sqrt(2.0) * h * q / std::sqrt(h4 + std::max(h4, e4));
 }
 
-double Sign(double c) { return c > 0.0 ? 1.0 : (c < 0.0 ? -1.0 : 0.0); }
+[[gnu::always_inline]] inline double Sign(double c) { return c > 0.0 ? 1.0 : (c < 0.0 ? -1.0 : 0.0); }
 
-// One line of cells with two ghost cells at each end: depth, normal and tangential discharge,
-// G, the in-plane effective acceleration along the line (f) and its potential b (b' = -f / G, a
-// length: the floor as the water feels it). Cells 2..n+1 are the line's; face k lies between
-// cells k and k+1 (k = 1..n+1).
-struct Line {
-  std::vector<double> h, qn, qt, g, f, b, vel_n, vel_t, celerity, fh, fn_left, fn_right, ft, theta;
-  void Resize(int n) {  // kept between sweeps: sized once per length
-    const auto m = static_cast<std::size_t>(n + 4);
-    if (h.size() == m) return;
-    for (auto* v : {&h, &qn, &qt, &g, &f, &b, &vel_n, &vel_t, &celerity, &fh, &fn_left, &fn_right, &ft, &theta})
+// The strip a sweep works on: W lines side by side (W = 1 along x, a row; up to kStripWidth
+// columns along y), n cells each with two ghost cells at each end, stored line-interleaved: cell
+// k of line w at k W + w, so that every loop below runs over contiguous memory and the neighbour
+// along the line is W away. Face k lies between cells k and k + 1 and is stored at the left
+// cell's index (k = 1..n+1 are the line's faces, 1 and n+1 its walls).
+constexpr int kStripWidth = 8;
+
+// std::min and std::max by value: theirs return a reference, and a select between two array
+// elements' addresses becomes a conditional load, which keeps GCC from vectorising the loop.
+[[gnu::always_inline]] inline double Min(double a, double b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline double Max(double a, double b) { return a < b ? b : a; }
+
+struct Strip {
+  // Gathered state: depth, normal and tangential discharge, G, the in-plane acceleration along
+  // the line (f) and its potential b (b' = -f / G, a length: the floor as the water feels it).
+  std::vector<double> h, qn, qt, g, f, b;
+  // Per cell: the factor that turns a discharge into a velocity (0 in a dry cell), the normal
+  // and tangential velocities, the celerity sqrt(G h), the Riemann invariants u -+ 2a.
+  std::vector<double> vf, vn, vt, cel, rm, rp;
+  // Per face: the mass, normal-momentum (each side's, with its reconstruction term) and
+  // tangential fluxes; per cell: the positivity factor and the updated state.
+  std::vector<double> fh, fnl, fnr, ft, theta, ho, qno, qto;
+  void Resize(std::size_t m) {
+    if (h.size() >= m) return;
+    for (auto* v : {&h, &qn, &qt, &g, &f, &b, &vf, &vn, &vt, &cel, &rm, &rp, &fh, &fnl, &fnr, &ft, &theta, &ho, &qno, &qto})
       v->assign(m, 0.0);
   }
 };
 
-// The potential b of the line's in-plane acceleration, by the trapezoidal rule between cell
-// centres, mirrored into the ghost cells like the depth (a wall sees a level floor).
-void Potential(Line& L, int n, double dx) {
-  L.b[2] = 0.0;
-  for (int k = 2; k <= n; ++k) {
-    const double g = 0.5 * (L.g[k] + L.g[k + 1]);
-    L.b[k + 1] = L.b[k] - (g > 0.0 ? 0.5 * (L.f[k] + L.f[k + 1]) * dx / g : 0.0);
+// Velocity factors of m cells: q * vf is Velocity(h, q, thin), 0 where dry.
+[[gnu::always_inline]] inline void VelocityFactors(const double* h, double* vf, std::size_t m, double dry, double thin) {
+  double films = 0.0;
+#pragma omp simd reduction(+ : films)
+  for (std::size_t c = 0; c < m; ++c) {
+    const double inv = 1.0 / Max(h[c], thin);  // unconditional: a select, not a branch, vectorises
+    vf[c] = h[c] > dry ? inv : 0.0;
+    const double film = h[c] < thin ? 1.0 : 0.0;
+    films += h[c] > dry ? film : 0.0;
   }
-  L.b[1] = L.b[2], L.b[0] = L.b[3], L.b[n + 2] = L.b[n + 1], L.b[n + 3] = L.b[n];
+  if (films == 0.0) return;
+  for (std::size_t c = 0; c < m; ++c)
+    if (h[c] > dry && h[c] < thin) vf[c] = Velocity(h[c], 1.0, thin);
 }
 
-// WAF-HLLC update of one line over dt (dt_dx = dt / dx) with the hydrostatic reconstruction of
-// Audusse et al. (2004): at each face the depths are taken to the higher of the two floors,
-// h* = max(0, h + b - max(b_L, b_R)), the Riemann problem is solved with them, and each side's
-// momentum flux gains G (h^2 - h*^2) / 2, which is the in-plane acceleration's source, exact for
-// water at rest (level in the effective gravity) and never making a depth negative. The wall
-// faces (1 and n+1) carry no mass or tangential flux, exactly. Returns the largest Courant
-// number of the waves the Riemann solver used (above 1 the caller repeats the step shorter).
-double SweepLine(Line& L, int n, double dt_dx, WafLimiter limiter, double dry, double thin) {
-  double courant = 0.0;
-  const int m = n + 4;
-  for (int k = 0; k < m; ++k) {
-    const bool wet = L.h[k] > dry;
-    L.vel_n[k] = wet ? Velocity(L.h[k], L.qn[k], thin) : 0.0;
-    L.vel_t[k] = wet ? Velocity(L.h[k], L.qt[k], thin) : 0.0;
-    L.celerity[k] = wet ? std::sqrt(std::max(0.0, L.g[k]) * L.h[k]) : 0.0;
+// Toro's limiter function for the ratio r = up / loc of the upwind and local jumps: the van Leer
+// limiter in the form 2 up / (up + loc), one division and no branch; the others through r. A
+// local jump within `tol` of zero (round-off) counts as none: r = 1 when the upwind side has none
+// either (smooth), r = 0 (upwind) otherwise. Both choices are independent of the direction of
+// the axis, so mirrored flows stay mirrored (a round-off jump of either sign would otherwise
+// switch the limiter between its extremes and amplify round-off asymmetry into the flow).
+template <WafLimiter kLimiter>
+[[gnu::always_inline]] inline double Limit(double up, double loc, double tol, double c) {
+  if constexpr (kLimiter == WafLimiter::kNoLimiter) {
+    return c;
+  } else if constexpr (kLimiter == WafLimiter::kVanLeer) {
+    // Selects on one comparison each (no bool values): GCC vectorises those.
+    const double sum = up + loc, product = up * loc;
+    const double phi_big = product > 0.0 ? 2.0 * up / (product > 0.0 ? sum : 1.0) : 0.0;
+    const double phi_small = std::abs(up) > tol ? 0.0 : 1.0;
+    const double phi = std::abs(loc) > tol ? phi_big : phi_small;
+    return 1.0 - (1.0 - c) * phi;
+  } else {
+    const double r_big = up / (std::abs(loc) > tol ? loc : 1.0), r_small = std::abs(up) > tol ? 0.0 : 1.0;
+    return LimiterA(kLimiter, std::abs(loc) > tol ? r_big : r_small, c);
   }
-  for (int k = 1; k <= n + 1; ++k) {
-    const double g = std::max(0.0, 0.5 * (L.g[k] + L.g[k + 1]));
-    const double top = std::max(L.b[k], L.b[k + 1]);
-    const double hl0 = L.h[k] > dry ? L.h[k] : 0.0, hr0 = L.h[k + 1] > dry ? L.h[k + 1] : 0.0;
-    const double hl = std::max(0.0, hl0 + L.b[k] - top), hr = std::max(0.0, hr0 + L.b[k + 1] - top);
+}
+
+// WAF-HLLC update of a strip of W lines of n cells over dt (dt_dx = dt / dx) with the
+// hydrostatic reconstruction of Audusse et al. (2004): at each face the depths are taken to the
+// higher of the two floors, h* = max(0, h + b - max(b_L, b_R)), the Riemann problem is solved
+// with them, and each side's momentum flux gains G (h^2 - h*^2) / 2, which is the in-plane
+// acceleration's source, exact for water at rest (level in the effective gravity) and never
+// making a depth negative. The wall faces carry no mass or tangential flux, exactly. Writes the
+// updated cells 2..n+1 into ho, qno, qto and returns the largest Courant number of the waves
+// the Riemann solver used (above 1 the caller repeats the step shorter). Every loop is written
+// without branches (selects) so that it vectorises.
+template <WafLimiter kLimiter>
+[[gnu::always_inline]] inline double SweepStrip(Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
+  double* __restrict vf = S.vf.data();
+  double* __restrict vn = S.vn.data();
+  double* __restrict vt = S.vt.data();
+  double* __restrict cel = S.cel.data();
+  double* __restrict rm = S.rm.data();
+  double* __restrict rp = S.rp.data();
+  double* __restrict b = S.b.data();
+  const double* __restrict h = S.h.data();
+  const double* __restrict qn = S.qn.data();
+  const double* __restrict qt = S.qt.data();
+  const double* __restrict gg = S.g.data();
+  const double* __restrict ff = S.f.data();
+  const int cells = (n + 4) * W;
+  // The loops below select on one comparison of doubles at a time and hold no bool values:
+  // that is what GCC 12 vectorises.
+  double films = 0.0;
+#pragma omp simd reduction(+ : films)
+  for (int c = 0; c < cells; ++c) {
+    const double inv = 1.0 / Max(h[c], thin), a = std::sqrt(Max(0.0, gg[c]) * Max(0.0, h[c]));
+    const double v = h[c] > dry ? inv : 0.0, un = qn[c] * v, cc = h[c] > dry ? a : 0.0;
+    vf[c] = v, vn[c] = un, vt[c] = qt[c] * v, cel[c] = cc;
+    rm[c] = un - 2.0 * cc;
+    rp[c] = un + 2.0 * cc;
+    const double film = h[c] < thin ? 1.0 : 0.0;
+    films += h[c] > dry ? film : 0.0;
+  }
+  if (films > 0.0)  // films thinner than `thin`: the desingularised velocity
+    for (int c = 0; c < cells; ++c)
+      if (h[c] > dry && h[c] < thin) {
+        vf[c] = Velocity(h[c], 1.0, thin), vn[c] = qn[c] * vf[c], vt[c] = qt[c] * vf[c];
+        rm[c] = vn[c] - 2.0 * cel[c], rp[c] = vn[c] + 2.0 * cel[c];
+      }
+  // The potential b of the in-plane acceleration, by the trapezoidal rule between cell centres,
+  // mirrored into the ghost cells like the depth (a wall sees a level floor).
+  for (int w = 0; w < W; ++w) b[2 * W + w] = 0.0;
+  for (int k = 2; k <= n; ++k) {
+    const int c = k * W;
+#pragma omp simd
+    for (int w = 0; w < W; ++w) {
+      const double g = 0.5 * (gg[c + w] + gg[c + W + w]);
+      const double step = 0.5 * (ff[c + w] + ff[c + W + w]) * dx / (g > 0.0 ? g : 1.0);
+      b[c + W + w] = b[c + w] - (g > 0.0 ? step : 0.0);
+    }
+  }
+  for (int w = 0; w < W; ++w) {
+    b[W + w] = b[2 * W + w], b[w] = b[3 * W + w];
+    b[(n + 2) * W + w] = b[(n + 1) * W + w], b[(n + 3) * W + w] = b[n * W + w];
+  }
+  double* __restrict fh = S.fh.data();
+  double* __restrict fnl = S.fnl.data();
+  double* __restrict fnr = S.fnr.data();
+  double* __restrict ft = S.ft.data();
+  double courant = 0.0;
+  const int f_end = (n + 2) * W;
+#pragma omp simd reduction(max : courant)
+  for (int f = W; f < f_end; ++f) {
+    const int r = f + W;
+    const double g = Max(0.0, 0.5 * (gg[f] + gg[r]));
+    const double top = Max(b[f], b[r]);
+    const double hl0 = h[f] > dry ? h[f] : 0.0, hr0 = h[r] > dry ? h[r] : 0.0;
+    const double hl = Max(0.0, hl0 + b[f] - top), hr = Max(0.0, hr0 + b[r] - top);
     const double side_l = 0.5 * g * (hl0 * hl0 - hl * hl), side_r = 0.5 * g * (hr0 * hr0 - hr * hr);
-    if (hl <= dry && hr <= dry) {
-      L.fh[k] = L.ft[k] = 0.0;
-      L.fn_left[k] = side_l;
-      L.fn_right[k] = side_r;
-      continue;
-    }
-    const double ul = hl > dry ? L.vel_n[k] : 0.0, ur = hr > dry ? L.vel_n[k + 1] : 0.0;
-    const double vl = L.vel_t[k], vr = L.vel_t[k + 1];
-    const double al = std::sqrt(g * hl), ar = std::sqrt(g * hr);
-    double sl, sr;
-    if (hl <= dry) {
-      sl = ur - 2.0 * ar;
-      sr = ur + ar;
-    } else if (hr <= dry) {
-      sl = ul - al;
-      sr = ul + 2.0 * al;
-    } else {
-      // Einfeldt's bounds (HLLE): the sides' characteristic speeds and those of the Roe
-      // average, which keep the HLL family positive (Einfeldt, Munz, Roe & Sjogreen 1991) and
-      // stay bounded when two thin layers collide, where the two-rarefaction depth estimate
-      // grows without limit.
-      const double rl = std::sqrt(hl), rr = std::sqrt(hr);
-      const double u_roe = (rl * ul + rr * ur) / (rl + rr), c_roe = std::sqrt(0.5 * g * (hl + hr));
-      sl = std::min(ul - al, u_roe - c_roe);
-      sr = std::max(ur + ar, u_roe + c_roe);
-    }
-    const double den = hr * (ur - sr) - hl * (ul - sl);
-    const double ss = den != 0.0 ? (sl * hr * (ur - sr) - sr * hl * (ul - sl)) / den : 0.5 * (sl + sr);
+    const double vnl = vn[f], vnr = vn[r], vl = vt[f], vr = vt[r];
+    const double ul = hl > dry ? vnl : 0.0, ur = hr > dry ? vnr : 0.0;
+    const double wettest = Max(hl, hr);  // <= dry: both sides dry
+    const double sg = std::sqrt(g), rl = std::sqrt(hl), rr = std::sqrt(hr), al = sg * rl, ar = sg * rr;
+    // Einfeldt's bounds (HLLE) between two wet sides: their characteristic speeds and those of
+    // the Roe average, which keep the HLL family positive (Einfeldt, Munz, Roe & Sjogreen 1991)
+    // and stay bounded when two thin layers collide, where the two-rarefaction depth estimate
+    // grows without limit; against a dry side the speeds of the dry-bed front.
+    const double rs = rl + rr;
+    const double u_roe = (rl * ul + rr * ur) / (rs > 0.0 ? rs : 1.0), c_roe = sg * std::sqrt(0.5 * (hl + hr));
+    const double sl_wet = hr > dry ? Min(ul - al, u_roe - c_roe) : ul - al;
+    const double sr_wet = hr > dry ? Max(ur + ar, u_roe + c_roe) : ul + 2.0 * al;
+    const double sl = hl > dry ? sl_wet : ur - 2.0 * ar, sr = hl > dry ? sr_wet : ur + ar;
+    const double el = hl * (ul - sl), er = hr * (ur - sr), den = er - el;
+    const double ss = den != 0.0 ? (sl * er - sr * el) / (den != 0.0 ? den : 1.0) : 0.5 * (sl + sr);
     // Fluxes: left state, left star, right star, right state.
     const double f1h = hl * ul, f1n = hl * ul * ul + 0.5 * g * hl * hl, f1t = hl * ul * vl;
     const double f4h = hr * ur, f4n = hr * ur * ur + 0.5 * g * hr * hr, f4t = hr * ur * vr;
-    const double hsl = hl > 0.0 && sl != ss ? hl * (sl - ul) / (sl - ss) : 0.0;
-    const double hsr = hr > 0.0 && sr != ss ? hr * (sr - ur) / (sr - ss) : 0.0;
+    const double dl = sl - ss, dr = sr - ss;
+    const double hsl_any = -el / (dl != 0.0 ? dl : 1.0), hsr_any = -er / (dr != 0.0 ? dr : 1.0);
+    const double hsl_nz = dl != 0.0 ? hsl_any : 0.0, hsr_nz = dr != 0.0 ? hsr_any : 0.0;
+    const double hsl = hl > 0.0 ? hsl_nz : 0.0, hsr = hr > 0.0 ? hsr_nz : 0.0;
     const double f2h = f1h + sl * (hsl - hl), f2n = f1n + sl * (hsl * ss - hl * ul), f2t = f1t + sl * (hsl * vl - hl * vl);
     const double f3h = f4h + sr * (hsr - hr), f3n = f4n + sr * (hsr * ss - hr * ur), f3t = f4t + sr * (hsr * vr - hr * vr);
     const double c1 = sl * dt_dx, c2 = ss * dt_dx, c3 = sr * dt_dx;
-    courant = std::max({courant, std::abs(c1), std::abs(c3)});
+    courant = Max(courant, wettest > dry ? Max(std::abs(c1), std::abs(c3)) : 0.0);
     double a1 = 1.0, a2 = 1.0, a3 = 1.0;
-    // At a wet/dry front (a dry cell on either side) the flux is first-order upwind: the jump
-    // ratios of a vanishing depth mean nothing there. Elsewhere each wave's strength is the jump
-    // of the Riemann invariant that changes across it: u - 2a for the left acoustic wave, u + 2a
-    // for the right one (a jump of velocity at equal depths, as on a line of symmetry, is as
-    // strong as a jump of depth), and the transverse velocity for the shear wave.
-    const bool front = L.h[k] <= dry || L.h[k + 1] <= dry;
-    if (limiter != WafLimiter::kNone && !front) {
-      auto jm = [&](int f) { return (L.vel_n[f + 1] - 2.0 * L.celerity[f + 1]) - (L.vel_n[f] - 2.0 * L.celerity[f]); };
-      auto jp = [&](int f) { return (L.vel_n[f + 1] + 2.0 * L.celerity[f + 1]) - (L.vel_n[f] + 2.0 * L.celerity[f]); };
-      auto dv = [&](int f) { return L.vel_t[f + 1] - L.vel_t[f]; };
-      const double tol = 1e-12 * (std::abs(L.vel_n[k]) + std::abs(L.vel_n[k + 1]) + std::abs(vl) + std::abs(vr) + L.celerity[k] + L.celerity[k + 1]);
-      a1 = LimiterA(limiter, Ratio(c1 > 0.0 ? jm(k - 1) : jm(k + 1), jm(k), tol), std::min(1.0, std::abs(c1)));
-      a2 = LimiterA(limiter, Ratio(c2 > 0.0 ? dv(k - 1) : dv(k + 1), dv(k), tol), std::min(1.0, std::abs(c2)));
-      a3 = LimiterA(limiter, Ratio(c3 > 0.0 ? jp(k - 1) : jp(k + 1), jp(k), tol), std::min(1.0, std::abs(c3)));
+    if constexpr (kLimiter != WafLimiter::kNone) {
+      // At a wet/dry front (a dry cell on either side) the flux is first-order upwind: the jump
+      // ratios of a vanishing depth mean nothing there. Elsewhere each wave's strength is the
+      // jump of the Riemann invariant that changes across it: u - 2a for the left acoustic wave,
+      // u + 2a for the right one (a jump of velocity at equal depths, as on a line of symmetry,
+      // is as strong as a jump of depth), and the transverse velocity for the shear wave.
+      const double shallower = Min(h[f], h[r]);  // <= dry: a wet/dry front
+      const double tol = 1e-12 * (std::abs(vn[f]) + std::abs(vn[r]) + std::abs(vl) + std::abs(vr) + cel[f] + cel[r]);
+      // (Every value loaded unconditionally, then selected: a load under a condition is a masked
+      // gather, which keeps the loop from vectorising.)
+      const double rm_b = rm[f] - rm[f - W], rm_a = rm[r + W] - rm[r], vt_b = vt[f] - vt[f - W], vt_a = vt[r + W] - vt[r];
+      const double rp_b = rp[f] - rp[f - W], rp_a = rp[r + W] - rp[r];
+      const double jm = rm[r] - rm[f], jm_up = c1 > 0.0 ? rm_b : rm_a;
+      const double dv = vt[r] - vt[f], dv_up = c2 > 0.0 ? vt_b : vt_a;
+      const double jp = rp[r] - rp[f], jp_up = c3 > 0.0 ? rp_b : rp_a;
+      const double l1 = Limit<kLimiter>(jm_up, jm, tol, Min(1.0, std::abs(c1)));
+      const double l2 = Limit<kLimiter>(dv_up, dv, tol, Min(1.0, std::abs(c2)));
+      const double l3 = Limit<kLimiter>(jp_up, jp, tol, Min(1.0, std::abs(c3)));
+      a1 = shallower > dry ? l1 : 1.0, a2 = shallower > dry ? l2 : 1.0, a3 = shallower > dry ? l3 : 1.0;
     }
     const double w1 = Sign(c1) * a1, w2 = Sign(c2) * a2, w3 = Sign(c3) * a3;
-    L.fh[k] = 0.5 * (f1h + f4h) - 0.5 * (w1 * (f2h - f1h) + w2 * (f3h - f2h) + w3 * (f4h - f3h));
+    const double fmass = 0.5 * (f1h + f4h) - 0.5 * (w1 * (f2h - f1h) + w2 * (f3h - f2h) + w3 * (f4h - f3h));
     const double fn = 0.5 * (f1n + f4n) - 0.5 * (w1 * (f2n - f1n) + w2 * (f3n - f2n) + w3 * (f4n - f3n));
-    L.ft[k] = 0.5 * (f1t + f4t) - 0.5 * (w1 * (f2t - f1t) + w2 * (f3t - f2t) + w3 * (f4t - f3t));
-    L.fn_left[k] = fn + side_l;
-    L.fn_right[k] = fn + side_r;
+    const double ftan = 0.5 * (f1t + f4t) - 0.5 * (w1 * (f2t - f1t) + w2 * (f3t - f2t) + w3 * (f4t - f3t));
+    fh[f] = wettest > dry ? fmass : 0.0;
+    ft[f] = wettest > dry ? ftan : 0.0;
+    fnl[f] = wettest > dry ? fn + side_l : side_l;
+    fnr[f] = wettest > dry ? fn + side_r : side_r;
   }
-  L.fh[1] = L.ft[1] = L.fh[n + 1] = L.ft[n + 1] = 0.0;  // walls
+  for (int w = 0; w < W; ++w) fh[W + w] = ft[W + w] = fh[(n + 1) * W + w] = ft[(n + 1) * W + w] = 0.0;  // walls
   // Positivity: a cell whose outgoing mass fluxes would empty it below zero has them scaled down
   // to what it holds (with the advective parts of their momentum fluxes, so the velocity stays
   // bounded; the pressure parts stay).
-  for (int i = 2; i <= n + 1; ++i) {
-    const double out = dt_dx * (std::max(L.fh[i], 0.0) - std::min(L.fh[i - 1], 0.0));
-    L.theta[i] = out > L.h[i] ? L.h[i] / out : 1.0;
+  double* __restrict theta = S.theta.data();
+  const int c_lo = 2 * W, c_hi = (n + 2) * W;
+#pragma omp simd
+  for (int c = c_lo; c < c_hi; ++c) {
+    const double out = dt_dx * (Max(fh[c], 0.0) - Min(fh[c - W], 0.0));
+    const double scale = h[c] / (out > h[c] ? out : 1.0);
+    theta[c] = out > h[c] ? scale : 1.0;
   }
-  for (int k = 2; k <= n; ++k) {
-    const double theta = L.fh[k] > 0.0 ? L.theta[k] : (L.fh[k] < 0.0 ? L.theta[k + 1] : 1.0);
-    if (theta < 1.0) {
-      L.fh[k] *= theta;
-      L.ft[k] *= theta;
+#pragma omp simd
+  for (int c = c_lo; c < (n + 1) * W; ++c) {
+    const double tl = theta[c], tr = theta[c + W];
+    const double t = fh[c] > 0.0 ? tl : (fh[c] < 0.0 ? tr : 1.0);
+    fh[c] *= t;
+    ft[c] *= t;
+  }
+  // The update. The exact solution keeps u within the range of the Riemann invariants u -+ 2a of
+  // the cells it came from, and the transverse velocity within theirs (it is advected): where a
+  // nearly emptied cell's momentum breaks that (at a front, after the positivity limit), its
+  // velocity is brought back into the range. Mass is untouched. Films thinner than `thin` are
+  // done after, one by one, with the desingularised velocity.
+  double* __restrict ho = S.ho.data();
+  double* __restrict qno = S.qno.data();
+  double* __restrict qto = S.qto.data();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto range = [&](int c, double& lo, double& hi, double& tlo, double& thi) {
+    const double hm = h[c - W], hp = h[c + W], rmm = rm[c - W], rmp = rm[c + W], rpm = rp[c - W], rpp = rp[c + W];
+    const double vtm = vt[c - W], vtp = vt[c + W];
+    lo = Min(Min(hm > dry ? rmm : inf, rm[c]), hp > dry ? rmp : inf);
+    hi = Max(Max(hm > dry ? rpm : -inf, rp[c]), hp > dry ? rpp : -inf);
+    tlo = Min(Min(hm > dry ? vtm : inf, vt[c]), hp > dry ? vtp : inf);
+    thi = Max(Max(hm > dry ? vtm : -inf, vt[c]), hp > dry ? vtp : -inf);
+  };
+  films = 0.0;
+#pragma omp simd reduction(+ : films)
+  for (int c = c_lo; c < c_hi; ++c) {
+    const double hn = Max(0.0, h[c] - dt_dx * (fh[c] - fh[c - W]));
+    const double qnn = qn[c] - dt_dx * (fnl[c] - fnr[c - W]);
+    const double qtn = qt[c] - dt_dx * (ft[c] - ft[c - W]);
+    double lo, hi, tlo, thi;
+    range(c, lo, hi, tlo, thi);
+    const double inv = 1.0 / Max(hn, thin);
+    const double un0 = qnn * inv, ut0 = qtn * inv;
+    const double un = Min(Max(un0, lo), hi), ut = Min(Max(ut0, tlo), thi);
+    const double qn_kept = un != un0 ? hn * un : qnn, qt_kept = ut != ut0 ? hn * ut : qtn;
+    ho[c] = hn;
+    qno[c] = hn > dry ? qn_kept : 0.0;
+    qto[c] = hn > dry ? qt_kept : 0.0;
+    const double film = hn < thin ? 1.0 : 0.0;
+    films += hn > dry ? film : 0.0;
+  }
+  if (films > 0.0)
+    for (int c = c_lo; c < c_hi; ++c) {
+      const double hn = ho[c];
+      if (hn <= dry || hn >= thin) continue;
+      double lo, hi, tlo, thi;
+      range(c, lo, hi, tlo, thi);
+      qno[c] = hn * std::clamp(Velocity(hn, qn[c] - dt_dx * (fnl[c] - fnr[c - W]), thin), lo, hi);
+      qto[c] = hn * std::clamp(Velocity(hn, qt[c] - dt_dx * (ft[c] - ft[c - W]), thin), tlo, thi);
     }
-  }
-  for (int i = 2; i <= n + 1; ++i) {
-    L.h[i] = std::max(0.0, L.h[i] - dt_dx * (L.fh[i] - L.fh[i - 1]));
-    L.qn[i] -= dt_dx * (L.fn_left[i] - L.fn_right[i - 1]);
-    L.qt[i] -= dt_dx * (L.ft[i] - L.ft[i - 1]);
-    if (L.h[i] <= dry) {
-      L.qn[i] = L.qt[i] = 0.0;
-      continue;
-    }
-    // The exact solution keeps u within the range of the Riemann invariants u -+ 2a of the
-    // cells it came from, and the transverse velocity within theirs (it is advected): where a
-    // nearly emptied cell's momentum breaks that (at a front, after the positivity limit), its
-    // velocity is brought back into the range. Mass is untouched.
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo, tlo = lo, thi = hi;
-    for (int k = i - 1; k <= i + 1; ++k)
-      if (L.h[k] > dry || k == i) {
-        lo = std::min(lo, L.vel_n[k] - 2.0 * L.celerity[k]);
-        hi = std::max(hi, L.vel_n[k] + 2.0 * L.celerity[k]);
-        tlo = std::min(tlo, L.vel_t[k]);
-        thi = std::max(thi, L.vel_t[k]);
-      }
-    const double un = std::clamp(Velocity(L.h[i], L.qn[i], thin), lo, hi), ut = std::clamp(Velocity(L.h[i], L.qt[i], thin), tlo, thi);
-    if (L.h[i] < thin || un != L.qn[i] / L.h[i]) L.qn[i] = L.h[i] * un;
-    if (L.h[i] < thin || ut != L.qt[i] / L.h[i]) L.qt[i] = L.h[i] * ut;
-  }
   return courant;
+}
+
+// The kernel for the case's limiter, compiled for the machine's vector instructions where GCC can
+// choose at load time (AVX2 + FMA, else the x86-64 baseline).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+double SweepStripFor(WafLimiter limiter, Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
+  switch (limiter) {
+    case WafLimiter::kNone:
+      return SweepStrip<WafLimiter::kNone>(S, n, W, dx, dt_dx, dry, thin);
+    case WafLimiter::kMinbee:
+      return SweepStrip<WafLimiter::kMinbee>(S, n, W, dx, dt_dx, dry, thin);
+    case WafLimiter::kVanLeer:
+      return SweepStrip<WafLimiter::kVanLeer>(S, n, W, dx, dt_dx, dry, thin);
+    case WafLimiter::kSuperbee:
+      return SweepStrip<WafLimiter::kSuperbee>(S, n, W, dx, dt_dx, dry, thin);
+    case WafLimiter::kNoLimiter:
+      return SweepStrip<WafLimiter::kNoLimiter>(S, n, W, dx, dt_dx, dry, thin);
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -281,16 +405,36 @@ Vec3 ShallowWater::Effective(const FrameMotion& m, double px, double py, double 
 void ShallowWater::UpdateGravity(const FrameMotion& motion) {
   // G and the in-plane acceleration of the water at rest relative to the ship (gravity, the
   // frame's linear, angular and centripetal accelerations); the Coriolis part, which depends on
-  // the velocity, stays in Sources.
-  for (int j = 0; j < grid_.ny; ++j)
-    for (int i = 0; i < grid_.nx; ++i) {
-      const std::size_t c = Index(i, j);
-      const Vec3 f = Effective(motion, x(i), y(j), h_[c], 0.0, 0.0);
-      const Vec3 coriolis = -2.0 * motion.angular_velocity_rad_s.cross(Vec3(u(i, j), v(i, j), 0.0));
-      g_[c] = std::max(0.0, -(f.z() + coriolis.z()));
-      fx_[c] = f.x();
-      fy_[c] = f.y();
+  // the velocity, stays in Sources, but for its normal part, which is in G. At rest relative to
+  // the ship the acceleration is affine in the position, f(r) = f0 + M r, so each cell costs a
+  // few multiply-adds.
+  const Vec3& w = motion.angular_velocity_rad_s;
+  const Vec3& alpha = motion.angular_acceleration_rad_s2;
+  auto linear = [&](const Vec3& r) -> Vec3 { return -alpha.cross(r) - w.cross(w.cross(r)); };
+  const Vec3 f0 = motion.gravity_m_s2 - motion.acceleration_m_s2;
+  const Vec3 mx = linear(Vec3::UnitX()), my = linear(Vec3::UnitY()), mz = linear(Vec3::UnitZ());
+  const double dry = options_.dry_depth_m, thin = options_.thin_depth_m, dx = grid_.dx(), x0 = grid_.x0_m + 0.5 * dx;
+  const int nx = grid_.nx;
+#pragma omp parallel for schedule(static) if (Parallel())
+  for (int j = 0; j < grid_.ny; ++j) {
+    thread_local std::vector<double> vf;
+    vf.resize(static_cast<std::size_t>(nx));
+    const std::size_t row = Index(0, j);
+    const double* h = h_.data() + row;
+    const double *hu = hu_.data() + row, *hv = hv_.data() + row;
+    VelocityFactors(h, vf.data(), static_cast<std::size_t>(nx), dry, thin);
+    const Vec3 base = f0 + my * y(j) + mz * grid_.z0_m;
+    double *g = g_.data() + row, *fx = fx_.data() + row, *fy = fy_.data() + row;
+    const double* v = vf.data();
+#pragma omp simd
+    for (int i = 0; i < nx; ++i) {
+      const double px = x0 + i * dx, half = 0.5 * h[i];
+      const double coriolis_z = -2.0 * (w.x() * hv[i] - w.y() * hu[i]) * v[i];
+      g[i] = std::max(0.0, -(base.z() + mx.z() * px + mz.z() * half + coriolis_z));
+      fx[i] = base.x() + mx.x() * px + mz.x() * half;
+      fy[i] = base.y() + mx.y() * px + mz.y() * half;
     }
+  }
 }
 
 void ShallowWater::FillGhosts() {
@@ -314,32 +458,36 @@ double ShallowWater::Sweep(bool along_x, double dt) {
   const int n = along_x ? grid_.nx : grid_.ny, lines = along_x ? grid_.ny : grid_.nx;
   if (n == 1) return 0.0;  // a channel: no flow across it
   double courant = 0.0;
-  const double dt_dx = dt / (along_x ? grid_.dx() : grid_.dy());
+  const double d = along_x ? grid_.dx() : grid_.dy(), dt_dx = dt / d;
   const WafLimiter limiter = options_.limiter;
   const double dry = options_.dry_depth_m, thin = options_.thin_depth_m;
-#pragma omp parallel
+  // Along x a strip is one row (contiguous already); along y kStripWidth columns, gathered a row
+  // segment at a time, so that both directions stream memory and vectorise across the strip.
+  const int width = along_x ? 1 : kStripWidth, strips = (lines + width - 1) / width;
+  const auto stride = static_cast<std::size_t>(stride_);
+#pragma omp parallel if (Parallel())
   {
-    thread_local Line line;
-    line.Resize(n);
+    thread_local Strip s;
+    s.Resize(static_cast<std::size_t>(n + 4) * static_cast<std::size_t>(width));
 #pragma omp for schedule(static) reduction(max : courant)
-    for (int l = 0; l < lines; ++l) {
-      auto at = [&](int k) { return along_x ? Index(k - 2, l) : Index(l, k - 2); };
-      for (int k = 0; k < n + 4; ++k) {
-        const std::size_t c = at(k);
-        line.h[k] = h_[c];
-        line.qn[k] = along_x ? hu_[c] : hv_[c];
-        line.qt[k] = along_x ? hv_[c] : hu_[c];
-        line.g[k] = g_[c];
-        line.f[k] = along_x ? fx_[c] : fy_[c];
-      }
-      Potential(line, n, along_x ? grid_.dx() : grid_.dy());
-      courant = std::max(courant, SweepLine(line, n, dt_dx, limiter, dry, thin));
-      for (int k = 2; k < n + 2; ++k) {
-        const std::size_t c = at(k);
-        h_[c] = line.h[k];
-        (along_x ? hu_[c] : hv_[c]) = line.qn[k];
-        (along_x ? hv_[c] : hu_[c]) = line.qt[k];
-      }
+    for (int st = 0; st < strips; ++st) {
+      const int l0 = st * width, w = std::min(width, lines - l0);
+      const double *qn = along_x ? hu_.data() : hv_.data(), *qt = along_x ? hv_.data() : hu_.data();
+      const double* f = along_x ? fx_.data() : fy_.data();
+      // Cell k of line l0 + ww sits at grid index `at` + k * step + ww.
+      const std::size_t at = along_x ? Index(-2, l0) : Index(l0, -2), step = along_x ? 1 : stride;
+      for (int k = 0; k < n + 4; ++k)
+        for (int ww = 0; ww < w; ++ww) {
+          const std::size_t c = at + static_cast<std::size_t>(k) * step + static_cast<std::size_t>(ww), o = static_cast<std::size_t>(k * w + ww);
+          s.h[o] = h_[c], s.qn[o] = qn[c], s.qt[o] = qt[c], s.g[o] = g_[c], s.f[o] = f[c];
+        }
+      courant = std::max(courant, SweepStripFor(limiter, s, n, w, d, dt_dx, dry, thin));
+      double *hn = h_.data(), *qnn = along_x ? hu_.data() : hv_.data(), *qtn = along_x ? hv_.data() : hu_.data();
+      for (int k = 2; k < n + 2; ++k)
+        for (int ww = 0; ww < w; ++ww) {
+          const std::size_t c = at + static_cast<std::size_t>(k) * step + static_cast<std::size_t>(ww), o = static_cast<std::size_t>(k * w + ww);
+          hn[c] = s.ho[o], qnn[c] = s.qno[o], qtn[c] = s.qto[o];
+        }
     }
   }
   return courant;
@@ -405,20 +553,31 @@ double ShallowWater::StableStep() const {
   // The fastest wave of each sweep: |u| + a, and |u| + 2a where a wet cell borders a dry one (the
   // speed of a dry-bed front).
   double sx = 0.0, sy = 0.0;
-  const double dry = options_.dry_depth_m;
-  auto is_dry = [&](int i, int j) {
-    return i >= 0 && i < grid_.nx && j >= 0 && j < grid_.ny && h_[Index(i, j)] <= dry;
-  };
-  for (int j = 0; j < grid_.ny; ++j)
-    for (int i = 0; i < grid_.nx; ++i) {
-      const std::size_t c = Index(i, j);
-      if (h_[c] <= dry) continue;
-      const double a = std::sqrt(std::max(0.0, g_[c]) * h_[c]);
-      const double fx = is_dry(i - 1, j) || is_dry(i + 1, j) ? 2.0 : 1.0;
-      const double fy = is_dry(i, j - 1) || is_dry(i, j + 1) ? 2.0 : 1.0;
-      sx = std::max(sx, std::abs(u(i, j)) + fx * a);
-      sy = std::max(sy, std::abs(v(i, j)) + fy * a);
+  const double dry = options_.dry_depth_m, thin = options_.thin_depth_m;
+  const int nx = grid_.nx, ny = grid_.ny;
+  const auto stride = static_cast<std::ptrdiff_t>(stride_);
+#pragma omp parallel for schedule(static) reduction(max : sx, sy) if (Parallel())
+  for (int j = 0; j < ny; ++j) {
+    thread_local std::vector<double> vf;
+    vf.resize(static_cast<std::size_t>(nx));
+    const std::size_t row = Index(0, j);
+    const double* h = h_.data() + row;
+    const double *hu = hu_.data() + row, *hv = hv_.data() + row, *g = g_.data() + row;
+    VelocityFactors(h, vf.data(), static_cast<std::size_t>(nx), dry, thin);
+    const double* v = vf.data();
+    const bool below = j > 0, above = j < ny - 1;
+#pragma omp simd reduction(max : sx, sy)
+    for (int i = 0; i < nx; ++i) {
+      // The ghost layers make every neighbour's load valid; the bounds decide whether it counts.
+      const bool wet = h[i] > dry;
+      const double a = std::sqrt(std::max(0.0, g[i]) * std::max(0.0, h[i]));
+      const bool dl = h[i - 1] <= dry, dr = h[i + 1] <= dry, db = h[i - stride] <= dry, dt = h[i + stride] <= dry;
+      const bool dry_x = (i > 0 && dl) || (i < nx - 1 && dr);
+      const bool dry_y = (below && db) || (above && dt);
+      sx = std::max(sx, wet ? std::abs(hu[i] * v[i]) + (dry_x ? 2.0 : 1.0) * a : 0.0);
+      sy = std::max(sy, wet ? std::abs(hv[i] * v[i]) + (dry_y ? 2.0 : 1.0) * a : 0.0);
     }
+  }
   double rate = 0.0;
   if (grid_.nx > 1) rate = std::max(rate, sx / grid_.dx());
   if (grid_.ny > 1) rate = std::max(rate, sy / grid_.dy());
@@ -426,6 +585,17 @@ double ShallowWater::StableStep() const {
 }
 
 void ShallowWater::Check() const {
+  int bad = 0;
+  const int nx = grid_.nx;
+  constexpr double big = std::numeric_limits<double>::max();
+#pragma omp parallel for schedule(static) reduction(+ : bad) if (Parallel())
+  for (int j = 0; j < grid_.ny; ++j) {
+    const std::size_t row = Index(0, j);
+    const double *h = h_.data() + row, *hu = hu_.data() + row, *hv = hv_.data() + row;
+#pragma omp simd reduction(+ : bad)
+    for (int i = 0; i < nx; ++i) bad += h[i] >= 0.0 && h[i] <= big && std::abs(hu[i]) <= big && std::abs(hv[i]) <= big ? 0 : 1;
+  }
+  if (bad == 0) return;
   for (int j = 0; j < grid_.ny; ++j)
     for (int i = 0; i < grid_.nx; ++i) {
       const std::size_t c = Index(i, j);

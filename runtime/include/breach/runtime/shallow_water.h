@@ -119,6 +119,9 @@ class ShallowWater {
   double Sweep(bool along_x, double dt);  // returns the largest wave Courant number
   void Sources(double dt, const FrameMotion& motion, std::span<const SwsInflow> inflow);
   void Check() const;
+  // Whether the grid is large enough for its loops to share out among threads (below, the
+  // threads' start-up costs more than the loop).
+  bool Parallel() const { return grid_.nx * grid_.ny >= 2048; }
 
   SwsGrid grid_;
   SwsOptions options_;
