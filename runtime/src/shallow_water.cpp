@@ -59,9 +59,15 @@ constexpr int kStripWidth = 8;
 [[gnu::always_inline]] inline double Min(double a, double b) { return b < a ? b : a; }
 [[gnu::always_inline]] inline double Max(double a, double b) { return a < b ? b : a; }
 
+// The state a sweep reads, cells (n + 4) x W as above: depth, normal and tangential discharge,
+// G and the in-plane acceleration along the line (f). Along x it is the grid's row itself.
+struct StripState {
+  const double *h, *qn, *qt, *g, *f;
+};
+
 struct Strip {
-  // Gathered state: depth, normal and tangential discharge, G, the in-plane acceleration along
-  // the line (f) and its potential b (b' = -f / G, a length: the floor as the water feels it).
+  // The gathered state (along y) and, per face, the rise of the potential b of f (b' = -f / G,
+  // a length: the floor as the water feels it).
   std::vector<double> h, qn, qt, g, f, b;
   // Per cell: the factor that turns a discharge into a velocity (0 in a dry cell), the normal
   // and tangential velocities, the celerity sqrt(G h), the Riemann invariants u -+ 2a.
@@ -124,7 +130,7 @@ template <WafLimiter kLimiter>
 // the Riemann solver used (above 1 the caller repeats the step shorter). Every loop is written
 // without branches (selects) so that it vectorises.
 template <WafLimiter kLimiter>
-[[gnu::always_inline]] inline double SweepStrip(Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
+[[gnu::always_inline]] inline double SweepStrip(const StripState& in, Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
   double* __restrict vf = S.vf.data();
   double* __restrict vn = S.vn.data();
   double* __restrict vt = S.vt.data();
@@ -132,11 +138,11 @@ template <WafLimiter kLimiter>
   double* __restrict rm = S.rm.data();
   double* __restrict rp = S.rp.data();
   double* __restrict b = S.b.data();
-  const double* __restrict h = S.h.data();
-  const double* __restrict qn = S.qn.data();
-  const double* __restrict qt = S.qt.data();
-  const double* __restrict gg = S.g.data();
-  const double* __restrict ff = S.f.data();
+  const double* __restrict h = in.h;
+  const double* __restrict qn = in.qn;
+  const double* __restrict qt = in.qt;
+  const double* __restrict gg = in.g;
+  const double* __restrict ff = in.f;
   const int cells = (n + 4) * W;
   // The loops below select on one comparison of doubles at a time and hold no bool values:
   // that is what GCC 12 vectorises.
@@ -157,35 +163,30 @@ template <WafLimiter kLimiter>
         vf[c] = Velocity(h[c], 1.0, thin), vn[c] = qn[c] * vf[c], vt[c] = qt[c] * vf[c];
         rm[c] = vn[c] - 2.0 * cel[c], rp[c] = vn[c] + 2.0 * cel[c];
       }
-  // The potential b of the in-plane acceleration, by the trapezoidal rule between cell centres,
-  // mirrored into the ghost cells like the depth (a wall sees a level floor).
-  for (int w = 0; w < W; ++w) b[2 * W + w] = 0.0;
-  for (int k = 2; k <= n; ++k) {
-    const int c = k * W;
+  // The rise of the potential b of the in-plane acceleration across each face, db = b_R - b_L,
+  // by the trapezoidal rule between the cell centres; none across the walls (the ghost cells
+  // mirror b like the depth: a wall sees a level floor). Only these differences enter the
+  // reconstruction, so b itself is never summed up.
+  const int f_end = (n + 2) * W;
 #pragma omp simd
-    for (int w = 0; w < W; ++w) {
-      const double g = 0.5 * (gg[c + w] + gg[c + W + w]);
-      const double step = 0.5 * (ff[c + w] + ff[c + W + w]) * dx / (g > 0.0 ? g : 1.0);
-      b[c + W + w] = b[c + w] - (g > 0.0 ? step : 0.0);
-    }
+  for (int f = W; f < f_end; ++f) {
+    const double g = 0.5 * (gg[f] + gg[f + W]), fa = ff[f], fb = ff[f + W];
+    const double step = 0.5 * (fa + fb) * dx / (g > 0.0 ? g : 1.0);
+    b[f] = g > 0.0 ? -step : 0.0;
   }
-  for (int w = 0; w < W; ++w) {
-    b[W + w] = b[2 * W + w], b[w] = b[3 * W + w];
-    b[(n + 2) * W + w] = b[(n + 1) * W + w], b[(n + 3) * W + w] = b[n * W + w];
-  }
+  for (int w = 0; w < W; ++w) b[W + w] = b[(n + 1) * W + w] = 0.0;
   double* __restrict fh = S.fh.data();
   double* __restrict fnl = S.fnl.data();
   double* __restrict fnr = S.fnr.data();
   double* __restrict ft = S.ft.data();
   double courant = 0.0;
-  const int f_end = (n + 2) * W;
 #pragma omp simd reduction(max : courant)
   for (int f = W; f < f_end; ++f) {
     const int r = f + W;
     const double g = Max(0.0, 0.5 * (gg[f] + gg[r]));
-    const double top = Max(b[f], b[r]);
-    const double hl0 = h[f] > dry ? h[f] : 0.0, hr0 = h[r] > dry ? h[r] : 0.0;
-    const double hl = Max(0.0, hl0 + b[f] - top), hr = Max(0.0, hr0 + b[r] - top);
+    // Both sides taken to the higher floor: h* = max(0, h - (max(b_L, b_R) - b)).
+    const double rise = b[f], hl0 = h[f] > dry ? h[f] : 0.0, hr0 = h[r] > dry ? h[r] : 0.0;
+    const double hl = Max(0.0, hl0 - Max(0.0, rise)), hr = Max(0.0, hr0 - Max(0.0, -rise));
     const double side_l = 0.5 * g * (hl0 * hl0 - hl * hl), side_r = 0.5 * g * (hr0 * hr0 - hr * hr);
     const double vnl = vn[f], vnr = vn[r], vl = vt[f], vr = vt[r];
     const double ul = hl > dry ? vnl : 0.0, ur = hr > dry ? vnr : 0.0;
@@ -287,10 +288,8 @@ template <WafLimiter kLimiter>
     const double qtn = qt[c] - dt_dx * (ft[c] - ft[c - W]);
     double lo, hi, tlo, thi;
     range(c, lo, hi, tlo, thi);
-    const double inv = 1.0 / Max(hn, thin);
-    const double un0 = qnn * inv, ut0 = qtn * inv;
-    const double un = Min(Max(un0, lo), hi), ut = Min(Max(ut0, tlo), thi);
-    const double qn_kept = un != un0 ? hn * un : qnn, qt_kept = ut != ut0 ? hn * ut : qtn;
+    // u = q / h within [lo, hi] is q within [h lo, h hi] (h > 0): no division.
+    const double qn_kept = Min(Max(qnn, hn * lo), hn * hi), qt_kept = Min(Max(qtn, hn * tlo), hn * thi);
     ho[c] = hn;
     qno[c] = hn > dry ? qn_kept : 0.0;
     qto[c] = hn > dry ? qt_kept : 0.0;
@@ -312,20 +311,20 @@ template <WafLimiter kLimiter>
 // The kernel for the case's limiter, compiled for the machine's vector instructions where GCC can
 // choose at load time (AVX2 + FMA, else the x86-64 baseline).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
-double SweepStripFor(WafLimiter limiter, Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
+double SweepStripFor(WafLimiter limiter, const StripState& in, Strip& S, int n, int W, double dx, double dt_dx, double dry, double thin) {
   switch (limiter) {
     case WafLimiter::kNone:
-      return SweepStrip<WafLimiter::kNone>(S, n, W, dx, dt_dx, dry, thin);
+      return SweepStrip<WafLimiter::kNone>(in, S, n, W, dx, dt_dx, dry, thin);
     case WafLimiter::kMinbee:
-      return SweepStrip<WafLimiter::kMinbee>(S, n, W, dx, dt_dx, dry, thin);
+      return SweepStrip<WafLimiter::kMinbee>(in, S, n, W, dx, dt_dx, dry, thin);
     case WafLimiter::kVanLeer:
-      return SweepStrip<WafLimiter::kVanLeer>(S, n, W, dx, dt_dx, dry, thin);
+      return SweepStrip<WafLimiter::kVanLeer>(in, S, n, W, dx, dt_dx, dry, thin);
     case WafLimiter::kSuperbee:
-      return SweepStrip<WafLimiter::kSuperbee>(S, n, W, dx, dt_dx, dry, thin);
+      return SweepStrip<WafLimiter::kSuperbee>(in, S, n, W, dx, dt_dx, dry, thin);
     case WafLimiter::kNoLimiter:
-      return SweepStrip<WafLimiter::kNoLimiter>(S, n, W, dx, dt_dx, dry, thin);
+      return SweepStrip<WafLimiter::kNoLimiter>(in, S, n, W, dx, dt_dx, dry, thin);
   }
   return 0.0;
 }
@@ -472,22 +471,36 @@ double ShallowWater::Sweep(bool along_x, double dt) {
 #pragma omp for schedule(static) reduction(max : courant)
     for (int st = 0; st < strips; ++st) {
       const int l0 = st * width, w = std::min(width, lines - l0);
-      const double *qn = along_x ? hu_.data() : hv_.data(), *qt = along_x ? hv_.data() : hu_.data();
+      double *qn = along_x ? hu_.data() : hv_.data(), *qt = along_x ? hv_.data() : hu_.data();
       const double* f = along_x ? fx_.data() : fy_.data();
-      // Cell k of line l0 + ww sits at grid index `at` + k * step + ww.
-      const std::size_t at = along_x ? Index(-2, l0) : Index(l0, -2), step = along_x ? 1 : stride;
-      for (int k = 0; k < n + 4; ++k)
-        for (int ww = 0; ww < w; ++ww) {
-          const std::size_t c = at + static_cast<std::size_t>(k) * step + static_cast<std::size_t>(ww), o = static_cast<std::size_t>(k * w + ww);
-          s.h[o] = h_[c], s.qn[o] = qn[c], s.qt[o] = qt[c], s.g[o] = g_[c], s.f[o] = f[c];
-        }
-      courant = std::max(courant, SweepStripFor(limiter, s, n, w, d, dt_dx, dry, thin));
-      double *hn = h_.data(), *qnn = along_x ? hu_.data() : hv_.data(), *qtn = along_x ? hv_.data() : hu_.data();
-      for (int k = 2; k < n + 2; ++k)
-        for (int ww = 0; ww < w; ++ww) {
-          const std::size_t c = at + static_cast<std::size_t>(k) * step + static_cast<std::size_t>(ww), o = static_cast<std::size_t>(k * w + ww);
-          hn[c] = s.ho[o], qnn[c] = s.qno[o], qtn[c] = s.qto[o];
-        }
+      if (along_x) {
+        const std::size_t at = Index(-2, l0);
+        const StripState in{h_.data() + at, qn + at, qt + at, g_.data() + at, f + at};
+        courant = std::max(courant, SweepStripFor(limiter, in, s, n, 1, d, dt_dx, dry, thin));
+        std::copy_n(s.ho.data() + 2, n, h_.data() + at + 2);
+        std::copy_n(s.qno.data() + 2, n, qn + at + 2);
+        std::copy_n(s.qto.data() + 2, n, qt + at + 2);
+        continue;
+      }
+      // Column l0 + ww, cell k (row k - 2) sits at grid index `at` + k * stride + ww: each row's
+      // segment is w contiguous values.
+      const std::size_t at = Index(l0, -2), uw = static_cast<std::size_t>(w);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(n + 4); ++k) {
+        const std::size_t c = at + k * stride, o = k * uw;
+        std::copy_n(h_.data() + c, w, s.h.data() + o);
+        std::copy_n(qn + c, w, s.qn.data() + o);
+        std::copy_n(qt + c, w, s.qt.data() + o);
+        std::copy_n(g_.data() + c, w, s.g.data() + o);
+        std::copy_n(f + c, w, s.f.data() + o);
+      }
+      const StripState in{s.h.data(), s.qn.data(), s.qt.data(), s.g.data(), s.f.data()};
+      courant = std::max(courant, SweepStripFor(limiter, in, s, n, w, d, dt_dx, dry, thin));
+      for (std::size_t k = 2; k < static_cast<std::size_t>(n + 2); ++k) {
+        const std::size_t c = at + k * stride, o = k * uw;
+        std::copy_n(s.ho.data() + o, w, h_.data() + c);
+        std::copy_n(s.qno.data() + o, w, qn + c);
+        std::copy_n(s.qto.data() + o, w, qt + c);
+      }
     }
   }
   return courant;
