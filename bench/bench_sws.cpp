@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench_util.h"
@@ -68,19 +70,23 @@ double CopyBandwidth() {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // An argument picks the cases whose name contains it ("deck", "tank", "1000", "multimodal").
+  const std::string only = argc > 1 ? argv[1] : "";
   const int threads = omp_get_max_threads();
   const double bandwidth = CopyBandwidth();
   std::printf("memory copy bandwidth: %.1f GB/s (read + write)\n", bandwidth / 1e9);
-  // Per cell update the scheme reads and writes h, hu, hv in both sweeps (gathered into lines),
-  // reads G and f, and the sub-step keeps a copy of the state: about 3 x 8 x 2 x 2 (sweeps) +
-  // 3 x 8 (G, f) + 3 x 8 x 2 (the copy) + 3 x 8 x 2 (sources) = 192 bytes.
-  const double bytes = 192.0;
+  // Per cell update the scheme streams: the preparing pass reads h, hu, hv and writes G, f_x,
+  // f_y and the saved state (72 bytes); each directional sweep reads h, hu, hv, G, f and writes
+  // h, hu, hv into the other buffer (64 bytes, twice); the check reads h, hu, hv (24): 224 bytes.
+  // The halos' few rows and the strips' scratch (in L1) are left out.
+  const double bytes = 224.0;
   std::printf("%-34s %8s %10s %12s %10s %9s\n", "case", "threads", "seconds", "Mupdates/s", "GB/s", "x realtime");
   for (const auto& c : {std::tuple{"ro-ro vehicle deck 100 x 40", 100, 40, 160.0, 27.0, 0.5, 60.0},
                         std::tuple{"tank 200 x 80", 200, 80, 20.0, 8.0, 1.0, 10.0},
                         std::tuple{"grid 1000 x 1000", 1000, 1000, 100.0, 100.0, 1.0, 0.2}}) {
     double single = 0.0;
+    if (!only.empty() && std::string(std::get<0>(c)).find(only) == std::string::npos) continue;
     for (int t : {1, threads}) {
       omp_set_num_threads(t);
       const auto [name, nx, ny, lx, ly, h, sim] = c;
@@ -97,6 +103,7 @@ int main() {
   // 1.0 rad/s, 2 % damping), rolled as above, ship steps of 0.25 s (the bundled run's): wall time
   // per simulated hour.
   omp_set_num_threads(1);
+  if (!only.empty() && only != "multimodal") return 0;
   for (int modes : {4, 8, 16}) {
     runtime::ModalTank tank;
     tank.length_x_m = 16.0, tank.breadth_m = 21.6, tank.depth_m = 6.0, tank.y_min_m = -10.8;

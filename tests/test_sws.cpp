@@ -3,6 +3,8 @@
 // conservation with an inflow, and the pressure loads of water at rest in a heeled tank against
 // the rigid lump (weight at the centroid of the tilted water).
 #include <catch2/catch.hpp>
+#include <omp.h>
+
 #include <cmath>
 #include <vector>
 
@@ -344,4 +346,51 @@ TEST_CASE("Shallow water: bad input and lost state get clear messages", "[unit][
   s.SetState([](double, double) { return 0.1; });
   const runtime::SwsInflow away{5.0, 6.0, 5.0, 6.0, 1.0, 0.0, 0.0};
   CHECK_THROWS_WITH(s.Advance(0.1, Upright(), {&away, 1}), Catch::Contains("covers no cell centre"));
+}
+
+TEST_CASE("Shallow water: two threads give the same water as one, bit for bit, fronts and all", "[unit][sws]") {
+  // The threads own blocks of rows and sweep across them with halos of the neighbours' rows
+  // (runtime/shallow_water.cpp): the halo must hold everything a cell's update reads, the
+  // positivity limit included. Two flows in a rolling, yawing frame (every source term): a dam
+  // breaking across y onto a dry floor, and a thin layer torn apart at y = 0, exactly the
+  // boundary between the two blocks, which drains the cells there (the positivity limit acts on
+  // the faces at the boundary). On grids whose blocks are wide and narrow (6 rows: blocks of 3).
+  for (int ny : {6, 48})
+    for (int flow : {0, 1}) {
+      CAPTURE(ny, flow);
+      runtime::SwsGrid grid;
+      grid.x0_m = -20.0, grid.length_x_m = 40.0;
+      grid.y0_m = flow == 0 ? -10.0 : -3.0, grid.length_y_m = flow == 0 ? 20.0 : 6.0;
+      grid.nx = 400, grid.ny = ny;  // over the solver's threshold for sharing out (2048 cells)
+      auto run = [&](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        ShallowWater s(grid);
+        if (flow == 0)
+          s.SetState([](double x, double y) { return y < 0.5 * std::sin(0.3 * x) ? 1.0 : 0.0; });
+        else
+          s.SetState([](double, double) { return 0.05; }, {}, [](double, double y) { return y > 0.0 ? 3.0 : -3.0; });
+        for (int k = 0; k < 12; ++k) {  // 0.6 s: the dam's front has run 3-4 m of the 10
+          const double t = 0.05 * k, roll = 0.1 * std::sin(1.3 * t);
+          runtime::FrameMotion m;
+          m.gravity_m_s2 = core::Vec3(0.0, kG * std::sin(roll), -kG * std::cos(roll));
+          m.angular_velocity_rad_s = core::Vec3(0.13 * std::cos(1.3 * t), 0.0, 0.02);
+          m.angular_acceleration_rad_s2 = core::Vec3(-0.17 * std::sin(1.3 * t), 0.0, 0.0);
+          s.Advance(0.05, m);
+        }
+        omp_set_num_threads(before);
+        return s;
+      };
+      const ShallowWater one = run(1), two = run(2);
+      REQUIRE(one.substeps() == two.substeps());
+      int differ = 0, dry = 0, wet = 0;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) {
+          differ += one.depth(i, j) != two.depth(i, j) || one.u(i, j) != two.u(i, j) || one.v(i, j) != two.v(i, j);
+          (one.depth(i, j) > 1e-3 ? wet : dry) += 1;  // below 1 mm: a front's thin edge, drained, or dry
+        }
+      CHECK(differ == 0);
+      CHECK(dry >= grid.nx / 4);  // the flow has fronts or drained cells in it
+      CHECK(wet > 0);
+    }
 }

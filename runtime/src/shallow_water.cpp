@@ -1,9 +1,12 @@
 #include "breach/runtime/shallow_water.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "breach/core/error.h"
 
@@ -60,9 +63,11 @@ constexpr int kStripWidth = 8;
 [[gnu::always_inline]] inline double Max(double a, double b) { return a < b ? b : a; }
 
 // The state a sweep reads, cells (n + 4) x W as above: depth, normal and tangential discharge,
-// G and the in-plane acceleration along the line (f). Along x it is the grid's row itself.
+// G and the in-plane acceleration along the line (f); and where it writes the updated depth and
+// discharges (cells 2..n+1). Along x both are the grid's rows themselves.
 struct StripState {
   const double *h, *qn, *qt, *g, *f;
+  double *ho, *qno, *qto;
 };
 
 struct Strip {
@@ -268,9 +273,9 @@ template <WafLimiter kLimiter>
   // nearly emptied cell's momentum breaks that (at a front, after the positivity limit), its
   // velocity is brought back into the range. Mass is untouched. Films thinner than `thin` are
   // done after, one by one, with the desingularised velocity.
-  double* __restrict ho = S.ho.data();
-  double* __restrict qno = S.qno.data();
-  double* __restrict qto = S.qto.data();
+  double* __restrict ho = in.ho;
+  double* __restrict qno = in.qno;
+  double* __restrict qto = in.qto;
   constexpr double inf = std::numeric_limits<double>::infinity();
   auto range = [&](int c, double& lo, double& hi, double& tlo, double& thi) {
     const double hm = h[c - W], hp = h[c + W], rmm = rm[c - W], rmp = rm[c + W], rpm = rp[c - W], rpp = rp[c + W];
@@ -329,6 +334,25 @@ double SweepStripFor(WafLimiter limiter, const StripState& in, Strip& S, int n, 
   return 0.0;
 }
 
+// The rows thread `id` of `threads` owns, [first, last): contiguous blocks as even as they go.
+// Every pass over the grid (Prepare, both sweeps, Check) uses the same blocks, so that each core
+// keeps its rows in its own cache from one pass to the next; only a few rows at the blocks'
+// edges travel between cores.
+void RowBlock(int rows, int id, int threads, int& first, int& last) {
+  const int q = rows / threads, r = rows % threads;
+  first = id * q + std::min(id, r);
+  last = first + q + (id < r ? 1 : 0);
+}
+
+// Rows of real cells a block of the y sweep computes beyond its own at a neighbour's edge. The
+// line's two ghost cells there are real rows too, so every face flux of the block is that of the
+// whole column but at the false wall the line ends in (no flux through it). A kept cell's update
+// reads the fluxes of its two faces scaled by the positivity factors of the cells on either
+// side, and those read the faces beyond them: two rows keep the false wall out of every kept
+// cell; we take three. The blocks' cells are then those of the whole column, bit for bit
+// (tests/test_sws.cpp checks two threads against one; with no halo it fails).
+constexpr int kSweepHalo = 3;
+
 }  // namespace
 
 ShallowWater::ShallowWater(SwsGrid grid, SwsOptions options) : grid_(grid), options_(options) {
@@ -357,6 +381,7 @@ ShallowWater::ShallowWater(SwsGrid grid, SwsOptions options) : grid_(grid), opti
   g_.assign(cells, 0.0);
   fx_.assign(cells, 0.0);
   fy_.assign(cells, 0.0);
+  for (auto* v : {&saved_h_, &saved_hu_, &saved_hv_, &tmp_h_, &tmp_hu_, &tmp_hv_}) v->assign(cells, 0.0);
 }
 
 void ShallowWater::SetState(const std::function<double(double, double)>& depth, const std::function<double(double, double)>& u,
@@ -401,21 +426,27 @@ Vec3 ShallowWater::Effective(const FrameMotion& m, double px, double py, double 
   return m.gravity_m_s2 - m.acceleration_m_s2 - m.angular_acceleration_rad_s2.cross(r) - w.cross(w.cross(r)) - 2.0 * w.cross(vel);
 }
 
-void ShallowWater::UpdateGravity(const FrameMotion& motion) {
+double ShallowWater::Prepare(const FrameMotion& motion) {
   // G and the in-plane acceleration of the water at rest relative to the ship (gravity, the
   // frame's linear, angular and centripetal accelerations); the Coriolis part, which depends on
   // the velocity, stays in Sources, but for its normal part, which is in G. At rest relative to
   // the ship the acceleration is affine in the position, f(r) = f0 + M r, so each cell costs a
-  // few multiply-adds.
+  // few multiply-adds. In the same pass over the rows: the state saved for a repeat of the
+  // sub-step, and the cells' fastest waves.
   const Vec3& w = motion.angular_velocity_rad_s;
   const Vec3& alpha = motion.angular_acceleration_rad_s2;
   auto linear = [&](const Vec3& r) -> Vec3 { return -alpha.cross(r) - w.cross(w.cross(r)); };
   const Vec3 f0 = motion.gravity_m_s2 - motion.acceleration_m_s2;
   const Vec3 mx = linear(Vec3::UnitX()), my = linear(Vec3::UnitY()), mz = linear(Vec3::UnitZ());
   const double dry = options_.dry_depth_m, thin = options_.thin_depth_m, dx = grid_.dx(), x0 = grid_.x0_m + 0.5 * dx;
-  const int nx = grid_.nx;
-#pragma omp parallel for schedule(static) if (Parallel())
-  for (int j = 0; j < grid_.ny; ++j) {
+  const double wx = w.x(), wy = w.y(), mxx = mx.x(), mxy = mx.y(), mxz = mx.z(), mzx = mz.x(), mzy = mz.y(), mzz = mz.z();
+  const int nx = grid_.nx, ny = grid_.ny;
+  double sx = 0.0, sy = 0.0;
+#pragma omp parallel if (Parallel()) reduction(max : sx, sy)
+  {
+  int first = 0, last = ny;
+  RowBlock(ny, omp_get_thread_num(), omp_get_num_threads(), first, last);
+  for (int j = first; j < last; ++j) {
     thread_local std::vector<double> vf;
     vf.resize(static_cast<std::size_t>(nx));
     const std::size_t row = Index(0, j);
@@ -423,83 +454,163 @@ void ShallowWater::UpdateGravity(const FrameMotion& motion) {
     const double *hu = hu_.data() + row, *hv = hv_.data() + row;
     VelocityFactors(h, vf.data(), static_cast<std::size_t>(nx), dry, thin);
     const Vec3 base = f0 + my * y(j) + mz * grid_.z0_m;
+    const double bx = base.x(), by = base.y(), bz = base.z();
     double *g = g_.data() + row, *fx = fx_.data() + row, *fy = fy_.data() + row;
     const double* v = vf.data();
 #pragma omp simd
     for (int i = 0; i < nx; ++i) {
-      const double px = x0 + i * dx, half = 0.5 * h[i];
-      const double coriolis_z = -2.0 * (w.x() * hv[i] - w.y() * hu[i]) * v[i];
-      g[i] = std::max(0.0, -(base.z() + mx.z() * px + mz.z() * half + coriolis_z));
-      fx[i] = base.x() + mx.x() * px + mz.x() * half;
-      fy[i] = base.y() + mx.y() * px + mz.y() * half;
+      const double px = x0 + i * dx, half = 0.5 * h[i], qu = hu[i], qv = hv[i];
+      const double coriolis_z = -2.0 * (wx * qv - wy * qu) * v[i];
+      g[i] = Max(0.0, -(bz + mxz * px + mzz * half + coriolis_z));
+      fx[i] = bx + mxx * px + mzx * half;
+      fy[i] = by + mxy * px + mzy * half;
     }
+    std::copy_n(h, nx, saved_h_.data() + row);
+    std::copy_n(hu, nx, saved_hu_.data() + row);
+    std::copy_n(hv, nx, saved_hv_.data() + row);
+    double rx = 0.0, ry = 0.0;
+    RowSpeeds(j, v, rx, ry);
+    sx = std::max(sx, rx), sy = std::max(sy, ry);
   }
+  }
+  return StepFromSpeeds(sx, sy);
 }
 
-void ShallowWater::FillGhosts() {
-  // Reflective walls: ghost cells mirror the first two cells, normal discharge reversed.
+void ShallowWater::RowSpeeds(int j, const double* vf, double& sx, double& sy) const {
+  // The fastest wave of each sweep: |u| + a, and |u| + 2a where a wet cell borders a dry one (the
+  // speed of a dry-bed front); a wall is no dry neighbour (a row at a wall takes itself as its
+  // neighbour there, and the first and last cells are done apart).
+  const double dry = options_.dry_depth_m;
   const int nx = grid_.nx, ny = grid_.ny;
-  for (int j = 0; j < ny; ++j)
-    for (int k = 0; k < 2; ++k) {
-      const std::size_t gl = Index(-1 - k, j), il = Index(k, j), gr = Index(nx + k, j), ir = Index(nx - 1 - k, j);
-      h_[gl] = h_[il], hu_[gl] = -hu_[il], hv_[gl] = hv_[il], g_[gl] = g_[il];
-      h_[gr] = h_[ir], hu_[gr] = -hu_[ir], hv_[gr] = hv_[ir], g_[gr] = g_[ir];
-    }
-  for (int i = -2; i < nx + 2; ++i)
-    for (int k = 0; k < 2; ++k) {
-      const std::size_t gb = Index(i, -1 - k), ib = Index(i, k), gt = Index(i, ny + k), it = Index(i, ny - 1 - k);
-      h_[gb] = h_[ib], hu_[gb] = hu_[ib], hv_[gb] = -hv_[ib], g_[gb] = g_[ib];
-      h_[gt] = h_[it], hu_[gt] = hu_[it], hv_[gt] = -hv_[it], g_[gt] = g_[it];
-    }
+  const std::size_t row = Index(0, j);
+  const double* h = h_.data() + row;
+  const double *hu = hu_.data() + row, *hv = hv_.data() + row, *g = g_.data() + row;
+  const double* hb = j > 0 ? h - stride_ : h;
+  const double* ht = j < ny - 1 ? h + stride_ : h;
+  auto cell = [&](int i, double left, double right) {
+    const double a = std::sqrt(Max(0.0, g[i]) * Max(0.0, h[i]));
+    const double ax = (Min(left, right) <= dry ? 2.0 : 1.0) * a, ay = (Min(hb[i], ht[i]) <= dry ? 2.0 : 1.0) * a;
+    const double ux = std::abs(hu[i] * vf[i]) + ax, uy = std::abs(hv[i] * vf[i]) + ay;
+    sx = Max(sx, h[i] > dry ? ux : 0.0);
+    sy = Max(sy, h[i] > dry ? uy : 0.0);
+  };
+  if (nx == 1) {
+    cell(0, h[0], h[0]);
+    return;
+  }
+  cell(0, h[0], h[1]);
+  cell(nx - 1, h[nx - 2], h[nx - 1]);
+  double mx = sx, my = sy;
+#pragma omp simd reduction(max : mx, my)
+  for (int i = 1; i < nx - 1; ++i) {
+    const double hi = h[i], hl = h[i - 1], hr = h[i + 1], hd = hb[i], hu_ = ht[i], gi = g[i];
+    const double a = std::sqrt(Max(0.0, gi) * Max(0.0, hi));
+    const double ax = (Min(hl, hr) <= dry ? 2.0 : 1.0) * a, ay = (Min(hd, hu_) <= dry ? 2.0 : 1.0) * a;
+    const double ux = std::abs(hu[i] * vf[i]) + ax, uy = std::abs(hv[i] * vf[i]) + ay;
+    mx = Max(mx, hi > dry ? ux : 0.0);
+    my = Max(my, hi > dry ? uy : 0.0);
+  }
+  sx = mx, sy = my;
 }
 
-double ShallowWater::Sweep(bool along_x, double dt) {
+double ShallowWater::StepFromSpeeds(double sx, double sy) const {
+  double rate = 0.0;
+  if (grid_.nx > 1) rate = std::max(rate, sx / grid_.dx());
+  if (grid_.ny > 1) rate = std::max(rate, sy / grid_.dy());
+  return rate > 0.0 ? options_.courant / rate : std::numeric_limits<double>::infinity();
+}
+
+double ShallowWater::Sweep(bool along_x, double dt, const Fields& in, const Fields& out) {
   const int n = along_x ? grid_.nx : grid_.ny, lines = along_x ? grid_.ny : grid_.nx;
-  if (n == 1) return 0.0;  // a channel: no flow across it
   double courant = 0.0;
   const double d = along_x ? grid_.dx() : grid_.dy(), dt_dx = dt / d;
   const WafLimiter limiter = options_.limiter;
   const double dry = options_.dry_depth_m, thin = options_.thin_depth_m;
-  // Along x a strip is one row (contiguous already); along y kStripWidth columns, gathered a row
-  // segment at a time, so that both directions stream memory and vectorise across the strip.
-  const int width = along_x ? 1 : kStripWidth, strips = (lines + width - 1) / width;
   const auto stride = static_cast<std::size_t>(stride_);
-#pragma omp parallel if (Parallel())
+  // Normal and tangential discharge of the input and the output.
+  const double *qn = along_x ? in.hu : in.hv, *qt = along_x ? in.hv : in.hu;
+  double *qno = along_x ? out.hu : out.hv, *qto = along_x ? out.hv : out.hu;
+  const double* f = along_x ? fx_.data() : fy_.data();
+  const int nx = grid_.nx, ny = grid_.ny;
+#pragma omp parallel if (Parallel()) reduction(max : courant)
   {
+    int first = 0, last = ny;
+    RowBlock(ny, omp_get_thread_num(), omp_get_num_threads(), first, last);
     thread_local Strip s;
-    s.Resize(static_cast<std::size_t>(n + 4) * static_cast<std::size_t>(width));
-#pragma omp for schedule(static) reduction(max : courant)
-    for (int st = 0; st < strips; ++st) {
-      const int l0 = st * width, w = std::min(width, lines - l0);
-      double *qn = along_x ? hu_.data() : hv_.data(), *qt = along_x ? hv_.data() : hu_.data();
-      const double* f = along_x ? fx_.data() : fy_.data();
-      if (along_x) {
-        const std::size_t at = Index(-2, l0);
-        const StripState in{h_.data() + at, qn + at, qt + at, g_.data() + at, f + at};
-        courant = std::max(courant, SweepStripFor(limiter, in, s, n, 1, d, dt_dx, dry, thin));
-        std::copy_n(s.ho.data() + 2, n, h_.data() + at + 2);
-        std::copy_n(s.qno.data() + 2, n, qn + at + 2);
-        std::copy_n(s.qto.data() + 2, n, qt + at + 2);
-        continue;
+    if (n == 1) {
+      // A channel: no flow across it; the state goes through unchanged.
+      for (int row = first; row < last; ++row) {
+        const std::size_t at = Index(0, row);
+        std::copy_n(in.h + at, nx, out.h + at);
+        std::copy_n(in.hu + at, nx, out.hu + at);
+        std::copy_n(in.hv + at, nx, out.hv + at);
       }
-      // Column l0 + ww, cell k (row k - 2) sits at grid index `at` + k * stride + ww: each row's
-      // segment is w contiguous values.
-      const std::size_t at = Index(l0, -2), uw = static_cast<std::size_t>(w);
-      for (std::size_t k = 0; k < static_cast<std::size_t>(n + 4); ++k) {
-        const std::size_t c = at + k * stride, o = k * uw;
-        std::copy_n(h_.data() + c, w, s.h.data() + o);
-        std::copy_n(qn + c, w, s.qn.data() + o);
-        std::copy_n(qt + c, w, s.qt.data() + o);
-        std::copy_n(g_.data() + c, w, s.g.data() + o);
-        std::copy_n(f + c, w, s.f.data() + o);
+    } else if (along_x) {
+      // Each of the block's rows is a line, contiguous already, read from `in` and written to
+      // `out` in place. Its ghost cells first: reflective walls mirror the first two cells, the
+      // normal discharge reversed.
+      for (int row = first; row < last; ++row) {
+        const std::size_t at = Index(-2, row);
+        for (int k = 0; k < 2; ++k) {
+          const std::size_t gl = Index(-1 - k, row), il = Index(k, row), gr = Index(nx + k, row), ir = Index(nx - 1 - k, row);
+          in.h[gl] = in.h[il], in.hu[gl] = -in.hu[il], in.hv[gl] = in.hv[il], g_[gl] = g_[il];
+          in.h[gr] = in.h[ir], in.hu[gr] = -in.hu[ir], in.hv[gr] = in.hv[ir], g_[gr] = g_[ir];
+        }
+        const StripState line{in.h + at, qn + at, qt + at, g_.data() + at, f + at, out.h + at, qno + at, qto + at};
+        s.Resize(static_cast<std::size_t>(n + 4));
+        courant = std::max(courant, SweepStripFor(limiter, line, s, n, 1, d, dt_dx, dry, thin));
       }
-      const StripState in{s.h.data(), s.qn.data(), s.qt.data(), s.g.data(), s.f.data()};
-      courant = std::max(courant, SweepStripFor(limiter, in, s, n, w, d, dt_dx, dry, thin));
-      for (std::size_t k = 2; k < static_cast<std::size_t>(n + 2); ++k) {
-        const std::size_t c = at + k * stride, o = k * uw;
-        std::copy_n(s.ho.data() + o, w, h_.data() + c);
-        std::copy_n(s.qno.data() + o, w, qn + c);
-        std::copy_n(s.qto.data() + o, w, qt + c);
+    } else {
+      // The ghost rows at the walls, by the blocks that hold the rows they mirror, before any
+      // block reads them (the barrier); `in` is not written otherwise in this sweep, so a block
+      // may read its neighbours' rows freely.
+      auto mirror = [&](int ghost, int row) {
+        const std::size_t gr = Index(0, ghost), ir = Index(0, row);
+        for (int i = 0; i < nx; ++i)
+          in.h[gr + i] = in.h[ir + i], in.hu[gr + i] = in.hu[ir + i], in.hv[gr + i] = -in.hv[ir + i], g_[gr + i] = g_[ir + i];
+      };
+      if (first < last && first == 0) mirror(-1, 0), mirror(-2, 1);
+      if (first < last && last == ny) mirror(ny, ny - 1), mirror(ny + 1, ny - 2);
+#pragma omp barrier
+      // The block's part of every column, kStripWidth columns at a time gathered a row segment at
+      // a time (so that the strip streams memory and vectorises across it), with kSweepHalo rows
+      // of the neighbouring blocks; only the block's own rows are written.
+      const int lo = std::max(0, first - kSweepHalo), hi = std::min(ny, last + kSweepHalo);
+      const int m = hi - lo;
+      s.Resize(static_cast<std::size_t>(m + 4) * static_cast<std::size_t>(kStripWidth));
+      for (int l0 = 0; l0 < lines && first < last; l0 += kStripWidth) {
+        const int w = std::min(kStripWidth, lines - l0);
+        // Column l0 + ww, line cell k (grid row lo + k - 2) sits at `at` + k * stride + ww.
+        const std::size_t at = Index(l0, lo - 2), uw = static_cast<std::size_t>(w);
+        double *sh = s.h.data(), *sqn = s.qn.data(), *sqt = s.qt.data(), *sg = s.g.data(), *sf = s.f.data();
+        // (Short segments: copied inline, a library call for each would cost more than the
+        // copy; the full width is a compile-time count.)
+        auto gather = [&](auto width) {
+          for (std::size_t k = 0; k < static_cast<std::size_t>(m + 4); ++k) {
+            const std::size_t c = at + k * stride, o = k * width;
+            for (std::size_t ww = 0; ww < width; ++ww) {
+              sh[o + ww] = in.h[c + ww], sqn[o + ww] = qn[c + ww], sqt[o + ww] = qt[c + ww];
+              sg[o + ww] = g_[c + ww], sf[o + ww] = f[c + ww];
+            }
+          }
+        };
+        if (w == kStripWidth)
+          gather(std::integral_constant<std::size_t, kStripWidth>{});
+        else
+          gather(uw);
+        const StripState strip{sh, sqn, sqt, sg, sf, s.ho.data(), s.qno.data(), s.qto.data()};
+        courant = std::max(courant, SweepStripFor(limiter, strip, s, m, w, d, dt_dx, dry, thin));
+        const double *sho = s.ho.data(), *sqno = s.qno.data(), *sqto = s.qto.data();
+        auto scatter = [&](auto width) {
+          for (std::size_t k = static_cast<std::size_t>(first - lo + 2); k < static_cast<std::size_t>(last - lo + 2); ++k) {
+            const std::size_t c = at + k * stride, o = k * width;
+            for (std::size_t ww = 0; ww < width; ++ww) out.h[c + ww] = sho[o + ww], qno[c + ww] = sqno[o + ww], qto[c + ww] = sqto[o + ww];
+          }
+        };
+        if (w == kStripWidth)
+          scatter(std::integral_constant<std::size_t, kStripWidth>{});
+        else
+          scatter(uw);
       }
     }
   }
@@ -563,50 +674,33 @@ void ShallowWater::Sources(double dt, const FrameMotion& motion, std::span<const
 }
 
 double ShallowWater::StableStep() const {
-  // The fastest wave of each sweep: |u| + a, and |u| + 2a where a wet cell borders a dry one (the
-  // speed of a dry-bed front).
   double sx = 0.0, sy = 0.0;
-  const double dry = options_.dry_depth_m, thin = options_.thin_depth_m;
-  const int nx = grid_.nx, ny = grid_.ny;
-  const auto stride = static_cast<std::ptrdiff_t>(stride_);
+  const int nx = grid_.nx;
 #pragma omp parallel for schedule(static) reduction(max : sx, sy) if (Parallel())
-  for (int j = 0; j < ny; ++j) {
+  for (int j = 0; j < grid_.ny; ++j) {
     thread_local std::vector<double> vf;
     vf.resize(static_cast<std::size_t>(nx));
-    const std::size_t row = Index(0, j);
-    const double* h = h_.data() + row;
-    const double *hu = hu_.data() + row, *hv = hv_.data() + row, *g = g_.data() + row;
-    VelocityFactors(h, vf.data(), static_cast<std::size_t>(nx), dry, thin);
-    const double* v = vf.data();
-    const bool below = j > 0, above = j < ny - 1;
-#pragma omp simd reduction(max : sx, sy)
-    for (int i = 0; i < nx; ++i) {
-      // The ghost layers make every neighbour's load valid; the bounds decide whether it counts.
-      const bool wet = h[i] > dry;
-      const double a = std::sqrt(std::max(0.0, g[i]) * std::max(0.0, h[i]));
-      const bool dl = h[i - 1] <= dry, dr = h[i + 1] <= dry, db = h[i - stride] <= dry, dt = h[i + stride] <= dry;
-      const bool dry_x = (i > 0 && dl) || (i < nx - 1 && dr);
-      const bool dry_y = (below && db) || (above && dt);
-      sx = std::max(sx, wet ? std::abs(hu[i] * v[i]) + (dry_x ? 2.0 : 1.0) * a : 0.0);
-      sy = std::max(sy, wet ? std::abs(hv[i] * v[i]) + (dry_y ? 2.0 : 1.0) * a : 0.0);
-    }
+    VelocityFactors(h_.data() + Index(0, j), vf.data(), static_cast<std::size_t>(nx), options_.dry_depth_m, options_.thin_depth_m);
+    double rx = 0.0, ry = 0.0;
+    RowSpeeds(j, vf.data(), rx, ry);
+    sx = std::max(sx, rx), sy = std::max(sy, ry);
   }
-  double rate = 0.0;
-  if (grid_.nx > 1) rate = std::max(rate, sx / grid_.dx());
-  if (grid_.ny > 1) rate = std::max(rate, sy / grid_.dy());
-  return rate > 0.0 ? options_.courant / rate : std::numeric_limits<double>::infinity();
+  return StepFromSpeeds(sx, sy);
 }
 
 void ShallowWater::Check() const {
   int bad = 0;
   const int nx = grid_.nx;
   constexpr double big = std::numeric_limits<double>::max();
-#pragma omp parallel for schedule(static) reduction(+ : bad) if (Parallel())
-  for (int j = 0; j < grid_.ny; ++j) {
-    const std::size_t row = Index(0, j);
-    const double *h = h_.data() + row, *hu = hu_.data() + row, *hv = hv_.data() + row;
-#pragma omp simd reduction(+ : bad)
-    for (int i = 0; i < nx; ++i) bad += h[i] >= 0.0 && h[i] <= big && std::abs(hu[i]) <= big && std::abs(hv[i]) <= big ? 0 : 1;
+#pragma omp parallel if (Parallel()) reduction(+ : bad)
+  {
+    int first = 0, last = grid_.ny;
+    RowBlock(grid_.ny, omp_get_thread_num(), omp_get_num_threads(), first, last);
+    for (int j = first; j < last; ++j) {
+      const std::size_t row = Index(0, j);
+      const double *h = h_.data() + row, *hu = hu_.data() + row, *hv = hv_.data() + row;
+      for (int i = 0; i < nx; ++i) bad += h[i] >= 0.0 && h[i] <= big && std::abs(hu[i]) <= big && std::abs(hv[i]) <= big ? 0 : 1;
+    }
   }
   if (bad == 0) return;
   for (int j = 0; j < grid_.ny; ++j)
@@ -626,28 +720,29 @@ void ShallowWater::Advance(double dt, const FrameMotion& motion, std::span<const
     throw core::InputError("shallow water: the time step must be finite and >= 0, found " + std::to_string(dt) + " s");
   double left = dt;
   while (left > 0.0) {
-    UpdateGravity(motion);
-    FillGhosts();
-    double step = std::min(left, StableStep());
-    saved_h_ = h_, saved_hu_ = hu_, saved_hv_ = hv_;  // same sizes: no allocation after the first
+    double step = std::min(left, Prepare(motion));
     const double inflow0 = inflow_volume_;
     auto restore = [&] {
-      h_ = saved_h_, hu_ = saved_hu_, hv_ = saved_hv_;
+      for (int j = 0; j < grid_.ny; ++j) {
+        const std::size_t row = Index(0, j);
+        std::copy_n(saved_h_.data() + row, grid_.nx, h_.data() + row);
+        std::copy_n(saved_hu_.data() + row, grid_.nx, hu_.data() + row);
+        std::copy_n(saved_hv_.data() + row, grid_.nx, hv_.data() + row);
+      }
       inflow_volume_ = inflow0;
     };
     // The step from the cells' speeds; repeated shorter when a Riemann problem's waves (a strong
-    // collision's shock estimate) are faster than the bound allows.
+    // collision's shock estimate) are faster than the bound allows. The first sweep takes the
+    // state into the scratch fields, the second brings it back.
+    const Fields state{h_.data(), hu_.data(), hv_.data()}, scratch{tmp_h_.data(), tmp_hu_.data(), tmp_hv_.data()};
     for (int attempt = 0;; ++attempt) {
       try {
         Sources(0.5 * step, motion, inflow);
-        FillGhosts();
         const bool x_first = substeps_ % 2 == 0;
-        double courant = Sweep(x_first, step);
-        FillGhosts();
-        courant = std::max(courant, Sweep(!x_first, step));
+        double courant = Sweep(x_first, step, state, scratch);
+        courant = std::max(courant, Sweep(!x_first, step, scratch, state));
         if (courant > 1.0 && attempt < 20) {
           restore();
-          FillGhosts();
           step *= options_.courant / courant;
           continue;
         }

@@ -26,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "breach/core/huge_pages.h"
 #include "breach/core/mesh.h"
 
 namespace breach::runtime {
@@ -114,9 +115,20 @@ class ShallowWater {
     return static_cast<std::size_t>(j + 2) * static_cast<std::size_t>(stride_) + static_cast<std::size_t>(i + 2);
   }
   core::Vec3 Effective(const FrameMotion& m, double x, double y, double h, double u, double v) const;
-  void FillGhosts();
-  void UpdateGravity(const FrameMotion& motion);
-  double Sweep(bool along_x, double dt);  // returns the largest wave Courant number
+  // G and the in-plane acceleration of every cell for the present state, the state saved for a
+  // repeat of the sub-step, and the largest stable sub-step (StableStep), in one pass.
+  double Prepare(const FrameMotion& motion);
+  // The fastest waves along x and y of row j (vf: the row's velocity factors), and the sub-step
+  // they allow.
+  void RowSpeeds(int j, const double* vf, double& sx, double& sy) const;
+  double StepFromSpeeds(double sx, double sy) const;
+  // Depth and discharges of every cell (with the ghost layers).
+  struct Fields {
+    double *h, *hu, *hv;
+  };
+  // One directional sweep of `in` into `out` (distinct), filling the ghost cells of `in` it
+  // reads; returns the largest wave Courant number.
+  double Sweep(bool along_x, double dt, const Fields& in, const Fields& out);
   void Sources(double dt, const FrameMotion& motion, std::span<const SwsInflow> inflow);
   void Check() const;
   // Whether the grid is large enough for its loops to share out among threads (below, the
@@ -127,8 +139,9 @@ class ShallowWater {
   SwsOptions options_;
   int stride_ = 0, rows_ = 0;
   // With two ghost layers: depth, discharges, G and the in-plane effective acceleration per cell.
-  std::vector<double> h_, hu_, hv_, g_, fx_, fy_;
-  std::vector<double> saved_h_, saved_hu_, saved_hv_;  // the state before the sub-step in progress
+  core::HugePageVector<double> h_, hu_, hv_, g_, fx_, fy_;
+  core::HugePageVector<double> saved_h_, saved_hu_, saved_hv_;  // the state before the sub-step in progress
+  core::HugePageVector<double> tmp_h_, tmp_hu_, tmp_hv_;        // the state between the two sweeps
   double time_s_ = 0.0, inflow_volume_ = 0.0;
   std::uint64_t substeps_ = 0;
 };
