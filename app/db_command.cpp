@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "bem_support.h"
@@ -25,6 +26,7 @@
 #include "breach/database/export.h"
 #include "breach/database/hydro_db.h"
 #include "breach/database/refine.h"
+#include "breach/hrm/remesh.h"
 #include "breach/report/database_plots.h"
 #include "breach/runtime/radiation.h"
 #include "breach/loading/damage.h"
@@ -47,6 +49,37 @@ std::string Fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+// The flooded free surface at the database's resolution: its triangles (centroids and areas)
+// gathered into square cells of the panel size over the flooded compartments, one point per cell
+// at the area-weighted centroid of its triangles, standing for their area. (The waterplane cut
+// has thousands of small triangles; a point per panel is what the panels resolve, and the
+// elevation at each costs an influence sum over the whole body.)
+struct FreeSurfaceSample {
+  std::vector<core::Vec3> points;
+  std::vector<double> areas;
+};
+FreeSurfaceSample SampleFreeSurface(const std::vector<core::Vec3>& centroids, const std::vector<double>& areas, double cell_m) {
+  std::map<std::pair<long long, long long>, std::pair<core::Vec3, double>> cells;  // ordered: the same points every run
+  for (std::size_t i = 0; i < centroids.size(); ++i) {
+    const auto key = std::make_pair(static_cast<long long>(std::floor(centroids[i].x() / cell_m)), static_cast<long long>(std::floor(centroids[i].y() / cell_m)));
+    auto& [sum, area] = cells[key];
+    if (area == 0.0) sum = core::Vec3::Zero();
+    sum += areas[i] * centroids[i];
+    area += areas[i];
+  }
+  FreeSurfaceSample out;
+  for (const auto& [key, value] : cells) {
+    if (!(value.second > 0.0)) continue;
+    core::Vec3 p = value.first / value.second;
+    p.z() = 0.0;
+    // Rounded as the free surface's own points are (the same bytes on every machine).
+    for (int k = 0; k < 2; ++k) p[k] = std::nearbyint(p[k] / hrm::kRemeshQuantumM) * hrm::kRemeshQuantumM;
+    out.points.push_back(p);
+    out.areas.push_back(value.second);
+  }
+  return out;
 }
 
 int BuildDatabase(const DbArgs& a) {
@@ -135,6 +168,17 @@ int BuildDatabase(const DbArgs& a) {
         intact_body = loading::BodyAtEquilibrium(st, eq);
       }
       const loading::FloatingBody& fb = damaged ? body->body : intact_body;
+      // Field points: the case's, and a damaged entry's flooded free surface (its panels'
+      // centroids at this heel): the interior elevation, whose peaks are the opening's piston and
+      // sloshing resonances.
+      e.field_points_m = spec.field_points_m;
+      e.field_point_areas_m2.assign(spec.field_points_m.size(), 0.0);
+      if (damaged) {
+        const FreeSurfaceSample fs = SampleFreeSurface(body->free_surface_points, body->free_surface_areas_m2, body->fine_panel_size_m);
+        e.field_points_m.insert(e.field_points_m.end(), fs.points.begin(), fs.points.end());
+        e.field_point_areas_m2.insert(e.field_point_areas_m2.end(), fs.areas.begin(), fs.areas.end());
+      }
+      req.field_points_m = e.field_points_m;
       const bem::SweepSpec sspec = SweepSpecOf(req, fb);
       if (!damaged) {
         const LidAndSymmetry ls = LidOf(req, fb.wet, sspec, true);

@@ -39,6 +39,7 @@ file(WRITE ${WORK}/case.toml "${case_text}
 [database]
 heel_deg = [0.0, 5.0]
 refine = false
+field_points_m = [[0.0, -40.0, 0.0]]
 ")
 expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ship.h5 --quiet)
 expect_text("${last_err}" "db: wrote")
@@ -48,6 +49,24 @@ endif()
 expect_status(0 ${BREACH} bem ${WORK}/case.toml --json --quiet)
 file(WRITE ${WORK}/plain.json "${last_out}")
 expect_status(0 ${PY} ${CHECK} ${WORK}/ship.h5 ${WORK}/plain.json)
+expect_text("${last_out}" "check_database: ok")
+# The field points: the case's one far from the hull and each damaged entry's flooded free
+# surface (the hold's water), against the waterplane's area, the long-wave limit and a direct
+# `breach bem --condition damaged` run at the damaged 0 deg entry's points.
+execute_process(COMMAND ${PY} -c "
+import sys, numpy as np, xarray as xr
+ds = xr.open_dataset(sys.argv[1], engine='h5netcdf')
+c = ds['condition'].attrs['names'].split(',').index('damaged')
+h = int(np.argmin(np.abs(ds['heel'].values)))
+n = int(ds['field_point_count'].values[c, h])
+print('/'.join('%.17g,%.17g,%.17g' % tuple(p) for p in ds['field_point_position'].values[c, h, :n]), end='')
+" ${WORK}/ship.h5 OUTPUT_VARIABLE damaged_points RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR damaged_points STREQUAL "")
+  message(FATAL_ERROR "db build: no field points of the damaged 0 deg entry in ship.h5")
+endif()
+expect_status(0 ${BREACH} bem ${WORK}/case.toml --condition damaged --field "${damaged_points}" --json --quiet)
+file(WRITE ${WORK}/damaged.json "${last_out}")
+expect_status(0 ${PY} ${CHECK} ${WORK}/ship.h5 ${WORK}/plain.json --field ${WORK}/damaged.json)
 expect_text("${last_out}" "check_database: ok")
 # The GZ curve of each condition in the file, against the wall-sided box (exact while the deck edge
 # and the bilge stay out of the water: intact tan(phi) < 2/5, damaged < 1.5/5):
@@ -255,13 +274,16 @@ if(EXISTS ${WORK}/ranks.h5.parts)
 endif()
 expect_status(0 ${PY} ${COMPARE} ${WORK}/one-thread.h5 ${WORK}/ranks.h5 1e-12)
 file(REMOVE_RECURSE ${WORK}/ranks2.h5 ${WORK}/ranks2.h5.parts)
-execute_process(COMMAND timeout -s TERM 4 ${MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks2.h5 --quiet --threads 1
+execute_process(COMMAND timeout -s TERM 2.5 ${MPIRUN} --allow-run-as-root --oversubscribe -np 2 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks2.h5 --quiet --threads 1
                 RESULT_VARIABLE rc_term OUTPUT_QUIET ERROR_QUIET)
 execute_process(COMMAND sleep 1)
 if(rc_term EQUAL 0)
   message(STATUS "db build over MPI finished before the stop: its resume is not exercised on this machine")
 elseif(EXISTS ${WORK}/ranks2.h5)
-  message(FATAL_ERROR "db build over MPI stopped: a database file appeared anyway")
+  # The stop came as the file was being written: it is renamed into place whole, so it must be
+  # the complete database (a half-built one must never appear).
+  expect_status(0 ${PY} ${COMPARE} ${WORK}/one-thread.h5 ${WORK}/ranks2.h5 1e-12)
+  message(STATUS "db build over MPI was stopped as it wrote its file, which is complete: its resume is not exercised on this machine")
 endif()
 expect_status(0 ${BREACH} db build ${WORK}/case.toml -o ${WORK}/ranks2.h5 --quiet --threads 1)
 expect_status(0 ${PY} ${COMPARE} ${WORK}/one-thread.h5 ${WORK}/ranks2.h5 1e-12)

@@ -453,6 +453,7 @@ Case ParseCase(const std::string& text, const std::string& path) {
     s.irf_step_s = r.NumberOr("irf_step_s", 0.0);
     if (!(s.irf_step_s >= 0.0) || s.irf_step_s > 0.1 * s.irf_duration_s)
       r.Fail(*db->get("irf_step_s"), "irf_step_s", "expected a step in s, positive and at most a tenth of irf_duration_s (or 0: from the frequencies)");
+    s.field_points_m = r.Points("field_points_m", 0);
     r.RejectUnknown();
     c.database = s;
   }

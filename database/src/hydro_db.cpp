@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <initializer_list>
 #include <limits>
@@ -126,6 +127,65 @@ void WriteDatabase(const std::string& path, const DatabaseAxes& axes, const std:
     f.Attribute("/gz_heel", "long_name", "heel angle of the GZ curve, starboard down positive");
     f.Variable("/gz", {"condition", "gz_heel"}, data, "m");
     f.Attribute("/gz", "long_name", "righting arm, free in sinkage and trim at constant displacement (damaged: lost buoyancy); NaN: no equilibrium");
+  }
+  // Field points: each entry's own (a damaged entry's flooded free surface is remeshed at each
+  // heel), padded with NaN to the most any entry has; the elevations per metre of wave amplitude
+  // with the body held fixed (incident + diffracted) and, with the RAOs, free (the radiated
+  // waves of its motions added). Over a flooded compartment they are its interior free
+  // surface's motion: its piston and sloshing resonances.
+  std::size_t np = 0;
+  for (const auto* e : at) np = std::max(np, e->field_points_m.size());
+  if (np > 0) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const auto* e : at) {
+      const std::size_t n = e->field_points_m.size();
+      if (e->field_point_areas_m2.size() != n) throw core::InputError("database: field points and their areas differ in number");
+      for (const auto& r : e->result.frequencies)
+        if (n > 0 && (!r.field || r.field->eta_fixed.rows() != static_cast<Eigen::Index>(n) || r.field->eta_fixed.cols() != static_cast<Eigen::Index>(nb)))
+          throw core::InputError("database: a frequency without the elevations at its entry's field points");
+    }
+    std::vector<double> index(np);
+    for (std::size_t q = 0; q < np; ++q) index[q] = static_cast<double>(q);
+    f.Dimension("field_point", index, "1");
+    f.Attribute("/field_point", "long_name", "field point index (each condition and heel its own points; NaN beyond field_point_count)");
+    std::vector<double> count, position, area;
+    for (const auto* e : at) {
+      const std::size_t n = e->field_points_m.size();
+      count.push_back(static_cast<double>(n));
+      for (std::size_t q = 0; q < np; ++q) {
+        for (int k = 0; k < 3; ++k) position.push_back(q < n ? e->field_points_m[q][k] : nan);
+        area.push_back(q < n ? e->field_point_areas_m2[q] : nan);
+      }
+    }
+    f.Variable("/field_point_count", {"condition", "heel"}, count, "1");
+    f.Variable("/field_point_position", {"condition", "heel", "field_point", "xyz"}, position, "m (earth-aligned at the floating position, waterplane z = 0)");
+    f.Attribute("/field_point_position", "long_name", "field point; NaN: no point of that index in this entry");
+    f.Variable("/field_point_area", {"condition", "heel", "field_point"}, area, "m^2");
+    f.Attribute("/field_point_area", "long_name", "free-surface area the point stands for (a flooded compartment's free-surface panel); 0: a point of the case's field_points_m");
+    bool free = true;
+    for (const auto* e : at)
+      for (const auto& r : e->result.frequencies) free &= e->field_points_m.empty() || (r.field && r.field->eta_free.size() > 0);
+    auto elevation = [&](const std::string& name, bool body_free, const std::string& long_name) {
+      std::vector<double> data;
+      data.reserve(nc * nh * nw * nb * np * 2);
+      for (const auto* e : at)
+        for (std::size_t w = 0; w < nw; ++w) {
+          const auto& r = e->result.frequencies[w];
+          const std::size_t n = e->field_points_m.size();
+          for (std::size_t b = 0; b < nb; ++b)
+            for (std::size_t q = 0; q < np; ++q) {
+              // On z = 0 only: elsewhere an elevation means nothing (the pressure is in the bem files).
+              const bool on = q < n && std::abs(e->field_points_m[q].z()) < 1e-9;
+              const std::complex<double> v = on ? (body_free ? r.field->eta_free : r.field->eta_fixed)(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(b)) : std::complex<double>(nan, nan);
+              data.push_back(v.real());
+              data.push_back(v.imag());
+            }
+        }
+      f.Variable("/" + name, {"condition", "heel", "omega", "heading", "field_point", "complex"}, data, "m/m (per metre of wave amplitude)");
+      f.Attribute("/" + name, "long_name", long_name);
+    };
+    elevation("wave_elevation_fixed", false, "wave elevation at the field point with the body held fixed: incident + diffracted waves");
+    if (free) elevation("wave_elevation", true, "wave elevation at the field point with the body free (its RAOs): incident + diffracted + radiated waves");
   }
   // Per (condition, heel): the equilibrium and the problem's size; per frequency its sanity.
   auto scalar = [&](const std::string& name, const std::function<double(const DatabaseEntry&)>& v, const std::string& units) {

@@ -1,10 +1,17 @@
 """Reads a breach database as a user would (xarray on h5netcdf, no breach code) and checks it.
 
-usage: check_database.py SHIP.h5 PLAIN_BEM.json [OTHER.h5]
+usage: check_database.py SHIP.h5 PLAIN_BEM.json [OTHER.h5 | --field DAMAGED_BEM.json]
 - labelled axes (condition, heel, omega, heading, radiating_dof, influenced_dof, complex), a
   units attribute on every variable, the provenance attributes;
 - the intact 0 deg entry against a plain `breach bem CASE --json` run of the same case (the
   database's fixed-heel equilibrium and the free one differ by round-off only);
+- with --field DAMAGED_BEM.json (the case's damaged box barge, its hold 4 m x 10 m across the
+  whole breadth, and one field point of the case's well away from the hull): the field points'
+  layout (NaN beyond each entry's count), each damaged entry's free-surface points covering the
+  hold's waterplane (4 x 10 / cos(heel) m^2), the long-wave limit (the elevation of the free body
+  and of its hold's water within 5 % of the incident wave at the lowest frequency), and the
+  damaged 0 deg entry's elevations against `breach bem CASE --condition damaged --field POINTS
+  --json` at that entry's points;
 - with OTHER.h5: every variable equal to OTHER's within 1e-12 of its largest value (a resumed
   build against an uninterrupted one: the parts taken from the checkpoint are bit for bit, those
   solved again differ in the order of OpenMP's partial sums only).
@@ -92,7 +99,54 @@ if "radiation_irf" in ds.data_vars:
         fitted += 1
     print("check_database: %d state-space realisations reproduce their K samples" % fitted)
 
-if len(sys.argv) > 3:
+if len(sys.argv) > 4 and sys.argv[3] == "--field":
+    for name, dims in (("field_point_position", ("condition", "heel", "field_point", "xyz")),
+                       ("wave_elevation", ("condition", "heel", "omega", "heading", "field_point", "complex")),
+                       ("wave_elevation_fixed", ("condition", "heel", "omega", "heading", "field_point", "complex"))):
+        if name not in ds.data_vars or ds[name].dims != dims:
+            fail("no %s with dims %s" % (name, dims))
+    count = ds["field_point_count"].values.astype(int)
+    pos, area = ds["field_point_position"].values, ds["field_point_area"].values
+    eta = ds["wave_elevation"].values[..., 0] + 1j * ds["wave_elevation"].values[..., 1]
+    heels = ds["heel"].values
+    beam = list(ds["heading"].values).index(min(ds["heading"].values, key=lambda b: abs(b - np.pi / 2)))
+    for c, cname in enumerate(names):
+        for h in range(len(heels)):
+            n = count[c, h]
+            if not np.isnan(pos[c, h, n:]).all() or np.isnan(pos[c, h, :n]).any():
+                fail("%s at heel %d: positions not NaN exactly beyond the %d points" % (cname, h, n))
+            if abs(abs(eta[c, h, 0, beam, 0]) - 1.0) > 0.05:
+                fail("%s at heel %d: the case's far point's elevation %.3f at the lowest omega, not the incident wave's" % (cname, h, abs(eta[c, h, 0, beam, 0])))
+            if cname == "intact":
+                if n != 1:
+                    fail("intact entry with %d field points, expected the case's one" % n)
+                continue
+            a = area[c, h, 1:n]
+            expected = 40.0 / np.cos(heels[h])
+            if abs(a.sum() - expected) > 1e-6 * expected:
+                fail("%s at heel %d: free-surface points stand for %.6f m^2, the hold's waterplane is %.6f" % (cname, h, a.sum(), expected))
+            mean = (np.abs(eta[c, h, 0, beam, 1:n]) * a).sum() / a.sum()
+            print("check_database: %s at %.3g deg: %d free-surface points, %.4f m^2; the hold's mean elevation %.4f at %.2g rad/s" % (cname, np.degrees(heels[h]), n - 1, a.sum(), mean, ds["omega"].values[0]))
+            if abs(mean - 1.0) > 0.05:
+                fail("%s at heel %d: the hold's water moves %.3f of a long incident wave" % (cname, h, mean))
+    direct = json.load(open(sys.argv[4]))
+    c = names.index("damaged")
+    worst = 0.0
+    for f in direct["frequencies"]:
+        w = list(ds["omega"].values).index(f["omega_rad_s"])
+        pts = f["field_points"]
+        if len(pts) != count[c, i0]:
+            fail("the direct damaged run has %d field points, the database %d" % (len(pts), count[c, i0]))
+        for q, p in enumerate(pts):
+            if np.abs(np.array(p["point_m"]) - pos[c, i0, q]).max() > 1e-9:
+                fail("field point %d at %s in the direct run, %s in the database" % (q, p["point_m"], pos[c, i0, q]))
+            e = np.array(p["elevation_free"])
+            worst = max(worst, np.abs((e[:, 0] + 1j * e[:, 1]) - eta[c, i0, w, :, q]).max())
+    print("check_database: the damaged 0 deg entry's interior elevations against the direct run: largest difference %.3g m/m" % worst)
+    if not worst < 1e-8:
+        fail("the damaged 0 deg elevations differ from the direct run by %.3g" % worst)
+
+if len(sys.argv) > 3 and sys.argv[3] != "--field":
     other = xr.open_dataset(sys.argv[3], engine="h5netcdf")
     worst = 0.0
     for name in ds.data_vars:
@@ -101,8 +155,12 @@ if len(sys.argv) > 3:
         a, b = ds[name].values, other[name].values
         if a.shape != b.shape:
             fail("variable '%s' has shape %s, %s has %s" % (name, a.shape, sys.argv[3], b.shape))
-        scale = max(np.abs(b).max(), 1e-300)
-        d = np.abs(a - b).max() / scale
+        if not (np.isnan(a) == np.isnan(b)).all():
+            fail("variable '%s' has NaN (no value) where %s has values, or the other way" % (name, sys.argv[3]))
+        if np.isnan(b).all():
+            continue
+        scale = max(np.nanmax(np.abs(b)), 1e-300)
+        d = np.nanmax(np.abs(a - b)) / scale
         worst = max(worst, d)
         if not d <= 1e-12:
             fail("variable '%s' differs from %s by %.3g of its largest value" % (name, sys.argv[3], d))

@@ -116,6 +116,10 @@ struct DatabaseSpec {
   // (0: pi / (4 omega_max), at most 0.25 s).
   double irf_duration_s = 60.0;
   double irf_step_s = 0.0;
+  // Points (m, earth-aligned at each entry's floating position, waterplane z = 0) where every
+  // entry records the pressure and, on z = 0, the wave elevation; damaged entries add the flooded
+  // compartments' free surface of their own.
+  std::vector<Vec3> field_points_m;
   int line = 0;
 };
 

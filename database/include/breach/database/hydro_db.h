@@ -22,6 +22,11 @@ struct DatabaseEntry {
   core::Vec3 centre_of_buoyancy_m = core::Vec3::Zero();
   double displaced_volume_m3 = 0.0;
   bem::SweepResult result;
+  // The field points of the sweep (result.frequencies[w].field, points x headings), earth-aligned
+  // at this entry's floating position, and the free-surface area each stands for (0: a point of
+  // the user's; a damaged entry's flooded compartments' free surface: its panels' areas).
+  std::vector<core::Vec3> field_points_m;
+  std::vector<double> field_point_areas_m2;
   // The radiation impulse response K(t) at t = 0, dt, ... (DatabaseAxes::irf_dt_s; empty: none),
   // M(k, j) as the other matrices, and its state-space realisation per DOF pair (K_ij(m dt) ~
   // c A^(m-1) b, m >= 1), with the consistency figures of docs/database.md.
