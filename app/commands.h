@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -55,6 +56,26 @@ std::vector<std::string> PlotCaseDatabase(const std::string& database, const std
 void PrintSimulationSetup(const loading::SimulationCase& sim);
 void PrintSimulationResult(const loading::SimulationCase& sim, const runtime::SimulationResult& result);
 nlohmann::json SimulationJson(const loading::SimulationCase& sim, const runtime::SimulationResult& result);
+// A TTC sweep (breach ttc --sweep, breach run's TTC map): one run of the case's sea with the
+// values of the sweep's axes (amplitude, period, hs, tp, heading; NaN: the case's) and a seed;
+// the runs tabulated per cell (runs, capsized, probability of capsize with its Wilson 95 %
+// interval, the TTCs; the median TTC where most capsized, else the duration); the map's picture.
+runtime::SimulationResult RunSweepCell(const loading::SimulationCase& base, loading::SimulationOverrides overrides,
+                                       const std::vector<std::pair<std::string, double>>& values, std::uint64_t seed);
+struct TtcRun {
+  std::size_t i = 0, j = 0;  // the cell: indices into the first and second axis
+  std::string outcome;       // survived, capsized, unstable, error
+  double ttc_s = -1.0;
+};
+struct TtcMap {
+  std::array<std::string, 2> names;  // the axes' names ("" when absent)
+  std::vector<double> ax0, ax1;      // their values (one NaN when absent)
+  std::vector<double> median_ttc_s;  // per cell, ax0-major
+  double duration_s = 0.0;
+  nlohmann::json cells;  // per cell, as breach ttc --json prints them
+};
+TtcMap TabulateTtc(const std::vector<std::pair<std::string, std::vector<double>>>& axes, const std::vector<TtcRun>& runs, double duration_s);
+void PlotTtcMap(const std::string& path, const loading::SimulationCase& base, const TtcMap& map);
 
 // What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
 // .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.

@@ -399,6 +399,69 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       summary.pictures.push_back(png);
       summary.simulation = SimulationJson(*sim, *sim_result);
       summary.simulation_file = (fs::path(out_dir) / "simulation.h5").string();
+      sim->setup.on_step = nullptr;  // the progress line above is gone
+    }
+
+    // 6b. The TTC map: the same model in the case's sea swept in height and period around it
+    // ([simulation] ttc_map_*), until capsize or the duration; seeds for an irregular sea.
+    if (sim && sim->spec.ttc_map) {
+      const core::SimulationSpec& sp = sim->spec;
+      const bool irregular = sp.wave == "irregular";
+      auto around = [](const std::vector<double>& given, double value, std::initializer_list<double> factors) {
+        if (!given.empty()) return given;
+        std::vector<double> out;
+        for (double f : factors) out.push_back(f * value);
+        return out;
+      };
+      const std::vector<double> heights = irregular ? around(sp.ttc_map_hs_m, sp.hs_m, {0.5, 1.0, 1.5, 2.0})
+                                                    : around(sp.ttc_map_amplitudes_m, sp.wave_amplitude_m, {0.5, 1.0, 1.5, 2.0});
+      const std::vector<double> periods = irregular ? around(sp.ttc_map_tp_s, sp.tp_s, {0.8, 1.0, 1.2}) : around(sp.ttc_map_periods_s, sp.wave_period_s, {0.8, 1.0, 1.2});
+      if (!irregular && !(sp.wave_amplitude_m > 0.0) && sp.ttc_map_amplitudes_m.empty()) {
+        warnings.push_back("TTC map: not drawn, the case's sea is calm (give [simulation] ttc_map_amplitudes_m, or ttc_map = false)");
+      } else {
+        stage = "TTC map";
+        const std::vector<std::pair<std::string, std::vector<double>>> axes{{irregular ? "hs" : "amplitude", heights}, {irregular ? "tp" : "period", periods}};
+        const std::size_t seeds = irregular ? (sp.ttc_map_seeds > 0 ? sp.ttc_map_seeds : 3) : 1;
+        std::vector<TtcRun> runs;
+        for (std::size_t i = 0; i < heights.size(); ++i)
+          for (std::size_t j = 0; j < periods.size(); ++j)
+            for (std::size_t k = 0; k < seeds; ++k) runs.push_back({i, j, "", -1.0});
+        core::Progress progress("TTC map", runs.size());
+        std::size_t done = 0;
+        std::string first_error;
+#pragma omp parallel for schedule(dynamic, 1)
+        for (std::size_t q = 0; q < runs.size(); ++q) {
+          TtcRun& run = runs[q];
+          try {
+            const auto r = RunSweepCell(*sim, {}, {{axes[0].first, heights[run.i]}, {axes[1].first, periods[run.j]}}, sp.seed + q % seeds);
+            run.outcome = r.outcome;
+            run.ttc_s = r.ttc_s;
+          } catch (const std::exception& e) {
+#pragma omp critical
+            if (first_error.empty()) first_error = e.what();
+            run.outcome = "error";
+          }
+#pragma omp critical
+          progress.Update(++done);
+        }
+        progress.Finish();
+        if (!first_error.empty()) throw core::NumericalError("a run of the TTC map failed: " + first_error);
+        const TtcMap map = TabulateTtc(axes, runs, sim->setup.t_end_s);
+        const std::string png = file("ttc-map.png");
+        PlotTtcMap(png, *sim, map);
+        summary.pictures.push_back(png);
+        core::WriteFileAtomically(file("ttc-map.csv"), [&](std::ostream& os) {
+          os << "# breach run's TTC map of " << case_path << ": one row per run; ttc_s empty when it survived " << sim->setup.t_end_s << " s\n";
+          os << axes[0].first << "," << axes[1].first << ",seed,outcome,ttc_s\n";
+          for (std::size_t q = 0; q < runs.size(); ++q) {
+            os << heights[runs[q].i] << "," << periods[runs[q].j] << "," << sp.seed + q % seeds << "," << runs[q].outcome << ",";
+            if (runs[q].ttc_s >= 0.0) os << runs[q].ttc_s;
+            os << "\n";
+          }
+        });
+        summary.ttc_map = {{"axes", {axes[0].first, axes[1].first}}, {axes[0].first, heights}, {axes[1].first, periods}, {"seeds", seeds},
+                           {"duration_s", sim->setup.t_end_s}, {"cells", map.cells}};
+      }
     }
 
     stage = "report";

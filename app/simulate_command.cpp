@@ -200,6 +200,92 @@ std::pair<double, double> Wilson(std::size_t k, std::size_t n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+}  // namespace
+
+runtime::SimulationResult RunSweepCell(const loading::SimulationCase& base, loading::SimulationOverrides o,
+                                       const std::vector<std::pair<std::string, double>>& values, std::uint64_t seed) {
+  for (const auto& [name, v] : values) {
+    if (std::isnan(v)) continue;
+    if (name == "amplitude") o.amplitude_m = v;
+    if (name == "period") o.period_s = v;
+    if (name == "hs") o.hs_m = v;
+    if (name == "tp") o.tp_s = v;
+    if (name == "heading") o.heading_deg = v;
+  }
+  o.seed = seed;
+  const auto sea = loading::MakeSea(base, o);
+  runtime::SimulationSetup setup = loading::SetupWithSea(base, *sea);
+  setup.on_step = nullptr;  // runs go in parallel: no shared progress callback
+  return runtime::Simulate(setup);
+}
+
+TtcMap TabulateTtc(const std::vector<std::pair<std::string, std::vector<double>>>& axes, const std::vector<TtcRun>& runs, double duration_s) {
+  TtcMap m;
+  m.duration_s = duration_s;
+  m.names = {axes.size() > 0 ? axes[0].first : "", axes.size() > 1 ? axes[1].first : ""};
+  const std::vector<double> one{std::nan("")};
+  m.ax0 = axes.size() > 0 ? axes[0].second : one;
+  m.ax1 = axes.size() > 1 ? axes[1].second : one;
+  std::vector<std::vector<double>> ttc(m.ax0.size() * m.ax1.size());
+  std::vector<std::size_t> n(ttc.size(), 0), capsized(ttc.size(), 0), unstable(ttc.size(), 0);
+  for (const auto& r : runs) {
+    const std::size_t c = r.i * m.ax1.size() + r.j;
+    ++n[c];
+    if (r.outcome == "capsized") ++capsized[c], ttc[c].push_back(r.ttc_s);
+    if (r.outcome == "unstable") ++unstable[c];
+  }
+  m.cells = nlohmann::json::array();
+  m.median_ttc_s.assign(ttc.size(), duration_s);
+  for (std::size_t i = 0; i < m.ax0.size(); ++i)
+    for (std::size_t j = 0; j < m.ax1.size(); ++j) {
+      const std::size_t c = i * m.ax1.size() + j;
+      std::sort(ttc[c].begin(), ttc[c].end());
+      const auto [lo, hi] = Wilson(capsized[c], n[c]);
+      const double p = n[c] ? static_cast<double>(capsized[c]) / static_cast<double>(n[c]) : 0.0;
+      nlohmann::json cell{{"runs", n[c]}, {"capsized", capsized[c]}, {"unstable", unstable[c]}, {"p_capsize", p}, {"p_low", lo}, {"p_high", hi}, {"ttc_s", ttc[c]}};
+      if (!m.names[0].empty()) cell[m.names[0]] = m.ax0[i];
+      if (!m.names[1].empty()) cell[m.names[1]] = m.ax1[j];
+      m.cells.push_back(cell);
+      // The median TTC when most runs capsized; the duration (survived) otherwise.
+      if (2 * capsized[c] > n[c]) m.median_ttc_s[c] = ttc[c][ttc[c].size() / 2];
+    }
+  return m;
+}
+
+void PlotTtcMap(const std::string& path, const loading::SimulationCase& base, const TtcMap& m) {
+  // The TTC map: per value of the second axis (or one curve), the median TTC against the first
+  // axis; cells where it survived are drawn at the duration.
+  report::PlotSpec p;
+  p.title = base.name + " (" + base.condition + "): time to capsize";
+  const auto label = [](const std::string& name) {
+    if (name == "amplitude") return std::string("wave amplitude (m)");
+    if (name == "period") return std::string("wave period (s)");
+    if (name == "hs") return std::string("significant wave height (m)");
+    if (name == "tp") return std::string("peak period (s)");
+    if (name == "heading") return std::string("wave heading (deg)");
+    return name;
+  };
+  p.x_label = m.names[0].empty() ? "run" : label(m.names[0]);
+  p.y_label = "median time to capsize (s)";
+  p.y_from_zero = true;
+  const report::Rgb palette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}, {0.49, 0.18, 0.56}, {0.30, 0.75, 0.93}};
+  for (std::size_t j = 0; j < m.ax1.size(); ++j) {
+    report::Series s;
+    s.markers = true;
+    s.colour = palette[j % 5];
+    s.label = m.names[1].empty() ? "median TTC" : m.names[1] + " = " + G(m.ax1[j]);
+    for (std::size_t i = 0; i < m.ax0.size(); ++i) {
+      s.x.push_back(m.names[0].empty() ? static_cast<double>(i) : m.ax0[i]);
+      s.y.push_back(m.median_ttc_s[i * m.ax1.size() + j]);
+    }
+    p.series.push_back(s);
+  }
+  p.notes.push_back("at " + G(m.duration_s) + " s: survived (the simulated time)");
+  meshtool::WritePng(path, report::RenderPlot(p));
+}
+
+namespace {
+
 int Ttc(const SimulateArgs& a) {
   if (a.sweeps.empty() && a.seeds <= 1) return Simulate(a, true);
   const MpiSession mpi;
@@ -248,21 +334,10 @@ int Ttc(const SimulateArgs& a) {
   for (std::size_t q = 0; q < mine.size(); ++q) {
     auto& run = runs[mine[q]];
     try {
-      loading::SimulationOverrides o = OverridesOf(a);
-      auto apply = [&](const std::string& name, double v) {
-        if (std::isnan(v)) return;
-        if (name == "amplitude") o.amplitude_m = v;
-        if (name == "period") o.period_s = v;
-        if (name == "hs") o.hs_m = v;
-        if (name == "tp") o.tp_s = v;
-        if (name == "heading") o.heading_deg = v;
-      };
-      if (axes.size() > 0) apply(axes[0].first, ax0[run.i]);
-      if (axes.size() > 1) apply(axes[1].first, ax1[run.j]);
-      o.seed = (a.seed ? *a.seed : base.spec.seed) + run.seed;
-      const auto sea = loading::MakeSea(base, o);
-      runtime::SimulationSetup setup = loading::SetupWithSea(base, *sea);
-      const auto result = runtime::Simulate(setup);
+      std::vector<std::pair<std::string, double>> values;
+      if (axes.size() > 0) values.push_back({axes[0].first, ax0[run.i]});
+      if (axes.size() > 1) values.push_back({axes[1].first, ax1[run.j]});
+      const auto result = RunSweepCell(base, OverridesOf(a), values, (a.seed ? *a.seed : base.spec.seed) + run.seed);
       run.outcome = result.outcome;
       run.reason = result.reason;
       run.ttc = result.ttc_s;
@@ -299,7 +374,10 @@ int Ttc(const SimulateArgs& a) {
   }
   if (!first_error.empty()) throw core::InputError("ttc sweep: " + first_error);
   // Per grid cell: probability of capsize within the duration, its interval, TTC statistics.
-  nlohmann::json cells = nlohmann::json::array();
+  std::vector<TtcRun> outcomes;
+  for (const auto& run : runs) outcomes.push_back({run.i, run.j, run.outcome, run.ttc});
+  TtcMap map = TabulateTtc(axes, outcomes, base.setup.t_end_s);
+  nlohmann::json cells = map.cells;
   struct Cell {
     std::size_t capsized = 0, unstable = 0, n = 0;
     std::vector<double> ttc;
@@ -321,10 +399,6 @@ int Ttc(const SimulateArgs& a) {
       std::sort(c.ttc.begin(), c.ttc.end());
       const auto [lo, hi] = Wilson(c.capsized, c.n);
       const double p = static_cast<double>(c.capsized) / static_cast<double>(c.n);
-      nlohmann::json cell{{"runs", c.n}, {"capsized", c.capsized}, {"unstable", c.unstable}, {"p_capsize", p}, {"p_low", lo}, {"p_high", hi}, {"ttc_s", c.ttc}};
-      if (!n0.empty()) cell[n0] = ax0[i];
-      if (!n1.empty()) cell[n1] = ax1[j];
-      cells.push_back(cell);
       if (!a.json) {
         char t0[32] = "-", t1[32] = "-", t2[32] = "-";
         if (!c.ttc.empty()) {
@@ -355,28 +429,7 @@ int Ttc(const SimulateArgs& a) {
     if (!a.json) std::printf("  table (CSV): %s\n", a.csv.c_str());
   }
   if (!a.plot.empty()) {
-    // The TTC map: per value of the second axis (or one curve), the median TTC against the first
-    // axis; cells where it survived are drawn at the duration.
-    report::PlotSpec p;
-    p.title = base.name + " (" + base.condition + "): time to capsize";
-    p.x_label = n0.empty() ? "run" : n0;
-    p.y_label = "median time to capsize (s)";
-    p.y_from_zero = true;
-    const report::Rgb palette[] = {{0.0, 0.45, 0.74}, {0.85, 0.33, 0.10}, {0.47, 0.67, 0.19}, {0.49, 0.18, 0.56}, {0.30, 0.75, 0.93}};
-    for (std::size_t j = 0; j < ax1.size(); ++j) {
-      report::Series s;
-      s.markers = true;
-      s.colour = palette[j % 5];
-      s.label = n1.empty() ? "median TTC" : n1 + " = " + G(ax1[j]);
-      for (std::size_t i = 0; i < ax0.size(); ++i) {
-        const auto& c = table[i * ax1.size() + j];
-        s.x.push_back(n0.empty() ? static_cast<double>(i) : ax0[i]);
-        s.y.push_back(2 * c.capsized > c.n ? c.ttc[c.ttc.size() / 2] : base.setup.t_end_s);
-      }
-      p.series.push_back(s);
-    }
-    p.notes.push_back("at " + G(base.setup.t_end_s) + " s: survived (the simulated time)");
-    meshtool::WritePng(a.plot, report::RenderPlot(p));
+    PlotTtcMap(a.plot, base, map);
     if (!a.json) std::printf("  picture: %s\n", a.plot.c_str());
   }
   return kExitOk;

@@ -45,6 +45,7 @@ roll_damping_b1_nms = 1.5e7
 string(TIMESTAMP t0 "%s")
 expect_status(0 ${BREACH} run ${WORK}/box.toml -o ${WORK}/out)
 string(TIMESTAMP t1 "%s")
+file(READ ${WORK}/out/report.html first_report)
 math(EXPR wall "${t1} - ${t0}")
 if(wall GREATER 180)
   message(FATAL_ERROR "breach run on the coarse box barge took ${wall} s (the issue asks under 3 minutes)")
@@ -192,6 +193,35 @@ string(JSON waves_sea GET "${waves_summary}" time_domain sea)
 expect_text("${waves_sea}" "amplitude 0.5 m")
 if(waves_roll EQUAL again_roll)
   message(FATAL_ERROR "breach run with waves: the time domain did not rerun (largest roll ${waves_roll} deg as in calm water)")
+endif()
+# The TTC map: the sea's amplitude and period swept around the case's (x 0.5-2, x 0.8-1.2); its
+# cell at the case's own sea is the time domain's run, so it must have its outcome; the picture
+# and the report's table. (The calm first run drew none, and said so.)
+expect_text("${first_report}" "TTC map: not drawn, the case's sea is calm")
+execute_process(COMMAND ${PY} -c "
+import json, sys
+s = json.load(open(sys.argv[1]))
+m, td = s['ttc_map'], s['time_domain']
+bad = []
+if m['axes'] != ['amplitude', 'period'] or m['amplitude'] != [0.25, 0.5, 0.75, 1.0] or [round(p, 9) for p in m['period']] != [6.4, 8.0, 9.6]:
+    bad.append('axes %s %s %s' % (m['axes'], m['amplitude'], m['period']))
+if len(m['cells']) != 12 or any(c['runs'] != 1 for c in m['cells']):
+    bad.append('%d cells' % len(m['cells']))
+own = [c for c in m['cells'] if c['amplitude'] == 0.5 and abs(c['period'] - 8.0) < 1e-9]
+if len(own) != 1 or (own[0]['capsized'] == 1) != (td['outcome'] == 'capsized'):
+    bad.append('the cell of the case sea %s against the time domain %s' % (own, td['outcome']))
+if bad:
+    print('; '.join(bad))
+    sys.exit(1)
+print('ttc map ok')
+" ${WORK}/out/summary.json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "breach run with waves: the TTC map in summary.json: ${out}${err}")
+endif()
+file(READ ${WORK}/out/report.html waves_report)
+expect_text("${waves_report}" "<table id=\"ttc-map\">")
+if(NOT EXISTS ${WORK}/out/ttc-map.png OR NOT EXISTS ${WORK}/out/ttc-map.csv)
+  message(FATAL_ERROR "breach run with waves: no ttc-map.png / ttc-map.csv")
 endif()
 # A change that decides the sweeps' numbers (KG 4.2 m: the stiffness and the mass matrix) replaces
 # both caches and says what differs.

@@ -83,3 +83,25 @@ TEST_CASE("Syntax errors and missing keys", "[unit][case]") {
   CHECK_THAT(ErrorOf(both), Contains("exactly one of 'ship.mass_kg' and 'ship.displacement_m3'"));
   CHECK_THROWS_WITH(core::LoadCase("/nonexistent/case.toml"), Contains("/nonexistent/case.toml"));
 }
+
+TEST_CASE("The TTC map's and the database's field-point keys: defaults, values, mistakes", "[unit][case]") {
+  const std::string base = kMinimal;
+  const core::Case plain = core::ParseCase(base + "[simulation]\n[database]\n", "/cases/x/case.toml");
+  CHECK(plain.simulation->ttc_map);
+  CHECK(plain.simulation->ttc_map_amplitudes_m.empty());
+  CHECK(plain.simulation->ttc_map_seeds == 0);
+  CHECK(plain.database->field_points_m.empty());
+  const core::Case set = core::ParseCase(base + "[simulation]\nttc_map_amplitudes_m = [0.5, 1.0]\nttc_map_tp_s = [9.0]\nttc_map_seeds = 4\n"
+                                                "[database]\nfield_points_m = [[0.0, -30.0, 0.0], [5.0, 0.0, -1.0]]\n",
+                                         "/cases/x/case.toml");
+  CHECK(set.simulation->ttc_map_amplitudes_m == std::vector<double>{0.5, 1.0});
+  CHECK(set.simulation->ttc_map_tp_s == std::vector<double>{9.0});
+  CHECK(set.simulation->ttc_map_seeds == 4);
+  REQUIRE(set.database->field_points_m.size() == 2);
+  CHECK(set.database->field_points_m[1].z() == -1.0);
+  CHECK_THAT(ErrorOf(base + "[simulation]\nttc_map_periods_s = [10.0, -2.0]\n"), Contains("ttc_map_periods_s") && Contains("periods > 0"));
+  CHECK_THAT(ErrorOf(base + "[simulation]\nttc_map_seeds = 2.5\n"), Contains("ttc_map_seeds"));
+  CHECK_THAT(ErrorOf(base + "[simulation]\nttc_map = \"yes\"\n"), Contains("ttc_map"));
+  CHECK_THAT(ErrorOf(base + "[database]\nfield_points_m = [[0.0, 1.0]]\n"), Contains("field_points_m"));
+  CHECK_THAT(ErrorOf(base + "[database]\nfield_point = [[0.0, 1.0, 0.0]]\n"), Contains("field_point"));
+}

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 #include <utility>
 
@@ -509,6 +510,19 @@ Case ParseCase(const std::string& text, const std::string& path) {
     const double sub = r.NumberOr("pressure_subdivision", 0.0);
     if (!(sub >= 0.0 && sub <= 6.0 && sub == std::floor(sub))) r.Fail(*sim->get("pressure_subdivision"), "pressure_subdivision", "expected a whole number from 0 to 6");
     s.pressure_subdivision = static_cast<int>(sub);
+    s.ttc_map = r.BoolOr("ttc_map", true);
+    for (auto [key, list, what] : {std::tuple{"ttc_map_amplitudes_m", &s.ttc_map_amplitudes_m, "wave amplitudes > 0 m"},
+                                   {"ttc_map_periods_s", &s.ttc_map_periods_s, "wave periods > 0 s"},
+                                   {"ttc_map_hs_m", &s.ttc_map_hs_m, "significant wave heights > 0 m"},
+                                   {"ttc_map_tp_s", &s.ttc_map_tp_s, "peak periods > 0 s"}}) {
+      *list = r.Numbers(key);
+      for (double v : *list)
+        if (!(v > 0.0)) r.Fail(*sim->get(key), key, std::string("expected ") + what);
+    }
+    const double map_seeds = r.NumberOr("ttc_map_seeds", 0.0);
+    if (!(map_seeds >= 0.0 && map_seeds <= 1000.0 && map_seeds == std::floor(map_seeds)))
+      r.Fail(*sim->get("ttc_map_seeds"), "ttc_map_seeds", "expected a whole number of seeds from 0 (the default, 3) to 1000");
+    s.ttc_map_seeds = static_cast<std::size_t>(map_seeds);
     r.RejectUnknown();
     c.simulation = s;
   }

@@ -115,7 +115,8 @@ nlohmann::json SummaryJson(const RunSummary& r) {
                         {"final_heel_deg", r.simulation.value("final_heel_deg", 0.0)},
                         {"sea", r.simulation.value("sea", "")},
                         {"floodwater_events", r.simulation.contains("floodwater_events") ? r.simulation["floodwater_events"] : nlohmann::json::array()}};
-  }
+  }  if (!r.ttc_map.is_null()) j["ttc_map"] = r.ttc_map;
+
   return j;
 }
 
@@ -205,6 +206,34 @@ void WriteRunHtml(const std::string& path, const RunSummary& r, const std::vecto
     h << " (" << Fixed(t["simulated_s"], 0) << " s simulated, largest roll " << Fixed(t["max_roll_deg"], 1) << " deg).</p>\n";
     if (r.simulation.contains("notes"))
       for (const auto& n : r.simulation["notes"]) h << "<div class=\"warn\">" << Escape(n.get<std::string>()) << "</div>\n";
+  }
+  if (s.contains("ttc_map")) {
+    // Rows: the heights; columns: the periods; each cell the outcome (the median TTC where most
+    // runs capsized, with the share that did).
+    const auto& m = s["ttc_map"];
+    const std::string a0 = m["axes"][0], a1 = m["axes"][1];
+    const bool irregular = a0 == "hs";
+    h << "<h2>TTC map</h2><p>The same model in the case's sea swept in " << (irregular ? "significant height and peak period" : "amplitude and period")
+      << ", " << Fixed(m["duration_s"], 0) << " s each" << (m["seeds"].get<int>() > 1 ? ", " + std::to_string(m["seeds"].get<int>()) + " seeds a cell" : std::string())
+      << ": the median time to capsize where most runs capsized.</p>\n<table id=\"ttc-map\"><tr><th>" << (irregular ? "Hs (m) \\ Tp (s)" : "amplitude (m) \\ period (s)")
+      << "</th>";
+    for (const auto& t : m[a1]) h << "<th>" << Fixed(t, 2) << "</th>";
+    h << "</tr>\n";
+    std::size_t c = 0;
+    for (const auto& hv : m[a0]) {
+      h << "<tr><th>" << Fixed(hv, 2) << "</th>";
+      for (std::size_t k = 0; k < m[a1].size(); ++k, ++c) {
+        const auto& cell = m["cells"][c];
+        const int n = cell["runs"], capsized = cell["capsized"];
+        const auto& ttc = cell["ttc_s"];
+        if (2 * capsized > n)
+          h << "<td class=\"fail\">capsized " << Fixed(ttc[ttc.size() / 2], 0) << " s" << (n > 1 ? " (" + std::to_string(capsized) + "/" + std::to_string(n) + ")" : std::string()) << "</td>";
+        else
+          h << "<td class=\"pass\">survived" << (capsized > 0 ? " (" + std::to_string(capsized) + "/" + std::to_string(n) + " capsized)" : std::string()) << "</td>";
+      }
+      h << "</tr>\n";
+    }
+    h << "</table>\n";
   }
   if (!warnings.empty()) {
     h << "<h2>Warnings</h2>\n";

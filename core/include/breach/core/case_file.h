@@ -151,6 +151,12 @@ struct SimulationSpec {
   double capsize_roll_deg = 30.0, capsize_mean_heel_deg = 20.0, capsize_mean_heel_window_s = 180.0;
   std::string pressure_mesh;             // a coarser hull for the nonlinear loads (empty: the ship's mesh)
   int pressure_subdivision = 0;
+  // breach run's TTC map: a sweep over the wave's amplitude and period (regular waves) or Hs and
+  // Tp (irregular) around the case's sea; empty lists: the case's value times 0.5, 1, 1.5, 2 and
+  // times 0.8, 1, 1.2. Seeds per cell (irregular; 0: 3). Off with ttc_map = false.
+  bool ttc_map = true;
+  std::vector<double> ttc_map_amplitudes_m, ttc_map_periods_s, ttc_map_hs_m, ttc_map_tp_s;
+  std::size_t ttc_map_seeds = 0;
   int line = 0;
 };
 

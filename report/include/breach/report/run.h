@@ -51,6 +51,9 @@ struct RunSummary {
   // The time-domain simulation's result (breach simulate's JSON), when the case has [simulation].
   nlohmann::json simulation;
   std::string simulation_file;
+  // The TTC map (breach run's sweep of the sea's height and period): its axes, seeds, duration
+  // and cells (as breach ttc --json), when the case has [simulation].
+  nlohmann::json ttc_map;
   // A stage that failed: its name and error (the report says so; the stages before it stand).
   std::string failed_stage, failed_error;
 };
