@@ -273,14 +273,15 @@ void PlotTtcMap(const std::string& path, const loading::SimulationCase& base, co
     report::Series s;
     s.markers = true;
     s.colour = palette[j % 5];
-    s.label = m.names[1].empty() ? "median TTC" : m.names[1] + " = " + G(m.ax1[j]);
+    const std::string unit = m.names[1] == "period" || m.names[1] == "tp" ? " s" : m.names[1] == "heading" ? " deg" : m.names[1].empty() ? "" : " m";
+    s.label = m.names[1].empty() ? "median TTC" : m.names[1] + " = " + G(m.ax1[j]) + unit;
     for (std::size_t i = 0; i < m.ax0.size(); ++i) {
       s.x.push_back(m.names[0].empty() ? static_cast<double>(i) : m.ax0[i]);
       s.y.push_back(m.median_ttc_s[i * m.ax1.size() + j]);
     }
     p.series.push_back(s);
   }
-  p.notes.push_back("at " + G(m.duration_s) + " s: survived (the simulated time)");
+  p.notes.push_back("at " + G(m.duration_s) + " s: survived (the simulated time; curves there may lie on one another)");
   meshtool::WritePng(path, report::RenderPlot(p));
 }
 
