@@ -12,6 +12,7 @@
 
 #include "breach/bem/sweep.h"
 #include "breach/core/mesh.h"
+#include "breach/core/progress.h"
 #include "breach/loading/condition.h"
 #include "breach/loading/damage.h"
 #include "breach/loading/resonance.h"
@@ -64,9 +65,15 @@ runtime::SimulationResult RunSweepCell(const loading::SimulationCase& base, load
                                        const std::vector<std::pair<std::string, double>>& values, std::uint64_t seed);
 struct TtcRun {
   std::size_t i = 0, j = 0;  // the cell: indices into the first and second axis
+  std::size_t seed = 0;      // added to the sweep's first seed
   std::string outcome;       // survived, capsized, unstable, error
   double ttc_s = -1.0;
 };
+// Runs runs[which[...]] on `threads` threads (the axes' values, seed0 + seed), the progress line
+// updated and finished; the first failure's message (empty: none; a failed run's outcome "error").
+std::string RunTtcCells(const loading::SimulationCase& base, const loading::SimulationOverrides& overrides,
+                        const std::vector<std::pair<std::string, std::vector<double>>>& axes, std::uint64_t seed0, std::vector<TtcRun>& runs,
+                        const std::vector<std::size_t>& which, int threads, core::Progress& progress);
 struct TtcMap {
   std::array<std::string, 2> names;  // the axes' names ("" when absent)
   std::vector<double> ax0, ax1;      // their values (one NaN when absent)

@@ -1,6 +1,8 @@
 // `breach run [CASE]`: the main job on a case (by default the bundled damaged ro-ro).
 // Check, render and export the hull; hydrostatics, equilibrium and the intact GZ curve; the damaged
 // condition (Hull Reshaped Method); with a [bem] section, the intact hull's panel-method sweep.
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <ctime>
@@ -423,29 +425,13 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
         const std::vector<std::pair<std::string, std::vector<double>>> axes{{irregular ? "hs" : "amplitude", heights}, {irregular ? "tp" : "period", periods}};
         const std::size_t seeds = irregular ? (sp.ttc_map_seeds > 0 ? sp.ttc_map_seeds : 3) : 1;
         std::vector<TtcRun> runs;
+        std::vector<std::size_t> all;
         for (std::size_t i = 0; i < heights.size(); ++i)
           for (std::size_t j = 0; j < periods.size(); ++j)
-            for (std::size_t k = 0; k < seeds; ++k) runs.push_back({i, j, "", -1.0});
+            for (std::size_t k = 0; k < seeds; ++k) all.push_back(runs.size()), runs.push_back({i, j, k, "", -1.0});
         core::Progress progress("TTC map", runs.size());
-        std::size_t done = 0;
-        std::string first_error;
-#pragma omp parallel for schedule(dynamic, 1)
-        for (std::size_t q = 0; q < runs.size(); ++q) {
-          TtcRun& run = runs[q];
-          try {
-            const auto r = RunSweepCell(*sim, {}, {{axes[0].first, heights[run.i]}, {axes[1].first, periods[run.j]}}, sp.seed + q % seeds);
-            run.outcome = r.outcome;
-            run.ttc_s = r.ttc_s;
-          } catch (const std::exception& e) {
-#pragma omp critical
-            if (first_error.empty()) first_error = e.what();
-            run.outcome = "error";
-          }
-#pragma omp critical
-          progress.Update(++done);
-        }
-        progress.Finish();
-        if (!first_error.empty()) throw core::NumericalError("a run of the TTC map failed: " + first_error);
+        const std::string failed = RunTtcCells(*sim, {}, axes, sp.seed, runs, all, omp_get_max_threads(), progress);
+        if (!failed.empty()) throw core::NumericalError("a run of the TTC map failed: " + failed);
         const TtcMap map = TabulateTtc(axes, runs, sim->setup.t_end_s);
         const std::string png = file("ttc-map.png");
         PlotTtcMap(png, *sim, map);
@@ -454,7 +440,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
           os << "# breach run's TTC map of " << case_path << ": one row per run; ttc_s empty when it survived " << sim->setup.t_end_s << " s\n";
           os << axes[0].first << "," << axes[1].first << ",seed,outcome,ttc_s\n";
           for (std::size_t q = 0; q < runs.size(); ++q) {
-            os << heights[runs[q].i] << "," << periods[runs[q].j] << "," << sp.seed + q % seeds << "," << runs[q].outcome << ",";
+            os << heights[runs[q].i] << "," << periods[runs[q].j] << "," << sp.seed + runs[q].seed << "," << runs[q].outcome << ",";
             if (runs[q].ttc_s >= 0.0) os << runs[q].ttc_s;
             os << "\n";
           }

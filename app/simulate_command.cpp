@@ -219,6 +219,33 @@ runtime::SimulationResult RunSweepCell(const loading::SimulationCase& base, load
   return runtime::Simulate(setup);
 }
 
+std::string RunTtcCells(const loading::SimulationCase& base, const loading::SimulationOverrides& overrides,
+                        const std::vector<std::pair<std::string, std::vector<double>>>& axes, std::uint64_t seed0, std::vector<TtcRun>& runs,
+                        const std::vector<std::size_t>& which, int threads, core::Progress& progress) {
+  std::size_t done = 0;
+  std::string first_error;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t q = 0; q < which.size(); ++q) {
+    TtcRun& run = runs[which[q]];
+    try {
+      std::vector<std::pair<std::string, double>> values;
+      if (axes.size() > 0) values.push_back({axes[0].first, axes[0].second[run.i]});
+      if (axes.size() > 1) values.push_back({axes[1].first, axes[1].second[run.j]});
+      const auto result = RunSweepCell(base, overrides, values, seed0 + run.seed);
+      run.outcome = result.outcome;
+      run.ttc_s = result.ttc_s;
+    } catch (const std::exception& e) {
+#pragma omp critical
+      if (first_error.empty()) first_error = e.what();
+      run.outcome = "error";
+    }
+#pragma omp critical
+    progress.Update(++done);
+  }
+  progress.Finish();
+  return first_error;
+}
+
 TtcMap TabulateTtc(const std::vector<std::pair<std::string, std::vector<double>>>& axes, const std::vector<TtcRun>& runs, double duration_s) {
   TtcMap m;
   m.duration_s = duration_s;
@@ -308,15 +335,10 @@ int Ttc(const SimulateArgs& a) {
   const std::vector<double> one{std::nan("")};
   const auto& ax0 = axes.size() > 0 ? axes[0].second : one;
   const auto& ax1 = axes.size() > 1 ? axes[1].second : one;
-  struct Run {
-    std::size_t i = 0, j = 0, seed = 0;
-    std::string outcome, reason;
-    double ttc = -1.0;
-  };
-  std::vector<Run> runs;
+  std::vector<TtcRun> runs;
   for (std::size_t i = 0; i < ax0.size(); ++i)
     for (std::size_t j = 0; j < ax1.size(); ++j)
-      for (std::size_t k = 0; k < a.seeds; ++k) runs.push_back({i, j, k, "", "", -1.0});
+      for (std::size_t k = 0; k < a.seeds; ++k) runs.push_back({i, j, k, "", -1.0});
   if (!a.json && root) {
     PrintSimulationSetup(base);
     std::printf("  sweep: %zu runs", runs.size());
@@ -329,28 +351,7 @@ int Ttc(const SimulateArgs& a) {
   for (std::size_t r = static_cast<std::size_t>(mpi.rank); r < runs.size(); r += static_cast<std::size_t>(mpi.size)) mine.push_back(r);
   if (root && !a.json && mpi.active) std::printf("  MPI: %d ranks, %d thread(s) each\n", mpi.size, threads);
   core::Progress progress("ttc sweep", mine.size(), a.quiet || a.json || !root);
-  std::size_t done = 0;
-  std::string first_error;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::size_t q = 0; q < mine.size(); ++q) {
-    auto& run = runs[mine[q]];
-    try {
-      std::vector<std::pair<std::string, double>> values;
-      if (axes.size() > 0) values.push_back({axes[0].first, ax0[run.i]});
-      if (axes.size() > 1) values.push_back({axes[1].first, ax1[run.j]});
-      const auto result = RunSweepCell(base, OverridesOf(a), values, (a.seed ? *a.seed : base.spec.seed) + run.seed);
-      run.outcome = result.outcome;
-      run.reason = result.reason;
-      run.ttc = result.ttc_s;
-    } catch (const std::exception& e) {
-#pragma omp critical
-      if (first_error.empty()) first_error = e.what();
-      run.outcome = "error";
-    }
-#pragma omp critical
-    progress.Update(++done);
-  }
-  progress.Finish();
+  std::string first_error = RunTtcCells(base, OverridesOf(a), axes, a.seed ? *a.seed : base.spec.seed, runs, mine, threads, progress);
   if (mpi.active) {
     // Gather: each run was computed by one rank; the others hold zeros.
     const char* codes[] = {"", "survived", "capsized", "unstable", "error"};
@@ -360,14 +361,14 @@ int Ttc(const SimulateArgs& a) {
       for (int c = 1; c < 4; ++c)
         if (runs[r].outcome == codes[c]) code = c;
       local[2 * r] = code;
-      local[2 * r + 1] = runs[r].ttc;
+      local[2 * r + 1] = runs[r].ttc_s;
     }
     int failed = first_error.empty() ? 0 : 1, any_failed = 0;
     MPI_Allreduce(local.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     for (std::size_t r = 0; r < runs.size(); ++r) {
       runs[r].outcome = codes[std::clamp(static_cast<int>(all[2 * r]), 0, 4)];
-      runs[r].ttc = all[2 * r + 1];
+      runs[r].ttc_s = all[2 * r + 1];
     }
     if (any_failed && first_error.empty()) first_error = "a run failed on another rank (its message is on that rank's stderr)";
     if (!first_error.empty()) std::fprintf(stderr, "breach ttc (rank %d): %s\n", mpi.rank, first_error.c_str());
@@ -375,9 +376,7 @@ int Ttc(const SimulateArgs& a) {
   }
   if (!first_error.empty()) throw core::InputError("ttc sweep: " + first_error);
   // Per grid cell: probability of capsize within the duration, its interval, TTC statistics.
-  std::vector<TtcRun> outcomes;
-  for (const auto& run : runs) outcomes.push_back({run.i, run.j, run.outcome, run.ttc});
-  TtcMap map = TabulateTtc(axes, outcomes, base.setup.t_end_s);
+  TtcMap map = TabulateTtc(axes, runs, base.setup.t_end_s);
   nlohmann::json cells = map.cells;
   struct Cell {
     std::size_t capsized = 0, unstable = 0, n = 0;
@@ -387,7 +386,7 @@ int Ttc(const SimulateArgs& a) {
   for (const auto& run : runs) {
     auto& c = table[run.i * ax1.size() + run.j];
     ++c.n;
-    if (run.outcome == "capsized") ++c.capsized, c.ttc.push_back(run.ttc);
+    if (run.outcome == "capsized") ++c.capsized, c.ttc.push_back(run.ttc_s);
     if (run.outcome == "unstable") ++c.unstable;
   }
   const std::string n0 = axes.size() > 0 ? axes[0].first : "", n1 = axes.size() > 1 ? axes[1].first : "";
@@ -423,7 +422,7 @@ int Ttc(const SimulateArgs& a) {
         if (!n0.empty()) os << ax0[run.i] << ",";
         if (!n1.empty()) os << ax1[run.j] << ",";
         os << (a.seed ? *a.seed : base.spec.seed) + run.seed << "," << run.outcome << ",";
-        if (run.ttc >= 0.0) os << run.ttc;
+        if (run.ttc_s >= 0.0) os << run.ttc_s;
         os << "\n";
       }
     });
