@@ -83,6 +83,8 @@ struct TtcMap {
 };
 TtcMap TabulateTtc(const std::vector<std::pair<std::string, std::vector<double>>>& axes, const std::vector<TtcRun>& runs, double duration_s);
 void PlotTtcMap(const std::string& path, const loading::SimulationCase& base, const TtcMap& map);
+// The runs as CSV, one row each (the axes' values, seed, outcome, TTC), under the heading `what`.
+void WriteTtcCsv(const std::string& path, const std::string& what, const TtcMap& map, const std::vector<TtcRun>& runs, std::uint64_t seed0);
 
 // What `breach bem` runs (and `breach run` for its [bem] section): results to `output` (.h5 or
 // .json, with its checkpoint), the pictures to `plot` (.png); progress on stderr.

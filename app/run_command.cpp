@@ -436,15 +436,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
         const std::string png = file("ttc-map.png");
         PlotTtcMap(png, *sim, map);
         summary.pictures.push_back(png);
-        core::WriteFileAtomically(file("ttc-map.csv"), [&](std::ostream& os) {
-          os << "# breach run's TTC map of " << case_path << ": one row per run; ttc_s empty when it survived " << sim->setup.t_end_s << " s\n";
-          os << axes[0].first << "," << axes[1].first << ",seed,outcome,ttc_s\n";
-          for (std::size_t q = 0; q < runs.size(); ++q) {
-            os << heights[runs[q].i] << "," << periods[runs[q].j] << "," << sp.seed + runs[q].seed << "," << runs[q].outcome << ",";
-            if (runs[q].ttc_s >= 0.0) os << runs[q].ttc_s;
-            os << "\n";
-          }
-        });
+        WriteTtcCsv(file("ttc-map.csv"), "breach run's TTC map of " + case_path, map, runs, sp.seed);
         summary.ttc_map = {{"axes", {axes[0].first, axes[1].first}}, {axes[0].first, heights}, {axes[1].first, periods}, {"seeds", seeds},
                            {"duration_s", sim->setup.t_end_s}, {"cells", map.cells}};
       }

@@ -279,6 +279,20 @@ TtcMap TabulateTtc(const std::vector<std::pair<std::string, std::vector<double>>
   return m;
 }
 
+void WriteTtcCsv(const std::string& path, const std::string& what, const TtcMap& m, const std::vector<TtcRun>& runs, std::uint64_t seed0) {
+  core::WriteFileAtomically(path, [&](std::ostream& os) {
+    os << "# " << what << ": one row per run; ttc_s empty when it survived " << m.duration_s << " s\n";
+    os << (m.names[0].empty() ? "" : m.names[0] + ",") << (m.names[1].empty() ? "" : m.names[1] + ",") << "seed,outcome,ttc_s\n";
+    for (const auto& run : runs) {
+      if (!m.names[0].empty()) os << m.ax0[run.i] << ",";
+      if (!m.names[1].empty()) os << m.ax1[run.j] << ",";
+      os << seed0 + run.seed << "," << run.outcome << ",";
+      if (run.ttc_s >= 0.0) os << run.ttc_s;
+      os << "\n";
+    }
+  });
+}
+
 void PlotTtcMap(const std::string& path, const loading::SimulationCase& base, const TtcMap& m) {
   // The TTC map: per value of the second axis (or one curve), the median TTC against the first
   // axis; cells where it survived are drawn at the duration.
@@ -376,56 +390,32 @@ int Ttc(const SimulateArgs& a) {
   }
   if (!first_error.empty()) throw core::InputError("ttc sweep: " + first_error);
   // Per grid cell: probability of capsize within the duration, its interval, TTC statistics.
-  TtcMap map = TabulateTtc(axes, runs, base.setup.t_end_s);
-  nlohmann::json cells = map.cells;
-  struct Cell {
-    std::size_t capsized = 0, unstable = 0, n = 0;
-    std::vector<double> ttc;
-  };
-  std::vector<Cell> table(ax0.size() * ax1.size());
-  for (const auto& run : runs) {
-    auto& c = table[run.i * ax1.size() + run.j];
-    ++c.n;
-    if (run.outcome == "capsized") ++c.capsized, c.ttc.push_back(run.ttc_s);
-    if (run.outcome == "unstable") ++c.unstable;
-  }
-  const std::string n0 = axes.size() > 0 ? axes[0].first : "", n1 = axes.size() > 1 ? axes[1].first : "";
+  const TtcMap map = TabulateTtc(axes, runs, base.setup.t_end_s);
+  const std::string n0 = map.names[0], n1 = map.names[1];
   if (!a.json) {
     std::printf("  %-10s %-10s %6s %9s %17s %10s %10s %10s\n", n0.c_str(), n1.c_str(), "runs", "capsized", "P (95 % interval)", "TTC min", "median", "max");
-  }
-  for (std::size_t i = 0; i < ax0.size(); ++i)
-    for (std::size_t j = 0; j < ax1.size(); ++j) {
-      auto& c = table[i * ax1.size() + j];
-      std::sort(c.ttc.begin(), c.ttc.end());
-      const auto [lo, hi] = Wilson(c.capsized, c.n);
-      const double p = static_cast<double>(c.capsized) / static_cast<double>(c.n);
-      if (!a.json) {
+    for (std::size_t i = 0; i < ax0.size(); ++i)
+      for (std::size_t j = 0; j < ax1.size(); ++j) {
+        const nlohmann::json& c = map.cells[i * ax1.size() + j];
+        const std::vector<double> ttc = c["ttc_s"];  // sorted
+        const std::size_t unstable = c["unstable"];
         char t0[32] = "-", t1[32] = "-", t2[32] = "-";
-        if (!c.ttc.empty()) {
-          std::snprintf(t0, sizeof t0, "%.0f s", c.ttc.front());
-          std::snprintf(t1, sizeof t1, "%.0f s", c.ttc[c.ttc.size() / 2]);
-          std::snprintf(t2, sizeof t2, "%.0f s", c.ttc.back());
+        if (!ttc.empty()) {
+          std::snprintf(t0, sizeof t0, "%.0f s", ttc.front());
+          std::snprintf(t1, sizeof t1, "%.0f s", ttc[ttc.size() / 2]);
+          std::snprintf(t2, sizeof t2, "%.0f s", ttc.back());
         }
         char v0[32] = "", v1[32] = "";
         if (!n0.empty()) std::snprintf(v0, sizeof v0, "%.4g", ax0[i]);
         if (!n1.empty()) std::snprintf(v1, sizeof v1, "%.4g", ax1[j]);
-        std::printf("  %-10s %-10s %6zu %9zu %5.2f (%.2f-%.2f) %10s %10s %10s%s\n", v0, v1, c.n, c.capsized, p, lo, hi, t0, t1, t2,
-                    c.unstable ? (" (" + std::to_string(c.unstable) + " unstable)").c_str() : "");
+        std::printf("  %-10s %-10s %6zu %9zu %5.2f (%.2f-%.2f) %10s %10s %10s%s\n", v0, v1, c["runs"].get<std::size_t>(), c["capsized"].get<std::size_t>(),
+                    c["p_capsize"].get<double>(), c["p_low"].get<double>(), c["p_high"].get<double>(), t0, t1, t2,
+                    unstable ? (" (" + std::to_string(unstable) + " unstable)").c_str() : "");
       }
-    }
-  if (a.json) PrintJson({{"case", a.input}, {"duration_s", base.setup.t_end_s}, {"seeds", a.seeds}, {"cells", cells}, {"notes", base.notes}});
+  }
+  if (a.json) PrintJson({{"case", a.input}, {"duration_s", base.setup.t_end_s}, {"seeds", a.seeds}, {"cells", map.cells}, {"notes", base.notes}});
   if (!a.csv.empty()) {
-    core::WriteFileAtomically(a.csv, [&](std::ostream& os) {
-      os << "# breach ttc sweep of " << a.input << ": one row per run; ttc_s empty when it survived " << base.setup.t_end_s << " s\n";
-      os << (n0.empty() ? "" : n0 + ",") << (n1.empty() ? "" : n1 + ",") << "seed,outcome,ttc_s\n";
-      for (const auto& run : runs) {
-        if (!n0.empty()) os << ax0[run.i] << ",";
-        if (!n1.empty()) os << ax1[run.j] << ",";
-        os << (a.seed ? *a.seed : base.spec.seed) + run.seed << "," << run.outcome << ",";
-        if (run.ttc_s >= 0.0) os << run.ttc_s;
-        os << "\n";
-      }
-    });
+    WriteTtcCsv(a.csv, "breach ttc sweep of " + a.input, map, runs, a.seed ? *a.seed : base.spec.seed);
     if (!a.json) std::printf("  table (CSV): %s\n", a.csv.c_str());
   }
   if (!a.plot.empty()) {
