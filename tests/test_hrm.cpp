@@ -2,11 +2,14 @@
 // lost-buoyancy and added-weight methods, the reshaped mesh's validity, merging and determinism.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "breach/core/case_file.h"
 #include "breach/core/error.h"
 #include "breach/core/units.h"
 #include "breach/hrm/auto_lid.h"
+#include "breach/hrm/boolean.h"
 #include "breach/hrm/damage.h"
 #include "breach/hrm/lid.h"
 #include "breach/hrm/remesh.h"
@@ -209,6 +212,58 @@ TEST_CASE("Remeshing and the waterplane lid do not follow the last bits of their
     double gap = 0.0;
     for (std::size_t j = 0; j < lid.num_vertices(); ++j) gap = std::max(gap, (l2.vertices[j] - lid.vertices[j]).norm());
     CHECK(gap < 1e-9);
+  }
+}
+
+// Issue 22: `breach run` gave the bundled ro-ro's damaged body 4262 panels in one run and 4270 in
+// the next (its sweep caches missed). CGAL's corefinement, given the same operands, renumbered
+// its result now and then (one call in a hundred on the reshaped hull: 14 vertices and 179 panels
+// in another order, the same geometry), and the remesher's choices follow its input's order. Now
+// the Booleans' results and the remesher's input are put in the geometry's own order
+// (core::SortCanonically): a surface numbered otherwise gives the same bytes from both.
+TEST_CASE("The Booleans and the remesher do not follow the numbering of their input", "[unit][hrm]") {
+  const loading::LoadingCondition st = loading::LoadCondition(std::string(BREACH_SOURCE_DIR) + "/data/cases/roro-demo/case.toml");
+  const loading::DamagedCondition d = loading::AnalyseDamage(st);
+  // The same surface numbered otherwise: vertices and panels in a shuffled order, each triangle's
+  // cycle started at another corner (its normal kept; a quad's start is its diagonal, kept).
+  auto renumbered = [](const core::Mesh& m, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::vector<std::int32_t> perm(m.num_vertices());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    core::Mesh out;
+    out.vertices.resize(m.num_vertices());
+    for (std::size_t i = 0; i < perm.size(); ++i) out.vertices[static_cast<std::size_t>(perm[i])] = m.vertices[i];
+    std::vector<std::size_t> order(m.num_panels());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t i : order) {
+      core::Panel p = m.panels[i];
+      const int n = p.size();
+      for (int k = 0; k < n; ++k) p.v[static_cast<std::size_t>(k)] = perm[static_cast<std::size_t>(p.v[static_cast<std::size_t>(k)])];
+      if (n == 3) std::rotate(p.v.begin(), p.v.begin() + static_cast<long>(rng() % 3u), p.v.begin() + 3);
+      out.panels.push_back(p);
+      if (!m.tags.empty()) out.tags.push_back(m.tags[i]);
+    }
+    return out;
+  };
+  const core::Mesh& hull = st.hull;
+  const core::Mesh& cutter = d.model.compartments.front().cutter;
+  const core::Mesh difference = hrm::Boolean(hull, cutter, hrm::BooleanOp::kDifference, "reference");
+  const hrm::ThinReshapedHull reshaped = hrm::ReshapeHullThin(hull, d.model);
+  const meshtool::WettedSurface body = meshtool::ExtractWettedSurface(reshaped.body, d.lost_buoyancy.position, d.options);
+  const core::Mesh remeshed = hrm::RemeshForPanels(body.mesh, 3.27, "ro-ro body");
+  for (unsigned seed : {1u, 2u}) {
+    INFO("renumbering " << seed);
+    const core::Mesh other_hull = renumbered(hull, seed);
+    REQUIRE(core::GeometryHash({&other_hull}) != core::GeometryHash({&hull}));
+    const core::Mesh diff2 = hrm::Boolean(other_hull, renumbered(cutter, seed + 10), hrm::BooleanOp::kDifference, "renumbered");
+    CHECK(core::GeometryHash({&diff2}) == core::GeometryHash({&difference}));
+    const core::Mesh other_body = renumbered(body.mesh, seed + 20);
+    REQUIRE(core::GeometryHash({&other_body}) != core::GeometryHash({&body.mesh}));
+    const core::Mesh m2 = hrm::RemeshForPanels(other_body, 3.27, "ro-ro body");
+    INFO(m2.num_panels() << " panels against " << remeshed.num_panels());
+    CHECK(core::GeometryHash({&m2}) == core::GeometryHash({&remeshed}));
   }
 }
 

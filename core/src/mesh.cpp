@@ -80,6 +80,43 @@ void Mesh::FlipAll() {
   }
 }
 
+void SortCanonically(Mesh& mesh) {
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<std::size_t> order(nv);
+  for (std::size_t i = 0; i < nv; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Vec3 &x = mesh.vertices[a], &y = mesh.vertices[b];
+    return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
+  });
+  std::vector<std::int32_t> renumbered(nv);
+  std::vector<Vec3> vertices(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    renumbered[order[i]] = static_cast<std::int32_t>(i);
+    vertices[i] = mesh.vertices[order[i]];
+  }
+  std::vector<Panel> panels = mesh.panels;
+  for (auto& p : panels) {
+    const int n = p.size();
+    for (int k = 0; k < n; ++k) p.v[static_cast<std::size_t>(k)] = renumbered[static_cast<std::size_t>(p.v[static_cast<std::size_t>(k)])];
+    std::rotate(p.v.begin(), std::min_element(p.v.begin(), p.v.begin() + n), p.v.begin() + n);
+  }
+  std::vector<std::size_t> porder(panels.size());
+  for (std::size_t i = 0; i < porder.size(); ++i) porder[i] = i;
+  const bool tagged = mesh.tags.size() == panels.size();
+  std::stable_sort(porder.begin(), porder.end(), [&](std::size_t a, std::size_t b) {
+    if (panels[a].v != panels[b].v) return panels[a].v < panels[b].v;
+    return tagged && mesh.tags[a] < mesh.tags[b];
+  });
+  mesh.vertices = std::move(vertices);
+  mesh.panels.clear();
+  std::vector<std::int32_t> tags;
+  for (std::size_t i : porder) {
+    mesh.panels.push_back(panels[i]);
+    if (tagged) tags.push_back(mesh.tags[i]);
+  }
+  if (tagged) mesh.tags = std::move(tags);
+}
+
 std::string GeometryHash(std::initializer_list<const Mesh*> meshes) {
   Fnv1a h;
   for (const Mesh* m : meshes) {

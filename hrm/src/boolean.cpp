@@ -74,6 +74,9 @@ core::Mesh Boolean(const core::Mesh& a, const core::Mesh& b, BooleanOp op, const
   core::Vec3 lo, hi;
   m.BoundingBox(&lo, &hi);
   core::MergeVertices(m, 1e-10 * (hi - lo).norm());
+  // The same operands do not always come out numbered alike (seen on a ro-ro's reshaped hull: one
+  // call in a hundred renumbered 14 vertices and 179 panels): the geometry's own order instead.
+  core::SortCanonically(m);
   return m;
 }
 

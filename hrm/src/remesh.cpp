@@ -115,19 +115,21 @@ core::Mesh RemeshForPanels(const core::Mesh& m, double target, const std::string
   // a change of two units in the last place of the coordinates changes a ro-ro's 1691 panels into
   // 1671-1685 (tests/test_bem_damaged.cpp). Such changes come from the machine (libm's and
   // OpenBLAS's code paths differ between processors), so the input is first rounded to a grid of
-  // kQuantum: the same panels from the same geometry on every machine.
+  // kQuantum: the same panels from the same geometry on every machine. Its order follows too (so
+  // do the remesher's): it is put in the geometry's own order first (core::SortCanonically), since
+  // the producers of our meshes (CGAL's corefinement) do not always number the same result alike.
+  core::Mesh input = m;
+  for (auto& x : input.vertices) x = QuantisedPoint(x);
+  core::SortCanonically(input);
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> v;
-  v.reserve(m.num_vertices());
-  for (const auto& x : m.vertices) {
-    const core::Vec3 q = QuantisedPoint(x);
-    v.push_back(sm.add_vertex(Kernel::Point_3(q.x(), q.y(), q.z())));
-  }
+  v.reserve(input.num_vertices());
+  for (const auto& q : input.vertices) v.push_back(sm.add_vertex(Kernel::Point_3(q.x(), q.y(), q.z())));
   auto tri = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
     if (sm.add_face(v[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(b)], v[static_cast<std::size_t>(c)]) == SurfaceMesh::null_face())
       throw core::InputError(what + ": the mesh is not a manifold surface (a panel cannot be added for remeshing)");
   };
-  for (const auto& p : m.panels) {
+  for (const auto& p : input.panels) {
     tri(p.v[0], p.v[1], p.v[2]);
     if (!p.is_triangle()) tri(p.v[0], p.v[2], p.v[3]);
   }

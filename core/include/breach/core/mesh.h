@@ -98,4 +98,12 @@ MeshIntegrals Integrate(const Mesh& mesh);
 // Unused vertices are removed. Returns the number of vertices removed by merging.
 std::size_t MergeVertices(Mesh& mesh, double tolerance);
 
+// Put a mesh in an order fixed by its geometry alone: vertices sorted by their coordinates (x, then
+// y, then z; equal points by their old order), each panel starting at its smallest new index (its
+// cycle, hence its normal, kept), panels sorted by their indices (tags moved with them). Two
+// meshes that differ only in the numbering of their vertices and panels come out equal.
+// Algorithms whose choices follow the input's order (CGAL's remesher, a triangulation's
+// insertion) then give the same result from the same geometry, however it was numbered.
+void SortCanonically(Mesh& mesh);
+
 }  // namespace breach::core
