@@ -123,24 +123,122 @@ bool NothingChanged(const std::string& out_dir, const std::string& fingerprint, 
   }
   std::ifstream in(summary);
   const nlohmann::json sj = nlohmann::json::parse(in, nullptr, false);
-  if (sj.is_discarded()) return true;
-  std::printf("%s (%s), from the last run (nothing changed):\n", sj.value("ship", std::string()).c_str(), sj.value("case", std::string()).c_str());
-  if (sj.contains("intact"))
-    std::printf("  intact: GM0 %.3f m, GZ max %.3f m at %.1f deg, IMO IS Code criteria %s\n", sj["intact"].value("gm0_m", 0.0), sj["intact"].value("gz_max_m", 0.0),
-                sj["intact"].value("angle_gz_max_deg", 0.0), sj["intact"].value("imo_pass", false) ? "PASS" : "FAIL");
-  if (sj.contains("damaged"))
-    std::printf("  damaged: z %.3f m, heel %.2f deg, SOLAS s-factor %.3f\n", sj["damaged"]["equilibrium"].value("z_m", 0.0),
-                sj["damaged"]["equilibrium"].value("heel_deg", 0.0), sj["damaged"].value("solas_s_factor", 0.0));
-  if (sj.contains("resonance"))
-    for (const auto& p : sj["resonance"]["peaks"])
-      std::printf("  resonance: %s at %.3f rad/s (%.2f s)\n", p.value("mode", std::string()).c_str(), p.value("omega_rad_s", 0.0), p.value("period_s", 0.0));
-  if (sj.contains("time_domain")) {
-    const auto& t = sj["time_domain"];
-    std::printf("  time domain: %s", t.value("outcome", std::string()).c_str());
-    if (t.contains("ttc_s") && !t["ttc_s"].is_null()) std::printf(", time to capsize %.0f s", t["ttc_s"].get<double>());
-    std::printf(" (%s)\n", t.value("sea", std::string()).c_str());
-  }
+  if (!sj.is_discarded()) report::PrintSummaryFigures(sj, "from the last run (nothing changed)");
   return true;
+}
+
+// The stages before the time domain, recorded by a run in its output folder (run-stages.json) for
+// the next: the key they were made from (RunFingerprint without [simulation]), what the documents
+// took from them (report::SummaryJson and RunJson then), their files with their sizes, their
+// warnings, the hull check's verdict, and the intact sweep's tables the time domain takes its
+// radiation and diffraction from. Written when those stages finish, removed when they start.
+constexpr const char* kStagesFile = "run-stages.json";
+
+nlohmann::json MatrixJson(const core::Matrix66& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) a.push_back(m(i, j));
+  return a;
+}
+
+core::Matrix66 MatrixFrom(const nlohmann::json& a) {
+  if (!a.is_array() || a.size() != 36) throw std::runtime_error("a 6 x 6 matrix needs 36 numbers");
+  core::Matrix66 m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m(i, j) = a.at(static_cast<std::size_t>(6 * i + j)).get<double>();
+  return m;
+}
+
+// What loading::UseBemSweep takes from a sweep: per frequency A, B and the diffraction force (6 x
+// headings), and A(inf).
+nlohmann::json SweepTablesJson(const std::vector<double>& headings_rad, const bem::SweepResult& r) {
+  nlohmann::json j;
+  j["headings_rad"] = headings_rad;
+  j["limits_computed"] = r.limits.computed;
+  j["added_mass_infinite"] = MatrixJson(r.limits.infinite);
+  j["frequencies"] = nlohmann::json::array();
+  for (const auto& f : r.frequencies) {
+    nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+    for (int i = 0; i < 6; ++i)
+      for (Eigen::Index h = 0; h < f.result.diffraction.cols(); ++h) re.push_back(f.result.diffraction(i, h).real()), im.push_back(f.result.diffraction(i, h).imag());
+    j["frequencies"].push_back({{"omega_rad_s", f.result.omega_rad_s}, {"added_mass", MatrixJson(f.result.added_mass)}, {"damping", MatrixJson(f.result.damping)},
+                                {"diffraction_re", re}, {"diffraction_im", im}});
+  }
+  return j;
+}
+
+bem::SweepResult SweepTablesFrom(const nlohmann::json& j, std::vector<double>* headings_rad) {
+  *headings_rad = j.at("headings_rad").get<std::vector<double>>();
+  const auto nh = static_cast<Eigen::Index>(headings_rad->size());
+  bem::SweepResult r;
+  r.complete = true;
+  r.limits.computed = j.at("limits_computed").get<bool>();
+  r.limits.infinite = MatrixFrom(j.at("added_mass_infinite"));
+  for (const auto& f : j.at("frequencies")) {
+    bem::FrequencyRecord rec;
+    rec.result.omega_rad_s = f.at("omega_rad_s").get<double>();
+    rec.result.added_mass = MatrixFrom(f.at("added_mass"));
+    rec.result.damping = MatrixFrom(f.at("damping"));
+    const auto& re = f.at("diffraction_re");
+    const auto& im = f.at("diffraction_im");
+    if (re.size() != static_cast<std::size_t>(6 * nh) || im.size() != re.size()) throw std::runtime_error("a diffraction force needs 6 x headings numbers");
+    rec.result.diffraction.resize(6, nh);
+    for (int i = 0; i < 6; ++i)
+      for (Eigen::Index h = 0; h < nh; ++h) {
+        const auto k = static_cast<std::size_t>(i * nh + h);
+        rec.result.diffraction(i, h) = {re.at(k).get<double>(), im.at(k).get<double>()};
+      }
+    r.frequencies.push_back(std::move(rec));
+    r.from_store.push_back(true);
+  }
+  return r;
+}
+
+// What run-stages.json gives the next run.
+struct EarlierStages {
+  nlohmann::json summary, run, resonance;
+  std::vector<std::string> pictures, warnings, written;
+  std::string paraview, damaged_paraview, gz_table, bem, bem_damaged, database;
+  bool check_passed = false;
+  std::optional<bem::SweepResult> intact_sweep;
+  std::vector<double> intact_headings;
+};
+
+// The record in `out_dir` when it was made from `key` by this program and its files are as it left
+// them; nothing otherwise, or when it cannot be read whole (a rerun then recomputes those stages
+// and rewrites it).
+std::optional<EarlierStages> ReadEarlierStages(const std::string& out_dir, const std::string& key) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(out_dir) / kStagesFile;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  try {
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.at("key").get<std::string>() != key || j.at("program").get<std::string>() != std::string("breach ") + BREACH_VERSION) return std::nullopt;
+    for (const auto& o : j.at("outputs"))
+      if (!fs::exists(o.at("path").get<std::string>(), ec) || fs::file_size(o.at("path").get<std::string>(), ec) != o.at("bytes").get<std::uintmax_t>()) return std::nullopt;
+    EarlierStages e;
+    e.summary = j.at("summary");
+    e.run = j.at("run");
+    if (!e.summary.is_object() || !e.run.is_object()) return std::nullopt;
+    e.resonance = j.at("resonance");
+    e.pictures = j.at("pictures").get<std::vector<std::string>>();
+    e.warnings = j.at("warnings").get<std::vector<std::string>>();
+    e.written = j.at("written").get<std::vector<std::string>>();
+    const auto& f = j.at("files");
+    e.paraview = f.at("paraview").get<std::string>();
+    e.damaged_paraview = f.at("damaged_paraview").get<std::string>();
+    e.gz_table = f.at("gz_table").get<std::string>();
+    e.bem = f.at("bem").get<std::string>();
+    e.bem_damaged = f.at("bem_damaged").get<std::string>();
+    e.database = f.at("database").get<std::string>();
+    e.check_passed = j.at("check_passed").get<bool>();
+    if (j.contains("intact_sweep")) e.intact_sweep = SweepTablesFrom(j.at("intact_sweep"), &e.intact_headings);
+    return e;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, std::vector<std::string>& written);
@@ -196,6 +294,14 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
   // From here the folder no longer holds the record of a finished run until this one finishes.
   std::error_code fingerprint_ec;
   fs::remove(fs::path(out_dir) / kFingerprintFile, fingerprint_ec);
+  // The stages before the time domain are kept from the last run while the case outside
+  // [simulation], the files it names and the program are unchanged (run-stages.json); otherwise
+  // their record goes until they have run again.
+  std::size_t stage_files = 0;
+  const std::string stages_key = RunFingerprint(cs, case_path, &stage_files, true);
+  std::optional<EarlierStages> earlier;
+  if (!a.force) earlier = ReadEarlierStages(out_dir, stages_key);
+  if (!earlier) fs::remove(fs::path(out_dir) / kStagesFile, fingerprint_ec);
   // Each file the stages write, in order, for the message when a later stage fails.
   auto file = [&](const std::string& name) {
     const std::string path = (fs::path(out_dir) / name).string();
@@ -223,161 +329,209 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
   std::optional<loading::DamagedCondition> damage;
   try {
 
-    stage = "hull check and pictures";
-    // 1. Check the hull (panels per wavelength at the case's highest frequency); pictures, ParaView.
-    meshtool::CheckOptions check_options;
-    check_options.g_m_s2 = cs.environment.g_m_s2;
-    if (cs.bem && !cs.bem->omega_rad_s.empty())
-      check_options.omega_max_rad_s = *std::max_element(cs.bem->omega_rad_s.begin(), cs.bem->omega_rad_s.end());
-    const auto& check = check_result.emplace(meshtool::CheckMesh(st.hull, check_options));
-    summary.check = &check;
-    for (const auto& f : check.findings)
-      if (f.severity != meshtool::Severity::kInfo) warnings.push_back("hull mesh: " + f.message);
-    summary.pictures = report::RenderViews(st.hull, {"iso", "starboard", "bow", "bottom"}, cs.ship.draft_m,
-                                           !st.hull.tags.empty(), out_dir, "hull-", cs.ship.name + " intact hull");
-    written.insert(written.end(), summary.pictures.begin(), summary.pictures.end());
-    summary.paraview = file("hull.vtp");
-    meshtool::WriteMesh(summary.paraview, st.hull);
-
-    stage = "intact stability";
-    // 2. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
-    const loading::IntactCondition& intact = intact_result.emplace(loading::AnalyseIntact(st));
-    summary.intact = &intact;
-    summary.gz_table = file("gz-intact.csv");
-    report::WriteGzCsv(summary.gz_table, intact.gz);
-
-    stage = "damaged condition (Hull Reshaped Method)";
-    // 3. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings.
-    if (!cs.compartments.empty() && !cs.openings.empty()) {
-      damage = loading::AnalyseDamage(st);
-      summary.damage = &*damage;
-      const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
-      summary.damaged_paraview = file("hull-damaged.vtp");
-      meshtool::WriteMesh(summary.damaged_paraview, reshaped);
-      report::WriteGzCsv(file("gz-damaged.csv"), damage->gz);
-      const auto views = report::RenderViews(reshaped, {"iso", "starboard"}, damage->lost_buoyancy.position.z_m, true,
-                                             out_dir, "hull-damaged-", cs.ship.name + " reshaped hull (damaged)");
-      summary.pictures.insert(summary.pictures.end(), views.begin(), views.end());
-      written.insert(written.end(), views.begin(), views.end());
-    }
-    stage = "GZ plots";
-    // The intact curve with the IMO intact criteria; the damaged one with SOLAS Reg. 7-2 (never the
-    // intact criteria on a damaged curve).
-    const std::string gz_png = file("gz.png");
-    report::PlotGz(gz_png, {{"intact", &intact.gz}}, cs.ship.name + " (intact)");
-    summary.pictures.push_back(gz_png);
-    if (damage) {
-      const std::string damaged_png = file("gz-damaged.png");
-      report::PlotDamagedGz(damaged_png, &intact.gz, *damage, cs.ship.name);
-      summary.pictures.push_back(damaged_png);
-    }
-
-    stage = "intact panel-method sweep";
     std::optional<bem::SweepResult> intact_sweep;
     std::vector<double> intact_headings;
-    // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
-    if (cs.bem && !cs.bem->omega_rad_s.empty()) {
-      BemRequest sweep;
-      sweep.input = case_path;
-      sweep.omega_rad_s = cs.bem->omega_rad_s;
-      if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
-      sweep.lid = cs.bem->lid;
-      sweep.output = summary.bem = file("bem.h5");
-      sweep.cache = true;  // bem.h5.cache: a rerun solves only what changed
-      sweep.plot = file("bem.png");
-      sweep.table = false;
-      sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
-        WarnSanity("intact", r, warnings);
-        summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
-        intact_sweep = r;
-        intact_headings = s.spec().options.headings_rad;
-      };
-      const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
-      RunBemSweep(sweep, &body);
-      summary.pictures.push_back(sweep.plot);
-      summary.pictures.push_back(file("bem-rao.png"));
-      // 5. The damaged ship's: the reshaped hull with its plating as thin walls, at the lost-buoyancy
-      // equilibrium, with the elevation of the flooded free surface (docs/theory/bem.md).
+    bool check_passed = false;
+    if (earlier) {
+      // The stages before the time domain from the last run: their figures, files and warnings.
+      EarlierStages& e = *earlier;
+      summary.earlier_summary = std::move(e.summary);
+      summary.earlier_run = std::move(e.run);
+      summary.pictures = std::move(e.pictures);
+      summary.paraview = e.paraview;
+      summary.damaged_paraview = e.damaged_paraview;
+      summary.gz_table = e.gz_table;
+      summary.bem = e.bem;
+      summary.bem_damaged = e.bem_damaged;
+      summary.database = e.database;
+      summary.resonance = std::move(e.resonance);
+      warnings = std::move(e.warnings);
+      written = std::move(e.written);
+      check_passed = e.check_passed;
+      intact_sweep = std::move(e.intact_sweep);
+      intact_headings = std::move(e.intact_headings);
+      std::fprintf(stderr,
+                   "breach run: the stages before the time domain (hull check, stability, damage, panel-method sweeps, resonance, database) are "
+                   "current (the case outside [simulation], the %zu file%s it names and the program unchanged, %s): their results kept from %s; "
+                   "the time domain reruns\n",
+                   stage_files, stage_files == 1 ? "" : "s", stages_key.c_str(), (fs::path(out_dir) / kStagesFile).string().c_str());
+    } else {
+      stage = "hull check and pictures";
+      // 1. Check the hull (panels per wavelength at the case's highest frequency); pictures, ParaView.
+      meshtool::CheckOptions check_options;
+      check_options.g_m_s2 = cs.environment.g_m_s2;
+      if (cs.bem && !cs.bem->omega_rad_s.empty())
+        check_options.omega_max_rad_s = *std::max_element(cs.bem->omega_rad_s.begin(), cs.bem->omega_rad_s.end());
+      const auto& check = check_result.emplace(meshtool::CheckMesh(st.hull, check_options));
+      summary.check = &check;
+      for (const auto& f : check.findings)
+        if (f.severity != meshtool::Severity::kInfo) warnings.push_back("hull mesh: " + f.message);
+      summary.pictures = report::RenderViews(st.hull, {"iso", "starboard", "bow", "bottom"}, cs.ship.draft_m,
+                                             !st.hull.tags.empty(), out_dir, "hull-", cs.ship.name + " intact hull");
+      written.insert(written.end(), summary.pictures.begin(), summary.pictures.end());
+      summary.paraview = file("hull.vtp");
+      meshtool::WriteMesh(summary.paraview, st.hull);
+
+      stage = "intact stability";
+      // 2. Intact stability: hydrostatics at the design draft, free-floating equilibrium, GZ curve.
+      const loading::IntactCondition& intact = intact_result.emplace(loading::AnalyseIntact(st));
+      summary.intact = &intact;
+      summary.gz_table = file("gz-intact.csv");
+      report::WriteGzCsv(summary.gz_table, intact.gz);
+
+      stage = "damaged condition (Hull Reshaped Method)";
+      // 3. Damaged condition (Hull Reshaped Method) when the case declares compartments and openings.
+      if (!cs.compartments.empty() && !cs.openings.empty()) {
+        damage = loading::AnalyseDamage(st);
+        summary.damage = &*damage;
+        const core::Mesh reshaped = hrm::ReshapeHull(st.hull, damage->model);
+        summary.damaged_paraview = file("hull-damaged.vtp");
+        meshtool::WriteMesh(summary.damaged_paraview, reshaped);
+        report::WriteGzCsv(file("gz-damaged.csv"), damage->gz);
+        const auto views = report::RenderViews(reshaped, {"iso", "starboard"}, damage->lost_buoyancy.position.z_m, true,
+                                               out_dir, "hull-damaged-", cs.ship.name + " reshaped hull (damaged)");
+        summary.pictures.insert(summary.pictures.end(), views.begin(), views.end());
+        written.insert(written.end(), views.begin(), views.end());
+      }
+      stage = "GZ plots";
+      // The intact curve with the IMO intact criteria; the damaged one with SOLAS Reg. 7-2 (never the
+      // intact criteria on a damaged curve).
+      const std::string gz_png = file("gz.png");
+      report::PlotGz(gz_png, {{"intact", &intact.gz}}, cs.ship.name + " (intact)");
+      summary.pictures.push_back(gz_png);
       if (damage) {
-        stage = "damaged panel-method sweep";
-        BemRequest dmg = sweep;
-        dmg.condition = "damaged";
-        dmg.output = summary.bem_damaged = file("bem-damaged.h5");
-        dmg.plot = file("bem-damaged.png");
-        // The flooded compartments' resonances from the same sweep (its field points are their
-        // free surface), the peaks refined by a few solves kept in a cache beside it.
-        std::optional<loading::ResonanceSetup> resonance_setup;
-        std::optional<loading::ResonanceAnalysis> resonance;
-        dmg.on_damaged = [&](const loading::DamagedCondition& d, const loading::DamagedBody& body, BemRequest&) {
-          try {
-            resonance_setup = loading::ResonanceSetupOf(d, body, cs.environment.g_m_s2);
-          } catch (const core::InputError& e) {
-            warnings.push_back(std::string("resonance analysis: ") + e.what());
+        const std::string damaged_png = file("gz-damaged.png");
+        report::PlotDamagedGz(damaged_png, &intact.gz, *damage, cs.ship.name);
+        summary.pictures.push_back(damaged_png);
+      }
+
+      stage = "intact panel-method sweep";
+      // 4. The intact hull's hydrodynamic coefficients and RAOs at the equilibrium above ([bem]).
+      if (cs.bem && !cs.bem->omega_rad_s.empty()) {
+        BemRequest sweep;
+        sweep.input = case_path;
+        sweep.omega_rad_s = cs.bem->omega_rad_s;
+        if (!cs.bem->headings_deg.empty()) sweep.headings_deg = cs.bem->headings_deg;
+        sweep.lid = cs.bem->lid;
+        sweep.output = summary.bem = file("bem.h5");
+        sweep.cache = true;  // bem.h5.cache: a rerun solves only what changed
+        sweep.plot = file("bem.png");
+        sweep.table = false;
+        sweep.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
+          WarnSanity("intact", r, warnings);
+          summary.roll_intact = report::RollNaturalPeriod(s.spec(), r);
+          intact_sweep = r;
+          intact_headings = s.spec().options.headings_rad;
+        };
+        const loading::FloatingBody body = loading::BodyAtEquilibrium(st, intact.equilibrium);
+        RunBemSweep(sweep, &body);
+        summary.pictures.push_back(sweep.plot);
+        summary.pictures.push_back(file("bem-rao.png"));
+        // 5. The damaged ship's: the reshaped hull with its plating as thin walls, at the lost-buoyancy
+        // equilibrium, with the elevation of the flooded free surface (docs/theory/bem.md).
+        if (damage) {
+          stage = "damaged panel-method sweep";
+          BemRequest dmg = sweep;
+          dmg.condition = "damaged";
+          dmg.output = summary.bem_damaged = file("bem-damaged.h5");
+          dmg.plot = file("bem-damaged.png");
+          // The flooded compartments' resonances from the same sweep (its field points are their
+          // free surface), the peaks refined by a few solves kept in a cache beside it.
+          std::optional<loading::ResonanceSetup> resonance_setup;
+          std::optional<loading::ResonanceAnalysis> resonance;
+          dmg.on_damaged = [&](const loading::DamagedCondition& d, const loading::DamagedBody& body, BemRequest&) {
+            try {
+              resonance_setup = loading::ResonanceSetupOf(d, body, cs.environment.g_m_s2);
+            } catch (const core::InputError& e) {
+              warnings.push_back(std::string("resonance analysis: ") + e.what());
+            }
+          };
+          dmg.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
+            WarnSanity("damaged", r, warnings);
+            summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r);
+            if (resonance_setup && r.frequencies.size() >= 3)
+              resonance = AnalyseResonanceCached(*resonance_setup, s, r, 0.002, 6, summary.bem_damaged + ".resonance-cache", false);
+          };
+          RunDamagedBemSweep(dmg, st, *damage);
+          summary.pictures.push_back(dmg.plot);
+          summary.pictures.push_back(file("bem-damaged-rao.png"));
+          if (resonance) {
+            stage = "resonance analysis";
+            report::ResonanceContext ctx;
+            ctx.title = cs.ship.name + " (damaged)";
+            ctx.heading_rad = intact_headings.empty() ? 0.0 : intact_headings.front();
+            if (summary.roll_damaged && summary.roll_damaged->why.empty()) ctx.roll_period_s = summary.roll_damaged->period_s;
+            const std::string png = file("resonance.png");
+            report::PlotResonance(png, *resonance, ctx);
+            summary.pictures.push_back(png);
+            summary.resonance = report::ResonanceJson(*resonance, ctx);
+            for (const auto& w : resonance->warnings) warnings.push_back("resonance analysis: " + w);
           }
-        };
-        dmg.on_result = [&](const bem::Sweep& s, const bem::SweepResult& r) {
-          WarnSanity("damaged", r, warnings);
-          summary.roll_damaged = report::RollNaturalPeriod(s.spec(), r);
-          if (resonance_setup && r.frequencies.size() >= 3)
-            resonance = AnalyseResonanceCached(*resonance_setup, s, r, 0.002, 6, summary.bem_damaged + ".resonance-cache", false);
-        };
-        RunDamagedBemSweep(dmg, st, *damage);
-        summary.pictures.push_back(dmg.plot);
-        summary.pictures.push_back(file("bem-damaged-rao.png"));
-        if (resonance) {
-          stage = "resonance analysis";
-          report::ResonanceContext ctx;
-          ctx.title = cs.ship.name + " (damaged)";
-          ctx.heading_rad = intact_headings.empty() ? 0.0 : intact_headings.front();
-          if (summary.roll_damaged && summary.roll_damaged->why.empty()) ctx.roll_period_s = summary.roll_damaged->period_s;
-          const std::string png = file("resonance.png");
-          report::PlotResonance(png, *resonance, ctx);
-          summary.pictures.push_back(png);
-          summary.resonance = report::ResonanceJson(*resonance, ctx);
-          for (const auto& w : resonance->warnings) warnings.push_back("resonance analysis: " + w);
         }
       }
-    }
 
-    // 5b. The hydrodynamic database of the case's [database] (conditions x heel x frequency),
-    // kept while the case's text outside [simulation] and the files it names are unchanged.
-    if (cs.database) {
-      stage = "hydrodynamic database";
-      const std::string db = file("database.h5"), key_path = db + ".key";
-      std::size_t key_files = 0;
-      const std::string key = RunFingerprint(cs, case_path, &key_files, true);
-      std::string old_key;
-      {
-        std::ifstream in(key_path);
-        std::getline(in, old_key);
-      }
-      if (fs::exists(db) && old_key == key) {
-        std::fprintf(stderr, "breach run: database %s is current (the case outside [simulation] and its files unchanged, %s): kept\n", db.c_str(), key.c_str());
-      } else {
-        std::error_code ec;
-        fs::remove(key_path, ec);
-        const int rc = BuildCaseDatabase(case_path, db, true);
-        if (rc != kExitOk) throw core::NumericalError("the database build stopped (exit " + std::to_string(rc) + "); rerun to continue it");
-        core::WriteFileAtomically(key_path, [&](std::ostream& o) { o << key << "\n"; });
-      }
-      for (const auto& f : PlotCaseDatabase(db, file("database"))) summary.pictures.push_back(f);
-      summary.database = db;
-      // What the file says of itself, in the report's warnings: frequencies failing their sanity
-      // checks and K(t) that does not rebuild A and B within 2 % (Ogilvie's relations).
-      const database::DatabaseSummary ds = database::ReadDatabaseSummary(db);
-      for (std::size_t c = 0, k = 0; c < ds.axes.conditions.size(); ++c)
-        for (std::size_t h = 0; h < ds.axes.heel_rad.size(); ++h, ++k) {
-          const std::string where = "database, " + ds.axes.conditions[c] + " at " + core::FormatNumber(core::RadToDeg(ds.axes.heel_rad[h])) + " deg: ";
-          if (k < ds.sanity_failures.size() && ds.sanity_failures[k] > 0.0)
-            warnings.push_back(where + core::FormatNumber(ds.sanity_failures[k]) + " of " + std::to_string(ds.axes.omega_rad_s.size()) +
-                               " frequencies fail their sanity checks (breach db info)");
-          if (k < ds.irf_added_mass_error.size() && (ds.irf_added_mass_error[k] > 0.02 || ds.irf_damping_error[k] > 0.02))
-            warnings.push_back(where + "K(t) and A(inf) rebuild A within " + core::FormatNumber(100.0 * ds.irf_added_mass_error[k]) + " % and B within " +
-                               core::FormatNumber(100.0 * ds.irf_damping_error[k]) +
-                               " % of their peaks (2 % wanted): the frequency list ends where B is not yet small, or K(t) is cut too early");
+      // 5b. The hydrodynamic database of the case's [database] (conditions x heel x frequency),
+      // kept while the case's text outside [simulation] and the files it names are unchanged.
+      if (cs.database) {
+        stage = "hydrodynamic database";
+        const std::string db = file("database.h5"), key_path = db + ".key";
+        std::size_t key_files = 0;
+        const std::string key = RunFingerprint(cs, case_path, &key_files, true);
+        std::string old_key;
+        {
+          std::ifstream in(key_path);
+          std::getline(in, old_key);
         }
-    }
+        if (fs::exists(db) && old_key == key) {
+          std::fprintf(stderr, "breach run: database %s is current (the case outside [simulation] and its files unchanged, %s): kept\n", db.c_str(), key.c_str());
+        } else {
+          std::error_code ec;
+          fs::remove(key_path, ec);
+          const int rc = BuildCaseDatabase(case_path, db, true);
+          if (rc != kExitOk) throw core::NumericalError("the database build stopped (exit " + std::to_string(rc) + "); rerun to continue it");
+          core::WriteFileAtomically(key_path, [&](std::ostream& o) { o << key << "\n"; });
+        }
+        for (const auto& f : PlotCaseDatabase(db, file("database"))) summary.pictures.push_back(f);
+        summary.database = db;
+        // What the file says of itself, in the report's warnings: frequencies failing their sanity
+        // checks and K(t) that does not rebuild A and B within 2 % (Ogilvie's relations).
+        const database::DatabaseSummary ds = database::ReadDatabaseSummary(db);
+        for (std::size_t c = 0, k = 0; c < ds.axes.conditions.size(); ++c)
+          for (std::size_t h = 0; h < ds.axes.heel_rad.size(); ++h, ++k) {
+            const std::string where = "database, " + ds.axes.conditions[c] + " at " + core::FormatNumber(core::RadToDeg(ds.axes.heel_rad[h])) + " deg: ";
+            if (k < ds.sanity_failures.size() && ds.sanity_failures[k] > 0.0)
+              warnings.push_back(where + core::FormatNumber(ds.sanity_failures[k]) + " of " + std::to_string(ds.axes.omega_rad_s.size()) +
+                                 " frequencies fail their sanity checks (breach db info)");
+            if (k < ds.irf_added_mass_error.size() && (ds.irf_added_mass_error[k] > 0.02 || ds.irf_damping_error[k] > 0.02))
+              warnings.push_back(where + "K(t) and A(inf) rebuild A within " + core::FormatNumber(100.0 * ds.irf_added_mass_error[k]) + " % and B within " +
+                                 core::FormatNumber(100.0 * ds.irf_damping_error[k]) +
+                                 " % of their peaks (2 % wanted): the frequency list ends where B is not yet small, or K(t) is cut too early");
+          }
+      }
 
+      if (!intact.gz.criteria.imo_pass) warnings.push_back("the intact GZ curve does not meet the IMO IS Code 2008 criteria");
+      if (damage && damage->survival.s < 1.0) warnings.push_back("SOLAS s-factor below 1: " + std::to_string(damage->survival.s));
+      check_passed = check.passed();
+      // The record of these stages for the next run (a change inside [simulation] alone then
+      // reruns only the time domain).
+      nlohmann::json rec;
+      rec["key"] = stages_key;
+      rec["program"] = std::string("breach ") + BREACH_VERSION;
+      rec["summary"] = report::SummaryJson(summary);
+      rec["run"] = report::RunJson(summary);
+      rec["pictures"] = summary.pictures;
+      rec["files"] = {{"paraview", summary.paraview}, {"damaged_paraview", summary.damaged_paraview}, {"gz_table", summary.gz_table},
+                      {"bem", summary.bem}, {"bem_damaged", summary.bem_damaged}, {"database", summary.database}};
+      rec["resonance"] = summary.resonance;
+      rec["warnings"] = warnings;
+      rec["written"] = written;
+      rec["check_passed"] = check_passed;
+      if (intact_sweep) rec["intact_sweep"] = SweepTablesJson(intact_headings, *intact_sweep);
+      rec["outputs"] = nlohmann::json::array();
+      for (const auto& f : written)
+        if (std::error_code ec; fs::exists(f, ec)) rec["outputs"].push_back({{"path", f}, {"bytes", fs::file_size(f, ec)}});
+      core::WriteFileAtomically((fs::path(out_dir) / kStagesFile).string(), [&](std::ostream& o) { o << rec.dump() << "\n"; });
+    }
     // 6. The time domain: the case's [simulation] (the bundled case: the damage opening in beam
     // waves), rigid-lump flooding, radiation and diffraction from the intact sweep above unless the
     // case names a database; until capsize or the end time.
@@ -445,8 +599,6 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
     stage = "report";
     // 7. The documents: the key figures (summary.json) and the report (report.html, the pictures
     // embedded).
-    if (!intact.gz.criteria.imo_pass) warnings.push_back("the intact GZ curve does not meet the IMO IS Code 2008 criteria");
-    if (damage && damage->survival.s < 1.0) warnings.push_back("SOLAS s-factor below 1: " + std::to_string(damage->survival.s));
     write_documents();
     if (a.json)
       PrintJson(report::RunJson(summary));
@@ -458,7 +610,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       PrintSimulationResult(*sim, *sim_result);
       std::printf("  time series: %s (HDF5), simulation.csv, simulation.png\n", summary.simulation_file.c_str());
     }
-    const int status = check.passed() ? kExitOk : kExitCheckFailed;
+    const int status = check_passed ? kExitOk : kExitCheckFailed;
     // The record of this finished run: a rerun with nothing changed recomputes nothing.
     nlohmann::json record;
     record["fingerprint"] = fingerprint;

@@ -157,8 +157,7 @@ endif()
 # program: run-fingerprint.json) recomputes nothing and says so, its outputs as they were; with
 # --force every stage reruns, and the panel-method sweeps still take their frequencies from the
 # caches beside their results (bem.h5.cache, bem-damaged.h5.cache, keyed by everything that decides
-# their numbers); a change of the wave amplitude alone reuses both sweeps, and the time domain
-# reruns with the new sea.
+# their numbers); a change of the sea alone reruns only the time domain (and the TTC map).
 file(READ ${WORK}/out/summary.json first_summary)
 file(TIMESTAMP ${WORK}/out/report.html first_report_time "%s")
 expect_status(0 ${BREACH} run ${WORK}/box.toml -o ${WORK}/out)
@@ -183,11 +182,31 @@ file(READ ${WORK}/out/summary.json again_summary)
 string(JSON again_gm GET "${again_summary}" damaged gm_t_m)
 string(JSON again_roll GET "${again_summary}" time_domain max_roll_deg)
 file(WRITE ${WORK}/box-waves.toml "${box_text}wave_amplitude_m = 0.5\nwave_period_s = 8.0\n")
+file(GLOB before_waves_pictures ${WORK}/out/*.png)
+file(TIMESTAMP ${WORK}/out/gz.png gz_time_before "%s")
+file(TIMESTAMP ${WORK}/out/bem.h5 bem_time_before "%s")
 expect_status(0 ${BREACH} run ${WORK}/box-waves.toml -o ${WORK}/out)
-expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache (the same hull, panels, water and loading): nothing to recompute")
-# The database (made from the case outside [simulation]) is kept.
-expect_text("${last_err}" "is current (the case outside [simulation] and its files unchanged")
+# Only the time domain reruns: the stages before it (made from the case outside [simulation] and
+# its files) are taken whole from the last run's record, run-stages.json; not one of them runs,
+# not even to read its cache, and their files stay as they were.
+expect_text("${last_err}" "the stages before the time domain (hull check, stability, damage, panel-method sweeps, resonance, database) are current")
+expect_text("${last_err}" "the time domain reruns")
+if(last_err MATCHES "bem:|db:|resonance:|database .* is current")
+  message(FATAL_ERROR "breach run with a new sea alone ran a stage before the time domain:\n${last_err}")
+endif()
+file(TIMESTAMP ${WORK}/out/gz.png gz_time_after "%s")
+file(TIMESTAMP ${WORK}/out/bem.h5 bem_time_after "%s")
+if(NOT gz_time_after STREQUAL gz_time_before OR NOT bem_time_after STREQUAL bem_time_before)
+  message(FATAL_ERROR "breach run with a new sea alone rewrote gz.png or bem.h5")
+endif()
+expect_text("${last_out}" "the stages before the time domain from the last run (unchanged)")
 file(READ ${WORK}/out/summary.json waves_summary)
+# The kept stages' figures are in the new documents, the new case named.
+string(JSON waves_gm GET "${waves_summary}" damaged gm_t_m)
+string(JSON waves_case GET "${waves_summary}" case)
+if(NOT waves_gm STREQUAL again_gm OR NOT waves_case STREQUAL "${WORK}/box-waves.toml")
+  message(FATAL_ERROR "summary.json after the rerun with waves: damaged GM ${waves_gm} (was ${again_gm}), case ${waves_case}")
+endif()
 string(JSON waves_roll GET "${waves_summary}" time_domain max_roll_deg)
 string(JSON waves_sea GET "${waves_summary}" time_domain sea)
 expect_text("${waves_sea}" "amplitude 0.5 m")
@@ -223,6 +242,14 @@ expect_text("${waves_report}" "<table id=\"ttc-map\">")
 if(NOT EXISTS ${WORK}/out/ttc-map.png OR NOT EXISTS ${WORK}/out/ttc-map.csv)
   message(FATAL_ERROR "breach run with waves: no ttc-map.png / ttc-map.csv")
 endif()
+# A record of the earlier stages that cannot be read whole (cut short here) is not trusted: the
+# stages run again (the sweeps from their caches) and write it anew.
+file(WRITE ${WORK}/out/run-stages.json "{\"key\": \"")
+file(WRITE ${WORK}/box-waves2.toml "${box_text}wave_amplitude_m = 0.6\nwave_period_s = 8.0\n")
+expect_status(0 ${BREACH} run ${WORK}/box-waves2.toml -o ${WORK}/out)
+expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache")
+file(READ ${WORK}/out/run-stages.json stages_text)
+string(JSON stages_check GET "${stages_text}" check_passed)
 # A change that decides the sweeps' numbers (KG 4.2 m: the stiffness and the mass matrix) replaces
 # both caches and says what differs.
 string(REPLACE "cog_m = [0.0, 0.0, 4.0]" "cog_m = [0.0, 0.0, 4.2]" kg_text "${box_text}")

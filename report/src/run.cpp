@@ -10,6 +10,7 @@
 #include "breach/core/units.h"
 #include "breach/meshtool/render.h"
 #include "breach/report/mesh_check.h"
+#include "breach/report/run_document.h"
 #include "breach/report/stability.h"
 
 namespace breach::report {
@@ -78,13 +79,15 @@ std::string RollPeriodText(const RollPeriod& r) {
   return buf;
 }
 
-nlohmann::json RunJson(const RunSummary& r) {
+namespace {
+
+// RunJson's part from the stages before the time domain.
+nlohmann::json EarlierRunJson(const RunSummary& r) {
   const core::Case& cs = *r.condition->case_file;
   const meshtool::Equilibrium& eq = r.intact->equilibrium;
   core::Vec3 lo, hi;
   r.condition->hull.BoundingBox(&lo, &hi);
   nlohmann::json j;
-  j["case"] = r.case_path;
   j["ship"] = {{"name", cs.ship.name},
                {"mesh", cs.ship.mesh_path},
                {"length_m", hi.x() - lo.x()},
@@ -118,10 +121,6 @@ nlohmann::json RunJson(const RunSummary& r) {
   };
   j["roll_natural_period"] = {{"intact", roll_json(r.roll_intact)}, {"damaged", roll_json(r.roll_damaged)}};
   if (!r.resonance.is_null()) j["resonance"] = r.resonance;
-  if (!r.simulation.is_null()) {
-    j["simulation"] = r.simulation;
-    j["simulation"]["file"] = r.simulation_file;
-  }
   if (!r.bem.empty()) j["outputs"]["bem"] = r.bem;
   if (!r.bem_damaged.empty()) j["outputs"]["bem_damaged"] = r.bem_damaged;
   if (!r.database.empty()) j["outputs"]["database"] = r.database;
@@ -130,7 +129,47 @@ nlohmann::json RunJson(const RunSummary& r) {
   return j;
 }
 
+}  // namespace
+
+nlohmann::json RunJson(const RunSummary& r) {
+  nlohmann::json j = r.earlier_run.is_null() ? EarlierRunJson(r) : r.earlier_run;
+  j["case"] = r.case_path;
+  j["outputs"]["pictures"] = r.pictures;
+  j.erase("simulation");
+  if (!r.simulation.is_null()) {
+    j["simulation"] = r.simulation;
+    j["simulation"]["file"] = r.simulation_file;
+  }
+  return j;
+}
+
+void PrintSummaryFigures(const nlohmann::json& sj, const std::string& heading) {
+  std::printf("%s (%s), %s:\n", sj.value("ship", std::string()).c_str(), sj.value("case", std::string()).c_str(), heading.c_str());
+  if (sj.contains("intact"))
+    std::printf("  intact: GM0 %.3f m, GZ max %.3f m at %.1f deg, IMO IS Code criteria %s\n", sj["intact"].value("gm0_m", 0.0), sj["intact"].value("gz_max_m", 0.0),
+                sj["intact"].value("angle_gz_max_deg", 0.0), sj["intact"].value("imo_pass", false) ? "PASS" : "FAIL");
+  if (sj.contains("damaged"))
+    std::printf("  damaged: z %.3f m, heel %.2f deg, SOLAS s-factor %.3f\n", sj["damaged"]["equilibrium"].value("z_m", 0.0),
+                sj["damaged"]["equilibrium"].value("heel_deg", 0.0), sj["damaged"].value("solas_s_factor", 0.0));
+  if (sj.contains("resonance"))
+    for (const auto& p : sj["resonance"]["peaks"])
+      std::printf("  resonance: %s at %.3f rad/s (%.2f s)\n", p.value("mode", std::string()).c_str(), p.value("omega_rad_s", 0.0), p.value("period_s", 0.0));
+  if (sj.contains("time_domain")) {
+    const auto& t = sj["time_domain"];
+    std::printf("  time domain: %s", t.value("outcome", std::string()).c_str());
+    if (t.contains("ttc_s") && !t["ttc_s"].is_null()) std::printf(", time to capsize %.0f s", t["ttc_s"].get<double>());
+    std::printf(" (%s)\n", t.value("sea", std::string()).c_str());
+  }
+}
+
 void PrintRun(const RunSummary& r) {
+  if (!r.earlier_summary.is_null()) {
+    // The stages before the time domain come from the last run: their key figures (the full
+    // text is in that run's report), and what this run wrote.
+    PrintSummaryFigures(SummaryJson(r), "the stages before the time domain from the last run (unchanged)");
+    for (const auto& p : r.pictures) std::printf("  picture: %s\n", p.c_str());
+    return;
+  }
   const core::Case& cs = *r.condition->case_file;
   const meshtool::Equilibrium& eq = r.intact->equilibrium;
   core::Vec3 lo, hi;

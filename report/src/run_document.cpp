@@ -66,16 +66,13 @@ nlohmann::json Roll(const std::optional<RollPeriod>& p) {
   return {{"period_s", p->period_s}, {"omega_rad_s", p->omega_rad_s}};
 }
 
-}  // namespace
-
-nlohmann::json SummaryJson(const RunSummary& r) {
+// SummaryJson's part from the stages before the time domain.
+nlohmann::json EarlierSummaryJson(const RunSummary& r) {
   const core::Case& cs = *r.condition->case_file;
   nlohmann::json j;
   j["schema"] = "breach run summary 1";
-  j["case"] = r.case_path;
   j["ship"] = cs.ship.name;
   j["displacement_kg"] = r.condition->options.mass_kg ? nlohmann::json(*r.condition->options.mass_kg) : nlohmann::json(nullptr);
-  if (!r.failed_stage.empty()) j["failed"] = {{"stage", r.failed_stage}, {"error", r.failed_error}};
   if (!r.intact) return j;  // the run failed before the intact condition
   const auto& eq = r.intact->equilibrium;
   j["intact"] = {{"equilibrium", {{"z_m", eq.position.z_m}, {"heel_deg", RadToDeg(eq.position.heel_rad)}, {"trim_deg", RadToDeg(eq.position.trim_rad)}}},
@@ -107,6 +104,18 @@ nlohmann::json SummaryJson(const RunSummary& r) {
     for (const auto& e : r.resonance["estimates"]) estimates.push_back({{"name", e["name"]}, {"omega_rad_s", e["omega_rad_s"]}, {"period_s", e["period_s"]}});
     j["resonance"] = {{"peaks", peaks}, {"estimates", estimates}, {"period_range_s", r.resonance["period_range_s"]}};
   }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json SummaryJson(const RunSummary& r) {
+  nlohmann::json j = r.earlier_summary.is_null() ? EarlierSummaryJson(r) : r.earlier_summary;
+  j["case"] = r.case_path;
+  j.erase("failed");
+  j.erase("time_domain");
+  j.erase("ttc_map");
+  if (!r.failed_stage.empty()) j["failed"] = {{"stage", r.failed_stage}, {"error", r.failed_error}};
   if (!r.simulation.is_null()) {
     j["time_domain"] = {{"outcome", r.simulation.value("outcome", "")},
                         {"ttc_s", r.simulation.contains("ttc_s") ? r.simulation["ttc_s"] : nlohmann::json(nullptr)},
@@ -115,8 +124,8 @@ nlohmann::json SummaryJson(const RunSummary& r) {
                         {"final_heel_deg", r.simulation.value("final_heel_deg", 0.0)},
                         {"sea", r.simulation.value("sea", "")},
                         {"floodwater_events", r.simulation.contains("floodwater_events") ? r.simulation["floodwater_events"] : nlohmann::json::array()}};
-  }  if (!r.ttc_map.is_null()) j["ttc_map"] = r.ttc_map;
-
+  }
+  if (!r.ttc_map.is_null()) j["ttc_map"] = r.ttc_map;
   return j;
 }
 

@@ -56,8 +56,16 @@ struct RunSummary {
   nlohmann::json ttc_map;
   // A stage that failed: its name and error (the report says so; the stages before it stand).
   std::string failed_stage, failed_error;
+  // The stages before the time domain taken from the last run in the same folder (breach run's
+  // run-stages.json, when the case outside [simulation], the files it names and the program are
+  // unchanged): what SummaryJson and RunJson gave for them then. check, intact and damage are
+  // then null; the documents take those parts from here and add the time domain's.
+  nlohmann::json earlier_summary, earlier_run;
 };
 nlohmann::json RunJson(const RunSummary& run);
 void PrintRun(const RunSummary& run);
+// The key figures of a summary.json (SummaryJson), a few lines on stdout under `heading`: the
+// intact and damaged conditions, the resonances, the time domain.
+void PrintSummaryFigures(const nlohmann::json& summary, const std::string& heading);
 
 }  // namespace breach::report
