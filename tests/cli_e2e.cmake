@@ -242,6 +242,15 @@ expect_text("${waves_report}" "<table id=\"ttc-map\">")
 if(NOT EXISTS ${WORK}/out/ttc-map.png OR NOT EXISTS ${WORK}/out/ttc-map.csv)
   message(FATAL_ERROR "breach run with waves: no ttc-map.png / ttc-map.csv")
 endif()
+# The time domain fed from the record is the one fed from the stages themselves: --force reruns
+# them (the sweeps from their caches) and the same sea gives the same time series, byte for byte.
+file(READ ${WORK}/out/simulation.csv kept_series)
+expect_status(0 ${BREACH} run ${WORK}/box-waves.toml -o ${WORK}/out --force)
+expect_text("${last_err}" "3 of 3 frequencies and the limits from the cache ${WORK}/out/bem.h5.cache")
+file(READ ${WORK}/out/simulation.csv forced_series)
+if(NOT kept_series STREQUAL forced_series)
+  message(FATAL_ERROR "breach run: the time series from the kept stages differs from the one after --force")
+endif()
 # A record of the earlier stages that cannot be read whole (cut short here) is not trusted: the
 # stages run again (the sweeps from their caches) and write it anew.
 file(WRITE ${WORK}/out/run-stages.json "{\"key\": \"")
