@@ -44,7 +44,7 @@ int RunAndReport(const BemRequest& a, const bem::Sweep& sweep, const database::B
   std::optional<database::BemCheckpoint> checkpoint;
   if (!a.output.empty()) {
     writer.emplace(a.output, sweep, info);
-    const auto key = database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION);
+    const auto key = database::SweepKey(sweep, ProgramIdentity());
     if (a.cache) {
       // The cache stays after the sweep; one written for another run (the key differs) is replaced.
       try {

@@ -4,18 +4,37 @@
 #include <filesystem>
 #include <fcntl.h>
 #include <unistd.h>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "breach/core/dof.h"
 #include "breach/core/error.h"
+#include "breach/core/hash.h"
 #include "breach/core/units.h"
 #include "breach/report/run.h"
 #include "breach/report/stability.h"
 #include "commands.h"
 
 namespace breach::app {
+
+const std::string& ProgramIdentity() {
+  static const std::string id = [] {
+    const std::string version = std::string("breach ") + BREACH_VERSION;
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return version;
+    core::Fnv1a h;
+    std::vector<char> buffer(std::size_t{1} << 20);
+    while (in) {
+      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      h.Add(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    }
+    return version + " (build " + h.Hex() + ")";
+  }();
+  return id;
+}
 
 std::string DefaultCasePath() {
   if (const char* env = std::getenv("BREACH_DATA_DIR")) return std::string(env) + "/cases/roro-demo/case.toml";

@@ -30,6 +30,12 @@ inline constexpr int kExitNumericalError = 3;
 inline constexpr int kExitInternal = 4;    // a bug: please report it
 inline constexpr int kExitIncomplete = 5;  // stopped early on request (bem --time-limit); rerun to continue
 
+// The program as the caches and run records know it: "breach <version> (build <16 hex digits>)",
+// the build being FNV-1a over the running executable's bytes. A build of other code (an update
+// from the repository without a new version number) then recomputes what the caches hold
+// instead of reusing the old code's results; the same build always reuses them.
+const std::string& ProgramIdentity();
+
 void AddMeshCommands(CLI::App& app, Runner* run);
 // The `mesh` subcommands, registered by AddMeshCommands (check, repair) on its `mesh` group.
 void AddMeshEditCommands(CLI::App& mesh, Runner* run);  // transform, convert; calls AddMeshGenerateCommand

@@ -190,7 +190,7 @@ int BuildDatabase(const DbArgs& a) {
       char part[64];
       std::snprintf(part, sizeof part, "/c%zu-h%zu.checkpoint", c, h);
       const std::string main_part = parts + part;
-      const nlohmann::json key = database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION);
+      const nlohmann::json key = database::SweepKey(sweep, ProgramIdentity());
       if (mpi.size > 1) {
         // This rank's share: frequency i of entry k goes to rank (i + k) mod N, the limits to
         // rank k mod N; each rank keeps its own checkpoint (MAIN.rankR) until rank 0 takes it in.
@@ -263,7 +263,7 @@ int BuildDatabase(const DbArgs& a) {
         bem::SweepSpec more = p.spec;
         more.omega_rad_s = mids;
         const bem::Sweep sweep(p.body.wet.mesh, p.lid, more, p.planes, p.thin);
-        database::BemCheckpoint checkpoint(p.part, database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION), false, true);
+        database::BemCheckpoint checkpoint(p.part, database::SweepKey(sweep, ProgramIdentity()), false, true);
         BemProgress progress(a.quiet, std::nullopt, p.body.wet.mesh.num_panels() + p.thin.num_panels());
         std::vector<bem::SweepObserver*> observers{&progress, &checkpoint};
         InterruptToStop interrupt;

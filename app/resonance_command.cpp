@@ -133,7 +133,7 @@ int Run(const ResonanceArgs& a) {
 
 loading::ResonanceAnalysis AnalyseResonanceCached(const loading::ResonanceSetup& setup, const bem::Sweep& sweep, const bem::SweepResult& result,
                                                   double tolerance, int max_solves, const std::string& cache_path, bool quiet) {
-  nlohmann::json key = database::SweepKey(sweep, std::string("breach ") + BREACH_VERSION);
+  nlohmann::json key = database::SweepKey(sweep, ProgramIdentity());
   key["resonance_tolerance"] = tolerance;
   key["resonance_max_solves"] = max_solves;
   std::map<double, Eigen::MatrixXcd> held;

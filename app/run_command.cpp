@@ -56,7 +56,7 @@ std::string RunFingerprint(const core::Case& cs, const std::string& case_path, s
     b << in.rdbuf();
     return b.str();
   };
-  h.AddString(std::string("breach ") + BREACH_VERSION);
+  h.AddString(ProgramIdentity());
   std::string text = read(case_path);
   if (without_simulation) {
     // Drop every line from a [simulation] (or [simulation.*]) header to the next other header.
@@ -215,7 +215,7 @@ std::optional<EarlierStages> ReadEarlierStages(const std::string& out_dir, const
   try {
     std::ifstream in(path);
     const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.at("key").get<std::string>() != key || j.at("program").get<std::string>() != std::string("breach ") + BREACH_VERSION) return std::nullopt;
+    if (j.at("key").get<std::string>() != key || j.at("program").get<std::string>() != ProgramIdentity()) return std::nullopt;
     for (const auto& o : j.at("outputs"))
       if (!fs::exists(o.at("path").get<std::string>(), ec) || fs::file_size(o.at("path").get<std::string>(), ec) != o.at("bytes").get<std::uintmax_t>()) return std::nullopt;
     EarlierStages e;
@@ -516,7 +516,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       // reruns only the time domain).
       nlohmann::json rec;
       rec["key"] = stages_key;
-      rec["program"] = std::string("breach ") + BREACH_VERSION;
+      rec["program"] = ProgramIdentity();
       rec["summary"] = report::SummaryJson(summary);
       rec["run"] = report::RunJson(summary);
       rec["pictures"] = summary.pictures;
@@ -616,7 +616,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
     record["fingerprint"] = fingerprint;
     record["status"] = status;
     record["case"] = case_path;
-    record["program"] = std::string("breach ") + BREACH_VERSION;
+    record["program"] = ProgramIdentity();
     {
       const std::time_t now = std::time(nullptr);
       char when[32];

@@ -265,6 +265,18 @@ string(REPLACE "cog_m = [0.0, 0.0, 4.0]" "cog_m = [0.0, 0.0, 4.2]" kg_text "${bo
 file(WRITE ${WORK}/box-kg.toml "${kg_text}")
 expect_status(0 ${BREACH} run ${WORK}/box-kg.toml -o ${WORK}/out)
 expect_text("${last_err}" "bem: the cache ${WORK}/out/bem.h5.cache holds another run (it differs in: hydrostatic_stiffness, mass_matrix): it is replaced")
+# Another build of the program (here the same executable with one byte appended, which changes
+# its bytes and nothing else) trusts neither the run's record nor the caches: code that may
+# compute otherwise recomputes.
+file(MAKE_DIRECTORY ${WORK}/other-build)
+file(COPY ${BREACH} DESTINATION ${WORK}/other-build)
+get_filename_component(breach_name ${BREACH} NAME)
+file(APPEND ${WORK}/other-build/${breach_name} "x")
+expect_status(0 ${WORK}/other-build/${breach_name} run ${WORK}/box-kg.toml -o ${WORK}/out)
+if(last_err MATCHES "nothing changed")
+  message(FATAL_ERROR "another build of breach took the last run's record as its own:\n${last_err}")
+endif()
+expect_text("${last_err}" "bem: the cache ${WORK}/out/bem.h5.cache holds another run (it differs in: program): it is replaced")
 # The midship water moved by a floodwater solver chosen by the filling (issue 17): the run reruns
 # only the time domain (the sweeps from their caches), the shallow-water solver hands the filling
 # compartment to the multimodal method, and the report's warnings say the model switched.
