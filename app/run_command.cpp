@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <ctime>
 #include <fstream>
@@ -194,11 +195,19 @@ bem::SweepResult SweepTablesFrom(const nlohmann::json& j, std::vector<double>* h
   return r;
 }
 
+// The files the stages before the time domain leave named in the summary, by their names in
+// run-stages.json.
+constexpr std::array<std::pair<const char*, std::string report::RunSummary::*>, 6> kStagePaths{{{"paraview", &report::RunSummary::paraview},
+                                                                                               {"damaged_paraview", &report::RunSummary::damaged_paraview},
+                                                                                               {"gz_table", &report::RunSummary::gz_table},
+                                                                                               {"bem", &report::RunSummary::bem},
+                                                                                               {"bem_damaged", &report::RunSummary::bem_damaged},
+                                                                                               {"database", &report::RunSummary::database}}};
+
 // What run-stages.json gives the next run.
 struct EarlierStages {
-  nlohmann::json summary, run, resonance;
-  std::vector<std::string> pictures, warnings, written;
-  std::string paraview, damaged_paraview, gz_table, bem, bem_damaged, database;
+  report::RunSummary summary;  // earlier_summary, earlier_run, pictures, the files, resonance
+  std::vector<std::string> warnings, written;
   bool check_passed = false;
   std::optional<bem::SweepResult> intact_sweep;
   std::vector<double> intact_headings;
@@ -219,20 +228,15 @@ std::optional<EarlierStages> ReadEarlierStages(const std::string& out_dir, const
     for (const auto& o : j.at("outputs"))
       if (!fs::exists(o.at("path").get<std::string>(), ec) || fs::file_size(o.at("path").get<std::string>(), ec) != o.at("bytes").get<std::uintmax_t>()) return std::nullopt;
     EarlierStages e;
-    e.summary = j.at("summary");
-    e.run = j.at("run");
-    if (!e.summary.is_object() || !e.run.is_object()) return std::nullopt;
-    e.resonance = j.at("resonance");
-    e.pictures = j.at("pictures").get<std::vector<std::string>>();
+    report::RunSummary& r = e.summary;
+    r.earlier_summary = j.at("summary");
+    r.earlier_run = j.at("run");
+    if (!r.earlier_summary.is_object() || !r.earlier_run.is_object()) return std::nullopt;
+    r.resonance = j.at("resonance");
+    r.pictures = j.at("pictures").get<std::vector<std::string>>();
+    for (const auto& [name, member] : kStagePaths) r.*member = j.at("files").at(name).get<std::string>();
     e.warnings = j.at("warnings").get<std::vector<std::string>>();
     e.written = j.at("written").get<std::vector<std::string>>();
-    const auto& f = j.at("files");
-    e.paraview = f.at("paraview").get<std::string>();
-    e.damaged_paraview = f.at("damaged_paraview").get<std::string>();
-    e.gz_table = f.at("gz_table").get<std::string>();
-    e.bem = f.at("bem").get<std::string>();
-    e.bem_damaged = f.at("bem_damaged").get<std::string>();
-    e.database = f.at("database").get<std::string>();
     e.check_passed = j.at("check_passed").get<bool>();
     if (j.contains("intact_sweep")) e.intact_sweep = SweepTablesFrom(j.at("intact_sweep"), &e.intact_headings);
     return e;
@@ -335,16 +339,9 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
     if (earlier) {
       // The stages before the time domain from the last run: their figures, files and warnings.
       EarlierStages& e = *earlier;
-      summary.earlier_summary = std::move(e.summary);
-      summary.earlier_run = std::move(e.run);
-      summary.pictures = std::move(e.pictures);
-      summary.paraview = e.paraview;
-      summary.damaged_paraview = e.damaged_paraview;
-      summary.gz_table = e.gz_table;
-      summary.bem = e.bem;
-      summary.bem_damaged = e.bem_damaged;
-      summary.database = e.database;
-      summary.resonance = std::move(e.resonance);
+      e.summary.case_path = summary.case_path;
+      e.summary.condition = summary.condition;
+      summary = std::move(e.summary);
       warnings = std::move(e.warnings);
       written = std::move(e.written);
       check_passed = e.check_passed;
@@ -475,8 +472,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       if (cs.database) {
         stage = "hydrodynamic database";
         const std::string db = file("database.h5"), key_path = db + ".key";
-        std::size_t key_files = 0;
-        const std::string key = RunFingerprint(cs, case_path, &key_files, true);
+        const std::string& key = stages_key;  // the case outside [simulation] and its files
         std::string old_key;
         {
           std::ifstream in(key_path);
@@ -520,8 +516,7 @@ int RunStages(const RunArgs& a, std::string& stage, std::string& out_dir_used, s
       rec["summary"] = report::SummaryJson(summary);
       rec["run"] = report::RunJson(summary);
       rec["pictures"] = summary.pictures;
-      rec["files"] = {{"paraview", summary.paraview}, {"damaged_paraview", summary.damaged_paraview}, {"gz_table", summary.gz_table},
-                      {"bem", summary.bem}, {"bem_damaged", summary.bem_damaged}, {"database", summary.database}};
+      for (const auto& [name, member] : kStagePaths) rec["files"][name] = summary.*member;
       rec["resonance"] = summary.resonance;
       rec["warnings"] = warnings;
       rec["written"] = written;

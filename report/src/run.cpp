@@ -96,7 +96,6 @@ nlohmann::json EarlierRunJson(const RunSummary& r) {
                {"draft_m", cs.ship.draft_m ? nlohmann::json(*cs.ship.draft_m) : nlohmann::json()},
                {"cog_m", {cs.ship.cog_m.x(), cs.ship.cog_m.y(), cs.ship.cog_m.z()}}};
   j["mesh_check"] = CheckJson(*r.check);
-  j["outputs"]["pictures"] = r.pictures;
   j["outputs"]["paraview"] = r.paraview;
   j["hydrostatics_design_draft"] = HydrostaticsJson(r.intact->design);
   j["equilibrium"] = {{"z_at_pivot_m", eq.position.z_m},
@@ -135,7 +134,6 @@ nlohmann::json RunJson(const RunSummary& r) {
   nlohmann::json j = r.earlier_run.is_null() ? EarlierRunJson(r) : r.earlier_run;
   j["case"] = r.case_path;
   j["outputs"]["pictures"] = r.pictures;
-  j.erase("simulation");
   if (!r.simulation.is_null()) {
     j["simulation"] = r.simulation;
     j["simulation"]["file"] = r.simulation_file;

@@ -112,9 +112,6 @@ nlohmann::json EarlierSummaryJson(const RunSummary& r) {
 nlohmann::json SummaryJson(const RunSummary& r) {
   nlohmann::json j = r.earlier_summary.is_null() ? EarlierSummaryJson(r) : r.earlier_summary;
   j["case"] = r.case_path;
-  j.erase("failed");
-  j.erase("time_domain");
-  j.erase("ttc_map");
   if (!r.failed_stage.empty()) j["failed"] = {{"stage", r.failed_stage}, {"error", r.failed_error}};
   if (!r.simulation.is_null()) {
     j["time_domain"] = {{"outcome", r.simulation.value("outcome", "")},
