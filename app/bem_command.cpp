@@ -125,6 +125,7 @@ int RunDamagedBem(const BemRequest& a) {
 }
 
 int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const loading::DamagedCondition& damaged) {
+  if (intact.case_file) TakeCaseSolver(a, intact.case_file->bem);
   if (intact.case_file && intact.case_file->bem) {  // the case's sizes unless given on the command line
     if (a.panel_size_m <= 0.0) a.panel_size_m = intact.case_file->bem->damaged_panel_size_m;
     if (a.fine_panel_size_m <= 0.0) a.fine_panel_size_m = intact.case_file->bem->damaged_fine_panel_size_m;
@@ -141,14 +142,16 @@ int SweepDamaged(BemRequest a, const loading::LoadingCondition& intact, const lo
   TellMeshJudgement(wet, *std::max_element(spec.omega_rad_s.begin(), spec.omega_rad_s.end()), spec.options.gravity_m_s2);
   WriteSolvedPanels(a.write_mesh, wet, dmg.plating, lid);
   const bem::Sweep sweep(wet, lid, spec, bem::SymmetryPlanes{}, dmg.plating);
+  TellLinearSolver(sweep);
   const database::BemRunInfo info{a.input + " (" + a.condition + ")", BREACH_VERSION};
   return RunAndReport(a, sweep, info, wet.num_panels() + dmg.plating.num_panels(), PlotTitle(a.input) + " " + a.condition);
 }
 
-int RunBem(const BemRequest& a, const loading::FloatingBody* prepared = nullptr) {
+int RunBem(BemRequest a, const loading::FloatingBody* prepared = nullptr) {
   if (a.condition != "intact" && !prepared) return RunDamagedBem(a);
   CheckBemRequest(a);
   const bool is_case = core::FileExtension(a.input) == "toml";
+  if (is_case) TakeCaseSolver(a, core::LoadCase(a.input).bem);
   const loading::FloatingBody body = prepared  ? *prepared
                                      : is_case ? loading::BodyOfCase(a.input)
                                                : loading::BodyOfMesh(a.input);
@@ -227,6 +230,13 @@ void AddBemCommand(CLI::App& app, Runner* run) {
   c->add_option("--formulation", args->formulation,
                 "potential (default: Green's identity, second order, lid and symmetry) or source (source strengths, "
                 "first order, as NEMOH/HydroStar: for comparisons on their meshes)");
+  c->add_option("--solver", args->solver,
+                "The linear solver per frequency: auto (the default: the H-matrix from " + std::to_string(bem::kAutoHMatrixUnknowns) +
+                    " unknowns per system, or when the dense matrix would not fit in memory), dense (LAPACK LU of the full "
+                    "matrix) or hmatrix (compressed operator and H-LU; the case's [bem] solver when not given)");
+  c->add_option("--compression-tolerance", args->compression_tolerance,
+                "The H-matrix's relative accuracy in (0, 1e-2] (default 1e-6: A, B and X within 1e-4 of each coefficient's peak of "
+                "the dense solver's; the case's [bem] compression_tolerance when not given)");
   c->add_option("-o,--output", args->output, "Write the results to this file (.json or .h5)");
   c->add_option("--plot", args->plot,
                 "Picture of the coefficients against frequency (.png: added mass, damping, exciting force); for a case "

@@ -35,6 +35,12 @@ void CheckBemRequest(const BemRequest& a) {
   const bool source = a.formulation == "source";
   if (!source && a.formulation != "potential")
     throw InputError("--formulation: expected 'potential' or 'source', found '" + a.formulation + "'");
+  if (!a.solver.empty() && a.solver != "auto" && a.solver != "dense" && a.solver != "hmatrix")
+    throw InputError("--solver: expected auto, dense or hmatrix, found '" + a.solver + "'");
+  if (source && a.solver == "hmatrix")
+    throw InputError("--solver hmatrix: the H-matrix solver works with the potential formulation only (the source formulation is dense)");
+  if (a.compression_tolerance && !(*a.compression_tolerance > 0.0 && *a.compression_tolerance <= 1e-2))
+    throw InputError("--compression-tolerance: expected a relative tolerance in (0, 1e-2], found " + std::to_string(*a.compression_tolerance));
   const std::string lid_mode = LidMode(a);
   const bool lid_file = lid_mode != "auto" && lid_mode != "none";
   if (lid_file && !std::filesystem::exists(lid_mode))
@@ -67,6 +73,12 @@ void CheckBemRequest(const BemRequest& a) {
     throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(*a.time_limit_s));
 }
 
+void TakeCaseSolver(BemRequest& a, const std::optional<core::BemSpec>& bem) {
+  if (!bem) return;
+  if (a.solver.empty()) a.solver = bem->solver;
+  if (!a.compression_tolerance) a.compression_tolerance = bem->compression_tolerance;
+}
+
 bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& body) {
   bem::SweepSpec spec;
   spec.omega_rad_s = a.omega_rad_s;
@@ -76,6 +88,9 @@ bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& bod
   spec.options.use_symmetry = !a.no_symmetry;
   spec.options.accept_gaps = a.accept_gaps;
   spec.options.formulation = a.formulation == "source" ? bem::Formulation::kSource : bem::Formulation::kPotential;
+  spec.options.solver = a.solver == "dense" ? bem::LinearSolver::kDense : a.solver == "hmatrix" ? bem::LinearSolver::kHMatrix : bem::LinearSolver::kAuto;
+  if (spec.options.formulation == bem::Formulation::kSource && a.solver.empty()) spec.options.solver = bem::LinearSolver::kDense;
+  spec.options.compression_tolerance = a.compression_tolerance.value_or(bem::kDefaultCompressionTolerance);
   spec.options.rho_kg_m3 = a.rho_kg_m3.value_or(body.rho_kg_m3);
   spec.options.gravity_m_s2 = a.g_m_s2.value_or(body.g_m_s2);
   spec.frequency_limits = !a.no_limits;
@@ -93,15 +108,14 @@ bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& bod
 void CheckMemory(const bem::SweepSpec& spec, std::size_t body_panels, std::size_t lid_panels) {
   const std::size_t n = body_panels + lid_panels, nh = spec.options.headings_rad.size(), nw = spec.omega_rad_s.size();
   const double gib = 1024.0 * 1024.0 * 1024.0,
-               need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, nh, spec.options.formulation)) / gib,
+               need_gb = static_cast<double>(bem::EstimateMemoryBytes(n, nh, spec.options.formulation, spec.options.solver,
+                                                                      spec.options.compression_tolerance)) / gib,
                avail_gb = static_cast<double>(core::AvailableMemoryBytes()) / gib;
   std::fprintf(stderr,
                "bem: %zu body panels + %zu lid panels, %zu frequenc%s, %zu heading%s; memory estimate %.2f GiB "
                "(available %.1f GiB)\n",
                body_panels, lid_panels, nw, nw == 1 ? "y" : "ies", nh, nh == 1 ? "" : "s", need_gb, avail_gb);
-  if (avail_gb > 0 && need_gb > 0.9 * avail_gb)
-    throw core::InputError("bem: the influence matrix needs " + std::to_string(need_gb) + " GiB but only " +
-                           std::to_string(avail_gb) + " GiB are available: coarsen the mesh");
+  bem::CheckMemoryFits(n, spec.options, avail_gb * gib);
 }
 
 namespace {
@@ -192,8 +206,18 @@ LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, co
   return out;
 }
 
+void TellLinearSolver(const bem::Sweep& sweep) {
+  const bem::BemSolver& s = sweep.solver();
+  if (s.compressed())
+    std::fprintf(stderr, "bem: linear solver: hmatrix (H-matrix, ACA tolerance %.3g; %s)\n", s.options().compression_tolerance,
+                 s.options().solver == bem::LinearSolver::kAuto ? "chosen by auto for the system's size" : "as asked");
+  else
+    std::fprintf(stderr, "bem: linear solver: dense (LAPACK LU)%s\n", s.options().solver == bem::LinearSolver::kAuto ? ", chosen by auto" : "");
+}
+
 void TellSolver(const bem::Sweep& sweep, bool source) {
   if (!sweep.solver().mesh_note().empty()) std::fprintf(stderr, "bem: note: %s\n", sweep.solver().mesh_note().c_str());
+  TellLinearSolver(sweep);
   const bem::SymmetryPlanes planes = sweep.symmetry();
   std::fprintf(stderr, "bem: symmetry planes: %s%s\n", planes.Name().c_str(),
                planes.any() ? ""

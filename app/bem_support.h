@@ -21,6 +21,8 @@ void CheckBemRequest(const BemRequest& a);
 std::string LidMode(const BemRequest& a);
 // The sweep's options from the request and the body (its environment, reference point, mass and
 // stiffness); the request's depth before the case's. Validated.
+// The case's [bem] solver and compression tolerance where the request leaves them unset.
+void TakeCaseSolver(BemRequest& request, const std::optional<core::BemSpec>& bem);
 bem::SweepSpec SweepSpecOf(const BemRequest& a, const loading::FloatingBody& body);
 // Prints the problem's size and memory estimate on stderr; InputError if it exceeds 90 % of the
 // memory available.
@@ -33,6 +35,8 @@ struct LidAndSymmetry {
   bem::SymmetryPlanes planes;
 };
 LidAndSymmetry LidOf(const BemRequest& a, const meshtool::WettedSurface& wet, const bem::SweepSpec& spec, bool is_case);
+// The linear solver in use (dense or hmatrix, and why) on stderr.
+void TellLinearSolver(const bem::Sweep& sweep);
 // Notes on stderr: the mesh note and the planes in use; a resumed checkpoint.
 void TellSolver(const bem::Sweep& sweep, bool source);
 void TellResume(const database::BemCheckpoint& checkpoint);

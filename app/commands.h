@@ -107,6 +107,10 @@ struct BemRequest {
   // damage through the shell opening NAME alone): the damaged ship's reshaped hull with its
   // plating as thin walls (loading::DamagedBodyOf).
   std::string condition = "intact";
+  // The linear solver: auto, dense or hmatrix (empty: the case's [bem] solver, else auto), and the
+  // H-matrix's tolerance (unset: the case's, else 1e-5).
+  std::string solver;
+  std::optional<double> compression_tolerance;
   double panel_size_m = 0.0;  // damaged: the remeshing panel size (0: from the hull mesh)
   double fine_panel_size_m = 0.0;  // damaged: over the flooded compartments (0: the default rule)
   std::size_t max_panels = 40'000;

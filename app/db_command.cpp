@@ -148,6 +148,7 @@ int BuildDatabase(const DbArgs& a) {
       req.omega_rad_s = axes.omega_rad_s;
       req.headings_deg = spec.headings_deg;
       req.lid = cs.bem ? cs.bem->lid : "auto";
+      TakeCaseSolver(req, cs.bem);
       req.quiet = a.quiet;
       database::DatabaseEntry e;
       e.condition = c;

@@ -21,3 +21,5 @@ target_link_libraries(bench_limits PRIVATE breach_bem breach_meshtool breach_cor
 add_executable(bench_runtime bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE breach_loading breach_runtime breach_core breach_build_flags)
 target_compile_definitions(bench_runtime PRIVATE BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_hmatrix bench_hmatrix.cpp)
+target_link_libraries(bench_hmatrix PRIVATE breach_bem breach_meshtool breach_core breach_build_flags)

@@ -23,6 +23,7 @@ add_executable(breach_tests
   test_bem_thin.cpp
   test_bem_damaged.cpp
   test_bem_moonpool.cpp
+  test_bem_hmatrix.cpp
   test_resonance.cpp
   test_database_heel.cpp test_database_export.cpp test_refine.cpp
   test_interpolation.cpp

@@ -149,3 +149,43 @@ TEST_CASE("Damaged box barge: a wall thinner than the panels is named, not solve
     CHECK_THAT(e.what(), Catch::Contains("thinner than"));
   }
 }
+
+TEST_CASE("Damaged box barge: the H-matrix solver with thin walls gives the dense solver's coefficients", "[verification][bem]") {
+  // The thin plating's hypersingular rows, the body's and the plating's columns in one compressed
+  // system (about 1,300 unknowns at 0.7 m panels), below and through the piston resonance: A, B
+  // and X within 1e-4 of each coefficient's peak over the frequencies at the default tolerance (1e-6).
+  const Damaged d = Build();
+  bem::BemOptions o;
+  o.rho_kg_m3 = kRho;
+  o.headings_rad = {0.5 * core::kPi};
+  o.reference_point_m = {kL / 2, 0, 0};
+  o.solver = bem::LinearSolver::kDense;
+  const bem::BemSolver dense(d.body, o, core::Mesh{}, std::nullopt, d.plating);
+  o.solver = bem::LinearSolver::kHMatrix;
+  const bem::BemSolver compressed(d.body, o, core::Mesh{}, std::nullopt, d.plating);
+  REQUIRE(compressed.compressed());
+  std::vector<bem::FrequencyResult> rd, rh;
+  for (double w : {0.3, 0.5, 1.0}) {
+    rd.push_back(dense.Solve(w));
+    rh.push_back(compressed.Solve(w));
+  }
+  double peak_a[6] = {}, peak_b[6] = {}, peak_x[6] = {};
+  for (const auto& r : rd)
+    for (int i = 0; i < 6; ++i) {
+      peak_a[i] = std::max(peak_a[i], std::abs(r.added_mass(i, i)));
+      peak_b[i] = std::max(peak_b[i], std::abs(r.damping(i, i)));
+      peak_x[i] = std::max(peak_x[i], std::abs(r.excitation(i, 0)));
+    }
+  double ea = 0.0, eb = 0.0, ex = 0.0;
+  for (std::size_t f = 0; f < rd.size(); ++f)
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        ea = std::max(ea, std::abs(rh[f].added_mass(i, j) - rd[f].added_mass(i, j)) / std::sqrt(peak_a[i] * peak_a[j]));
+        if (peak_b[i] > 1e-6 * peak_b[2] && peak_b[j] > 1e-6 * peak_b[2])
+          eb = std::max(eb, std::abs(rh[f].damping(i, j) - rd[f].damping(i, j)) / std::sqrt(peak_b[i] * peak_b[j]));
+      }
+      if (peak_x[i] > 1e-6 * peak_x[1]) ex = std::max(ex, std::abs(rh[f].excitation(i, 0) - rd[f].excitation(i, 0)) / peak_x[i]);
+    }
+  INFO("A " << ea << ", B " << eb << ", X " << ex << "; residual " << rh[0].residual << ", rank " << rh[0].max_rank);
+  CHECK(std::max({ea, eb, ex}) < 1e-4);
+}

@@ -15,6 +15,7 @@
 #include <Eigen/LU>
 
 #include "mirror.h"
+#include "compressed.h"
 #include "solver_internal.h"
 #include "breach/bem/green_deep.h"
 #include "breach/bem/quadrature.h"
@@ -53,12 +54,29 @@ double FactorAndSolve(core::LargeComplexMatrix& a, Eigen::MatrixXcd& b, double o
 
 }  // namespace detail
 
-std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings, Formulation formulation) {
+std::size_t EstimateMemoryBytes(std::size_t n, std::size_t headings, Formulation formulation, LinearSolver solver, double tolerance) {
   // D (N x N complex, factorised in place), right-hand sides and solutions, one thread-local
   // copy of the right-hand sides per thread (2 here), panel data; the source formulation also
-  // keeps S (N x N complex).
+  // keeps S (N x N complex). The H-matrix: its operators and LU (compressed.h).
   const std::size_t m = 6 + headings;
-  return (formulation == Formulation::kSource ? 32 : 16) * n * n + 16 * n * m * 4 + 512 * n;
+  const std::size_t vectors = 16 * n * m * 4 + 512 * n;
+  const bool compressed = formulation == Formulation::kPotential &&
+                          (solver == LinearSolver::kHMatrix || (solver == LinearSolver::kAuto && n >= kAutoHMatrixUnknowns));
+  if (compressed) return detail::EstimateCompressedBytes(n, tolerance) + vectors;
+  return (formulation == Formulation::kSource ? 32 : 16) * n * n + vectors;
+}
+
+void CheckMemoryFits(std::size_t n, const BemOptions& o, double available) {
+  const bool dense = o.formulation == Formulation::kSource || o.solver == LinearSolver::kDense;
+  const double gib = 1024.0 * 1024.0 * 1024.0;
+  const double need = static_cast<double>(EstimateMemoryBytes(n, o.headings_rad.size(), o.formulation, o.solver, o.compression_tolerance));
+  if (!(available > 0.0) || need <= 0.9 * available) return;
+  const bool compressed = !dense && (o.solver == LinearSolver::kHMatrix || n >= kAutoHMatrixUnknowns);
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "bem: %zu unknowns need an estimated %.3g GiB with the %s but only %.3g GiB are available: coarsen the mesh%s", n,
+                need / gib, compressed ? "H-matrix solver (even compressed)" : "dense solver", available / gib,
+                compressed ? " or loosen --compression-tolerance" : " or use --solver hmatrix");
+  throw core::InputError(buf);
 }
 
 const char* FormulationName(Formulation f) { return f == Formulation::kSource ? "source" : "potential"; }
@@ -75,6 +93,10 @@ void BemOptions::Validate() const {
   if (headings_rad.empty()) throw core::InputError("bem options: headings_rad is empty (give at least one heading)");
   for (double h : headings_rad)
     if (!std::isfinite(h)) fail("headings_rad", "finite", h);
+  if (!(compression_tolerance > 0.0 && compression_tolerance <= 1e-2))
+    fail("compression_tolerance (the H-matrix's relative accuracy)", "in (0, 1e-2]", compression_tolerance);
+  if (solver == LinearSolver::kHMatrix && formulation == Formulation::kSource)
+    throw core::InputError("bem options: the H-matrix solver works with the potential formulation only (the source formulation is dense)");
 }
 
 BemSolver::BemSolver(const core::Mesh& mesh, BemOptions options, const core::Mesh& lid, std::optional<SymmetryPlanes> symmetry, const core::Mesh& thin)
@@ -343,10 +365,11 @@ std::unique_ptr<FiniteDepthGreen> BemSolver::MakeTable(const WaveCondition& wave
   return std::make_unique<FiniteDepthGreen>(wave.nu_per_m, options_.depth_m, r_max, std::min(zmin, -1e-6 * options_.depth_m), true, wave.k0_per_m);
 }
 
-SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k) const {
-  SourceInfluence r = SourceIntegral(panels_[k], x, options_.far_ratio);
+SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k, bool smooth) const {
+  const double far = smooth ? 0.0 : options_.far_ratio;
+  SourceInfluence r = SourceIntegral(panels_[k], x, far);
   auto add = [&](const FlatPanel& image) {
-    const SourceInfluence t = SourceIntegral(image, x, options_.far_ratio);
+    const SourceInfluence t = SourceIntegral(image, x, far);
     r.s += t.s;
     r.grad += t.grad;
     r.omega += t.omega;
@@ -356,8 +379,8 @@ SourceInfluence BemSolver::RankineWithImages(const Vec3& x, std::size_t k) const
   return r;
 }
 
-void BemSolver::RankineInfluence(const Vec3& x, std::size_t k, double& dipole, double& source) const {
-  const SourceInfluence r = RankineWithImages(x, k);
+void BemSolver::RankineInfluence(const Vec3& x, std::size_t k, double& dipole, double& source, bool smooth) const {
+  const SourceInfluence r = RankineWithImages(x, k, smooth);
   dipole = r.omega;
   source = r.s;
 }
@@ -392,10 +415,10 @@ void BemSolver::RankinePair(const Vec3& xa, std::size_t kb, const Vec3& xb, std:
 }
 
 void BemSolver::Influence(const Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source,
-                          const FiniteDepthGreen::Profile* px) const {
+                          const FiniteDepthGreen::Profile* px, bool smooth) const {
   const FlatPanel& p = panels_[k];
   double rd, rs;
-  RankineInfluence(x, k, rd, rs);
+  RankineInfluence(x, k, rd, rs, smooth);
   // Wave term W at the centroid q of panel k (one point).
   // Tried: 3 x 3 Gauss points on panels within two diameters. It moved test02's values by up to
   // 2 % but made the small pitch and roll damping of test01 worse (-3.5 % against +0.8 %) and could
@@ -412,11 +435,11 @@ void BemSolver::Influence(const Vec3& x, std::size_t k, const WaveTerm& wave, Co
   source = rs + p.area * w;
 }
 
-Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px) const {
+Complex BemSolver::LidInfluence(const Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px, bool smooth) const {
   const FlatPanel& p = lid_[l];
   // Rankine part: the panel and its image coincide (2/r on zeta = 0); in finite depth the bottom
   // image (at distance >= 2h + z from x, smooth) joins the wave term.
-  const double rankine = 2.0 * SourceIntegral(p, x, options_.far_ratio).s;
+  const double rankine = 2.0 * SourceIntegral(p, x, smooth ? 0.0 : options_.far_ratio).s;
   const double depth = options_.depth_m;
   auto value = [&](const Vec3& q) {
     Complex w, dr, dzeta, dz;
@@ -649,6 +672,7 @@ FrequencyResult BemSolver::Solve(double omega) const {
   const auto nthin = static_cast<Eigen::Index>(panels_.size() - num_body_);
   if (nthin > 0) phi_inc.bottomRows(nthin).setZero();
   if (options_.formulation == Formulation::kSource) SolveSource(omega, wave, vn, rhs, out);
+  else if (UseCompressed()) SolveCompressed(omega, wave, vn, rhs, out);
   else if (nthin > 0) SolveWithThin(omega, wave, vn, rhs, out);
   else if (sym_.order > 1) SolveSymmetric(omega, wave, vn, rhs, out);
   else SolveSystem(omega, wave, vn, rhs, out);

@@ -68,20 +68,11 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
   const auto nf = static_cast<Eigen::Index>(sym_.body.size());
   const auto nfl = static_cast<Eigen::Index>(sym_.lid.size());
   const Eigen::Index ntf = nf + nfl, m = vn.cols();
-  const auto n = static_cast<Eigen::Index>(panels_.size());
   auto point = [&](Eigen::Index i) -> const Vec3& {
     return i < nf ? panels_[sym_.body[static_cast<std::size_t>(i)][0]].centroid
                   : lid_[sym_.lid[static_cast<std::size_t>(i - nf)][0]].centroid;
   };
-  // Projected normal velocities per character.
-  std::vector<Eigen::MatrixXcd> vnc(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(nf, m));
-  for (int c = 0; c < order; ++c)
-    for (Eigen::Index k = 0; k < nf; ++k)
-      for (int e = 0; e < order; ++e)
-        vnc[static_cast<std::size_t>(c)].row(k) +=
-            chi(c, elements[static_cast<std::size_t>(e)]) / order *
-            vn.row(static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(
-                elements[static_cast<std::size_t>(e)])]));
+  const std::vector<Eigen::MatrixXcd> vnc = ProjectOnCharacters(vn);
   std::vector<core::LargeComplexMatrix> dm;
   for (int c = 0; c < order; ++c) dm.emplace_back(ntf, ntf);
   std::vector<Eigen::MatrixXcd> rhs(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(ntf, m));
@@ -204,8 +195,33 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
     out.rcond =
         std::min(out.rcond, detail::FactorAndSolve(dm[static_cast<std::size_t>(c)], rhs[static_cast<std::size_t>(c)],
                                                    omega, out.factor_s, out.solve_s));
-  // Back to every panel (body rows, then the lid's, in the solver's order).
-  solution = Eigen::MatrixXcd::Zero(n + static_cast<Eigen::Index>(lid_.size()), m);
+  solution = FromCharacters(rhs, m);
+}
+
+std::vector<Eigen::MatrixXcd> BemSolver::ProjectOnCharacters(const Eigen::MatrixXcd& vn) const {
+  // vn^c_k = (1/|G|) sum_g chi_c(g) vn_(g k) on the fundamental body panels k.
+  const std::vector<int> elements = detail::GroupElements(sym_.mirror_x, sym_.mirror_y);
+  const int order = sym_.order;
+  const auto nf = static_cast<Eigen::Index>(sym_.body.size());
+  std::vector<Eigen::MatrixXcd> vnc(static_cast<std::size_t>(order), Eigen::MatrixXcd::Zero(nf, vn.cols()));
+  for (int c = 0; c < order; ++c)
+    for (Eigen::Index k = 0; k < nf; ++k)
+      for (int e = 0; e < order; ++e) {
+        const int g = elements[static_cast<std::size_t>(e)];
+        vnc[static_cast<std::size_t>(c)].row(k) +=
+            detail::Character(order, c, g) / order * vn.row(static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(g)]));
+      }
+  return vnc;
+}
+
+Eigen::MatrixXcd BemSolver::FromCharacters(const std::vector<Eigen::MatrixXcd>& rhs, Eigen::Index m) const {
+  // phi_(g k) = sum_c chi_c(g) phi^c_k: every panel (body rows, then the lid's, in the solver's order).
+  const std::vector<int> elements = detail::GroupElements(sym_.mirror_x, sym_.mirror_y);
+  const int order = sym_.order;
+  const auto nf = static_cast<Eigen::Index>(sym_.body.size());
+  const Eigen::Index ntf = nf + static_cast<Eigen::Index>(sym_.lid.size());
+  const auto n = static_cast<Eigen::Index>(panels_.size());
+  Eigen::MatrixXcd solution = Eigen::MatrixXcd::Zero(n + static_cast<Eigen::Index>(lid_.size()), m);
   for (Eigen::Index k = 0; k < ntf; ++k)
     for (int e = 0; e < order; ++e) {
       const int g = elements[static_cast<std::size_t>(e)];
@@ -213,8 +229,9 @@ void BemSolver::SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::
           k < nf
               ? static_cast<Eigen::Index>(sym_.body[static_cast<std::size_t>(k)][static_cast<std::size_t>(g)])
               : n + static_cast<Eigen::Index>(sym_.lid[static_cast<std::size_t>(k - nf)][static_cast<std::size_t>(g)]);
-      for (int c = 0; c < order; ++c) solution.row(row) += chi(c, g) * rhs[static_cast<std::size_t>(c)].row(k);
+      for (int c = 0; c < order; ++c) solution.row(row) += detail::Character(order, c, g) * rhs[static_cast<std::size_t>(c)].row(k);
     }
+  return solution;
 }
 
 }  // namespace breach::bem

@@ -68,8 +68,8 @@ void BemSolver::WaveTerm::Second(const Vec3& x, const Vec3& nx, const Vec3& q, c
   e = (dn_q(x + delta * nx) - dn_q(x - delta * nx)) / (2.0 * delta);
 }
 
-void BemSolver::ThinRowInfluence(const Vec3& x, const Vec3& nx, std::size_t k, const WaveTerm& wave, Complex& e, Complex& f) const {
-  const double far = kThinFar * options_.far_ratio;
+void BemSolver::ThinRowInfluence(const Vec3& x, const Vec3& nx, std::size_t k, const WaveTerm& wave, Complex& e, Complex& f, bool smooth) const {
+  const double far = smooth ? 0.0 : kThinFar * options_.far_ratio;
   double er = 0.0, fr = 0.0;
   auto add = [&](const FlatPanel& p) {
     er += nx.dot(DipoleGradient(p, x, far));

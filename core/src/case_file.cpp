@@ -419,6 +419,10 @@ Case ParseCase(const std::string& text, const std::string& path) {
       *value = r.NumberOr(key, 0.0);
       if (!(*value >= 0.0) || !std::isfinite(*value)) r.Fail(*bem->get(key), key, "expected a positive panel size in m (or 0: the default)");
     }
+    s.solver = r.OneOf("solver", "auto", {"auto", "dense", "hmatrix"});
+    s.compression_tolerance = r.NumberOr("compression_tolerance", 1e-6);  // bem::kDefaultCompressionTolerance
+    if (!(s.compression_tolerance > 0.0 && s.compression_tolerance <= 1e-2))
+      r.Fail(*bem->get("compression_tolerance"), "compression_tolerance", "expected a relative tolerance in (0, 1e-2]");
     r.RejectUnknown();
     c.bem = s;
   }

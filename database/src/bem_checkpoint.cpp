@@ -75,6 +75,12 @@ Json ToJson(const bem::FrequencyRecord& rec) {
             {"damping_far_field", ToJson(r.damping_far_field)},
             {"haskind_peak", std::vector<double>(r.haskind_peak.data(), r.haskind_peak.data() + 6)},
             {"rcond", r.rcond},
+            {"solver", {{"name", r.solver},
+                        {"compression_tolerance", r.compression_tolerance},
+                        {"max_rank", r.max_rank},
+                        {"operator_bytes", r.operator_bytes},
+                        {"compression_ratio", r.compression_ratio},
+                        {"residual", r.residual}}},
             {"seconds", {r.assembly_s, r.factor_s, r.solve_s}}};
   if (rec.rao) j["rao"] = ToJson(Eigen::MatrixXcd(*rec.rao));
   if (rec.field) {
@@ -102,6 +108,15 @@ bem::FrequencyRecord Record(const Json& j) {
   if (peak.size() != 6) throw std::invalid_argument("haskind_peak needs 6 numbers");
   for (int d = 0; d < 6; ++d) r.haskind_peak[d] = peak[static_cast<std::size_t>(d)];
   r.rcond = j.at("rcond").get<double>();
+  if (j.contains("solver")) {
+  const Json& sv = j.at("solver");
+  r.solver = sv.at("name").get<std::string>();
+  r.compression_tolerance = sv.at("compression_tolerance").get<double>();
+  r.max_rank = sv.at("max_rank").get<int>();
+  r.operator_bytes = sv.at("operator_bytes").get<double>();
+  r.compression_ratio = sv.at("compression_ratio").get<double>();
+  r.residual = sv.at("residual").get<double>();
+  }
   const Json& s = j.at("seconds");
   r.assembly_s = s.at(0).get<double>();
   r.factor_s = s.at(1).get<double>();
@@ -137,6 +152,8 @@ Json SweepKey(const bem::Sweep& sweep, const std::string& program) {
   key["field_points_m"] = fp;
   key["symmetry_planes"] = sweep.symmetry().Name();
   key["formulation"] = bem::FormulationName(o.formulation);
+  key["solver"] = sweep.solver().compressed() ? "hmatrix" : "dense";
+  if (sweep.solver().compressed()) key["compression_tolerance"] = o.compression_tolerance;
   key["mass_matrix"] = spec.mass ? Json(std::vector<double>(spec.mass->data(), spec.mass->data() + 36)) : Json();
   key["hydrostatic_stiffness"] = spec.stiffness ? Json(std::vector<double>(spec.stiffness->data(), spec.stiffness->data() + 36)) : Json();
   return key;

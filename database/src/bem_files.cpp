@@ -1,5 +1,6 @@
 #include "breach/database/bem_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -91,6 +92,13 @@ Json FrequencyJson(const bem::FrequencyRecord& rec, bool stored, const std::vect
   f["damping_far_field"] = Matrix(r.damping_far_field);
   f["sanity"] = SanityJson(rec.sanity);
   f["rcond"] = r.rcond;
+  f["solver"] = {{"name", r.solver}};
+  if (r.solver == "hmatrix")
+    f["solver"].update({{"compression_tolerance", r.compression_tolerance},
+                        {"max_rank", r.max_rank},
+                        {"operator_bytes", r.operator_bytes},
+                        {"compression_ratio", r.compression_ratio},
+                        {"residual", r.residual}});
   f["seconds"] = {{"assembly", r.assembly_s}, {"factor", r.factor_s}, {"solve", r.solve_s}};
   f["from_checkpoint"] = stored;
   return f;
@@ -233,6 +241,21 @@ void WriteHdf5(const std::string& path, const bem::Sweep& sweep, const bem::Swee
   h5.Attribute("/", "lid_panels", static_cast<double>(sweep.num_lid_panels()));
   h5.Attribute("/", "symmetry_planes", sweep.symmetry().Name());
   h5.Attribute("/", "formulation", bem::FormulationName(o.formulation));
+  // The linear solver and, for the H-matrix, its tolerance and the largest rank, operator memory
+  // and residual over the frequencies.
+  h5.Attribute("/", "solver", sweep.solver().compressed() ? "hmatrix" : "dense");
+  if (sweep.solver().compressed()) {
+    double rank = 0.0, bytes = 0.0, residual = 0.0;
+    for (const auto& r : recs) {
+      rank = std::max(rank, static_cast<double>(r.result.max_rank));
+      bytes = std::max(bytes, r.result.operator_bytes);
+      residual = std::max(residual, r.result.residual);
+    }
+    h5.Attribute("/", "compression_tolerance", o.compression_tolerance);
+    h5.Attribute("/", "solver_max_rank", rank);
+    h5.Attribute("/", "solver_operator_bytes", bytes);
+    h5.Attribute("/", "solver_max_residual", residual);
+  }
   h5.Commit();
 }
 
@@ -253,6 +276,8 @@ Json BemResultJson(const bem::Sweep& sweep, const bem::SweepResult& result, cons
   j["lid_panels"] = sweep.num_lid_panels();
   j["symmetry_planes"] = sweep.symmetry().Name();
   j["formulation"] = bem::FormulationName(o.formulation);
+  j["solver"] = sweep.solver().compressed() ? "hmatrix" : "dense";
+  if (sweep.solver().compressed()) j["compression_tolerance"] = o.compression_tolerance;
   Json hd = Json::array();
   for (double h : o.headings_rad) hd.push_back(core::RadToDeg(h));
   j["headings_deg"] = hd;

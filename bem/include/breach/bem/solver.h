@@ -49,6 +49,21 @@ enum class Formulation { kPotential, kSource };
 // "potential" or "source" (the result files' and the command line's word).
 const char* FormulationName(Formulation formulation);
 
+// How each frequency's linear system is solved. kDense: the influence matrix formed in full and
+// factorised by LAPACK (N^2 memory, N^3 time). kHMatrix: a hierarchical matrix (hmat-oss): the
+// panels clustered by position, blocks of well-separated clusters compressed by adaptive cross
+// approximation to `compression_tolerance`, the near field dense, an H-LU factorisation (about
+// N log^2 N; docs/theory/bem.md "compressed operator"). kAuto: kHMatrix when one system has
+// kAutoHMatrixUnknowns unknowns or more, or when the dense matrix would not fit in memory.
+enum class LinearSolver { kDense, kHMatrix, kAuto };
+// "dense", "hmatrix" or "auto".
+const char* LinearSolverName(LinearSolver solver);
+// The crossover measured by bench/bench_hmatrix.cpp (docs/performance.md).
+inline constexpr std::size_t kAutoHMatrixUnknowns = 6000;
+// The default H-matrix tolerance: A, B and X within 1e-4 of each coefficient's peak of the dense
+// solver's on the damaged ro-ro through its flooded compartment's resonance (tests/test_bem_hmatrix.cpp).
+inline constexpr double kDefaultCompressionTolerance = 1e-6;
+
 struct BemOptions {
   double rho_kg_m3 = 1025.0;
   double gravity_m_s2 = 9.80665;
@@ -71,10 +86,14 @@ struct BemOptions {
   // set; then it is solved as meshed and mesh_note() says where the gaps are and how wide.
   bool accept_gaps = false;
   Formulation formulation = Formulation::kPotential;
+  LinearSolver solver = LinearSolver::kAuto;
+  // The relative accuracy of the compressed blocks (kHMatrix): in (0, 1e-2].
+  double compression_tolerance = kDefaultCompressionTolerance;
 
   // Throws InputError naming the field and the violated bound: rho and g positive and finite, at
   // least one heading and every heading finite, depth positive (infinity: deep water), far_ratio
-  // at least 1, the reference point finite.
+  // at least 1, the reference point finite, the compression tolerance in (0, 1e-2], no compressed
+  // solver with the source formulation.
   void Validate() const;
   bool finite_depth() const { return std::isfinite(depth_m); }
 };
@@ -93,7 +112,16 @@ struct FrequencyResult {
   // JudgeResult (sanity.h) compares them with `damping` and `excitation`.
   core::Matrix66 damping_far_field = core::Matrix66::Zero();
   Eigen::Matrix<double, 6, 1> haskind_peak = Eigen::Matrix<double, 6, 1>::Zero();
-  double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm)
+  double rcond = 0.0;                              // LAPACK's reciprocal condition estimate (1-norm); 0 with the H-matrix
+  // The solver used ("dense" or "hmatrix") and, for the H-matrix, its figures: the tolerance, the
+  // largest rank of a compressed block, the bytes of the stored operators (largest system), the
+  // stored entries over N^2, and the relative residual |A x - b| / |b| of the solution (worst column).
+  std::string solver = "dense";
+  double compression_tolerance = 0.0;
+  int max_rank = 0;
+  double operator_bytes = 0.0;
+  double compression_ratio = 1.0;
+  double residual = 0.0;
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
   // Panel potentials (keep_potentials): columns 0..5 radiation (unit velocity), then the scattered
   // potential phi_S per heading; rows follow the panels (the thin panels' rows hold the jump mu),
@@ -102,8 +130,14 @@ struct FrequencyResult {
 };
 
 // Bytes the solver needs at one frequency: one complex N x N matrix (two for the source
-// formulation) plus right-hand sides and solutions.
-std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings, Formulation formulation = Formulation::kPotential);
+// formulation) plus right-hand sides and solutions; with the H-matrix (kHMatrix, or kAuto at
+// kAutoHMatrixUnknowns unknowns or more) its estimated operators and LU at `tolerance`.
+std::size_t EstimateMemoryBytes(std::size_t panels, std::size_t headings, Formulation formulation = Formulation::kPotential,
+                                LinearSolver solver = LinearSolver::kDense, double tolerance = kDefaultCompressionTolerance);
+// InputError when the solver chosen by `options` for `unknowns` unknowns (body, thin and lid
+// panels of the largest system) would need more than 90 % of `available_bytes`: the estimate,
+// the unknowns and the remedy in the message.
+void CheckMemoryFits(std::size_t unknowns, const BemOptions& options, double available_bytes);
 
 class BemSolver {
  public:
@@ -151,6 +185,8 @@ class BemSolver {
   // without shared edges: accepted, unlike a hole).
   const std::string& mesh_note() const { return mesh_note_; }
   const BemOptions& options() const { return options_; }
+  // Whether each frequency is solved with the H-matrix (the options' solver and the system's size).
+  bool compressed() const { return UseCompressed(); }
 
  private:
   // The wave term at one frequency: nu = omega^2/g and, in finite depth, its table.
@@ -185,18 +221,20 @@ class BemSolver {
   bool finite_depth() const { return options_.finite_depth(); }
   // Influence of panel k (with its images and the wave term) at x: dipole and source integrals.
   // px: the depth profile of x when known (finite depth).
+  // smooth: the Rankine parts by their monopole at every distance (the compressed operator's far
+  // blocks; solver_compressed.cpp adds the difference where the exact integrals are used).
   void Influence(const core::Vec3& x, std::size_t k, const WaveTerm& wave, Complex& dipole, Complex& source,
-                 const FiniteDepthGreen::Profile* px = nullptr) const;
+                 const FiniteDepthGreen::Profile* px = nullptr, bool smooth = false) const;
   // Rankine integrals of body panel k and of its images (free surface, and sea bed in finite depth) at x.
-  SourceInfluence RankineWithImages(const core::Vec3& x, std::size_t k) const;
+  SourceInfluence RankineWithImages(const core::Vec3& x, std::size_t k, bool smooth = false) const;
   // The thin-wall rows' kernels at x (on a thin panel, normal nx) for panel k with its images and
   // the wave term: e = nx . grad_x (integral over panel k of dG/dn_q), f = nx . grad_x (integral
   // over panel k of G) (docs/theory/bem.md "thin walls").
-  void ThinRowInfluence(const core::Vec3& x, const core::Vec3& nx, std::size_t k, const WaveTerm& wave, Complex& e, Complex& f) const;
+  void ThinRowInfluence(const core::Vec3& x, const core::Vec3& nx, std::size_t k, const WaveTerm& wave, Complex& e, Complex& f, bool smooth = false) const;
   // The whole system with thin panels (body, thin, lid unknowns), no symmetry.
   void SolveWithThin(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
   // Rankine part only (the panel and its images), real.
-  void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source) const;
+  void RankineInfluence(const core::Vec3& x, std::size_t k, double& dipole, double& source, bool smooth = false) const;
   // The same for two exchanged pairs, (xa, panel kb) and (xb, panel ka), whose distances to each
   // image are equal (centroids, related by an isometry): the monopoles share their square roots.
   void RankinePair(const core::Vec3& xa, std::size_t kb, const core::Vec3& xb, std::size_t ka, double& dip_ab, double& src_ab, double& dip_ba,
@@ -206,7 +244,8 @@ class BemSolver {
   // damping_far_field and haskind_peak of `out` from the radiation potentials (body rows).
   void FarField(const WaveCondition& wave, const Eigen::MatrixXcd& phi_rad, FrequencyResult& out) const;
   // Integral over lid panel l of dG/dzeta = nu G (zeta = 0) at x.
-  Complex LidInfluence(const core::Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px = nullptr) const;
+  Complex LidInfluence(const core::Vec3& x, std::size_t l, const WaveTerm& wave, bool self, const FiniteDepthGreen::Profile* px = nullptr,
+                       bool smooth = false) const;
 
   // Symmetry group {identity, mirror y, mirror x, both} (order 1, 2 or 4): for each panel of the
   // fundamental part (body then lid, indices into panels_ / lid_), its images under each element.
@@ -220,6 +259,16 @@ class BemSolver {
   // The solution (body unknowns, then the lid's) for all right-hand sides, full or by symmetry.
   void SolveSystem(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
   void SolveSymmetric(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
+  // Whether this frequency's systems go to the H-matrix solver (options_.solver, their size).
+  bool UseCompressed() const;
+  // Unknowns of the largest system solved per frequency.
+  std::size_t SystemUnknowns() const;
+  // SolveSystem, SolveSymmetric and SolveWithThin with the compressed operator (solver_compressed.cpp).
+  void SolveCompressed(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
+  // Symmetry: the normal velocities projected on each character (fundamental body panels x
+  // columns), and the panels' solution from the characters' (body rows, then the lid's).
+  std::vector<Eigen::MatrixXcd> ProjectOnCharacters(const Eigen::MatrixXcd& vn) const;
+  Eigen::MatrixXcd FromCharacters(const std::vector<Eigen::MatrixXcd>& by_character, Eigen::Index columns) const;
   // The source formulation (Formulation::kSource): the panel potentials phi = S sigma.
   void SolveSource(double omega, const WaveTerm& wave, const Eigen::MatrixXcd& vn, Eigen::MatrixXcd& solution, FrequencyResult& out) const;
 

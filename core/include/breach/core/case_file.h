@@ -97,6 +97,9 @@ struct BemSpec {
   // size (0: from the hull mesh) and the finer one over the flooded compartments (0: the same).
   double damaged_panel_size_m = 0.0;
   double damaged_fine_panel_size_m = 0.0;
+  // The linear solver ("auto", "dense" or "hmatrix") and the H-matrix's tolerance (bem/solver.h).
+  std::string solver = "auto";
+  double compression_tolerance = 1e-6;  // bem::kDefaultCompressionTolerance
 };
 
 // [database] (docs/case-file.md): the hydrodynamic database's axes.
