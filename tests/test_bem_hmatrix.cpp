@@ -227,10 +227,11 @@ TEST_CASE("H-matrix solver against the dense one: HAMS's OC4 semi-submersible an
   // Peer and production meshes: the OC4 DeepCwind semi-submersible on HAMS's mesh (200 m depth,
   // its lid, whole: 3234 unknowns, gaps accepted as in test_bem_nemoh.cpp) and the bundled ro-ro's
   // damaged hull with its plating as thin walls and the intact part's lid (breach run's mesh).
-  // At the default tolerance (1e-6), A, B, X within 1e-4 of each coefficient's peak over the
-  // frequencies (the issue's figure; observed: OC4 about 1e-6, the ro-ro 3e-5, set by its
-  // compartment's resonance at 0.4 rad/s, where A22 and A44 dip to 1/25 of their neighbours'
-  // and the system is near-singular: 1.4e-4 at 1e-5, 1.9e-5 at 1e-7).
+  // At the default tolerance (1e-6): OC4 within 10 times it of each coefficient's peak over the
+  // frequencies (observed A 4e-7, B 1.8e-6, X 7e-7); the ro-ro within 1e-4, the issue's figure
+  // (observed A 8.5e-6, B 3.4e-6, X 5.1e-6: within 10 times the tolerance too, but set by its
+  // compartment's resonance at 0.4 rad/s, where A22 and A44 dip to 1/25 of their neighbours' and
+  // the system is near-singular, so asserted with margin; at 1e-5 the ro-ro gives 1.4e-4).
   const double tol = bem::kDefaultCompressionTolerance;
   {
     const std::string dir = kData + "/bem/hams-deepcwind/";
@@ -249,7 +250,7 @@ TEST_CASE("H-matrix solver against the dense one: HAMS's OC4 semi-submersible an
     const std::vector<double> omegas{0.4, 0.9};
     const Errors e = Compare(Sweep(compressed, omegas), Sweep(dense, omegas), 30.0);
     INFO("OC4: A " << e.a << ", B " << e.b << ", X " << e.x);
-    CHECK(e.max() < 1e-4);
+    CHECK(e.max() < 10.0 * tol);
   }
   {
     const loading::LoadingCondition st = loading::LoadCondition(std::string(BREACH_SOURCE_DIR) + "/data/cases/roro-demo/case.toml");
